@@ -1,0 +1,78 @@
+"""The ``toolwise`` command: turns flags into configs and hands them to the library.
+
+Each subcommand's module is imported only when it runs, so ``toolwise plan``
+starts without loading what it does not use. Errors the library raises on
+purpose are printed in one line with no traceback: bad input exits 2, a task
+that could not be achieved exits 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from toolwise import __version__
+from toolwise.core.errors import InputError, ToolwiseError
+
+# command -> module in toolwise.commands with add_arguments(parser) and run(args) -> int
+COMMANDS: dict[str, tuple[str, str]] = {
+    "demo": ("demo", "show what toolwise can do on the stick-and-tube problem"),
+    "plan": ("plan", "plan with a PDDL domain and problem"),
+    "bench": ("bench", "run a benchmark and print ratios against its peers"),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="toolwise",
+        description="A simulated robot that learns to use objects as tools.",
+    )
+    parser.add_argument("--version", action="version", version=f"toolwise {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, (module, help_text) in COMMANDS.items():
+        cmd = sub.add_parser(name, help=help_text, description=help_text)
+        _command_module(module).add_arguments(cmd)
+    return parser
+
+
+def _command_module(module: str):  # type: ignore[no-untyped-def]
+    return importlib.import_module(f"toolwise.commands.{module}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit code."""
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    # Build only the subparser that is needed: importing every command's
+    # module would slow down the start of the fast ones.
+    if args_list and args_list[0] in COMMANDS:
+        name = args_list[0]
+        module = _command_module(COMMANDS[name][0])
+        parser = argparse.ArgumentParser(prog=f"toolwise {name}",
+                                         description=COMMANDS[name][1])
+        module.add_arguments(parser)
+        args = parser.parse_args(args_list[1:])
+        runner = module.run
+    else:
+        parser = build_parser()
+        args = parser.parse_args(args_list)
+        parser.print_help()
+        return 0 if not args_list else 2
+    try:
+        return int(runner(args))
+    except InputError as exc:
+        print(f"toolwise {name}: error: {exc}", file=sys.stderr)
+        return 2
+    except ToolwiseError as exc:
+        print(f"toolwise {name}: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"toolwise {name}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""Command implementations behind ``toolwise``; each module is imported only when its command runs."""

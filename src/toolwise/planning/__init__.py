@@ -1,0 +1,1 @@
+"""The STRIPS Planner box: planner back ends, plan monitoring and repair."""

@@ -1,0 +1,1 @@
+"""Partial-order planning in the style of Penberthy & Weld (1992)."""

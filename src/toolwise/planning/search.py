@@ -1,0 +1,202 @@
+"""Greedy best-first search with the FF heuristic over bit-set states.
+
+The fast ground back end. The task is ground once (static facts decided),
+compiled to positive STRIPS, and every state becomes a Python integer whose
+bits are its true facts, so applicability is one ``&`` and a successor is one
+``&``/``|``. The heuristic is FF's (Hoffmann & Nebel 2001): the size of a
+relaxed plan found by building the delete-free reachability layers and
+chaining back from the goals. States the relaxation cannot reach are dead
+ends and are dropped, so an exhausted open list proves that no plan exists.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from dataclasses import dataclass
+
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.planning.base import Budget, Plan, deorder
+from toolwise.planning.compile import PositiveTask, compile_positive
+from toolwise.strips.domain import Problem
+from toolwise.strips.grounding import GroundTask, ground
+
+
+@dataclass(frozen=True, slots=True)
+class _BitTask:
+    init: int
+    goal: int
+    pre: tuple[int, ...]
+    add: tuple[int, ...]
+    delete: tuple[int, ...]
+    # operators whose precondition is empty fire in the first relaxed layer
+    n_facts: int
+
+
+def _to_bits(task: PositiveTask) -> _BitTask:
+    def mask(facts: frozenset[int]) -> int:
+        m = 0
+        for f in facts:
+            m |= 1 << f
+        return m
+
+    return _BitTask(
+        init=mask(task.init),
+        goal=mask(task.goal),
+        pre=tuple(mask(o.pre) for o in task.operators),
+        add=tuple(mask(o.add) for o in task.operators),
+        delete=tuple(mask(o.delete) for o in task.operators),
+        n_facts=len(task.facts),
+    )
+
+
+class _FF:
+    """The FF heuristic over one bit task."""
+
+    def __init__(self, task: _BitTask) -> None:
+        self.task = task
+        self.ops = tuple(range(len(task.pre)))
+
+    def __call__(self, state: int) -> int | None:
+        """Return the relaxed plan length from ``state``, or ``None`` if unreachable."""
+        goal, pre, add = self.task.goal, self.task.pre, self.task.add
+        if goal & state == goal:
+            return 0
+        reached = state
+        supporter: dict[int, int] = {}
+        remaining = self.ops
+        while goal & reached != goal:
+            new = 0
+            waiting = []
+            for o in remaining:
+                p = pre[o]
+                if p & reached == p:
+                    fresh = add[o] & ~reached & ~new
+                    while fresh:
+                        low = fresh & -fresh
+                        supporter[low.bit_length() - 1] = o
+                        fresh ^= low
+                    new |= add[o]
+                else:
+                    waiting.append(o)
+            if not new & ~reached:
+                return None
+            reached |= new
+            remaining = tuple(waiting)
+        chosen: set[int] = set()
+        open_bits = goal & ~state
+        seen = open_bits
+        while open_bits:
+            low = open_bits & -open_bits
+            open_bits ^= low
+            o = supporter[low.bit_length() - 1]
+            if o in chosen:
+                continue
+            chosen.add(o)
+            need = pre[o] & ~state & ~seen
+            seen |= need
+            open_bits |= need
+        return len(chosen)
+
+
+def greedy_best_first(
+    task: PositiveTask, budget: Budget, started: float
+) -> tuple[list[int], int]:
+    """Return the operator indices of a plan and the number of expansions.
+
+    Raises:
+        PlanningFailure: every reachable state was explored without the goal.
+        PlanningTimeout: the budget ran out first.
+    """
+    bits = _to_bits(task)
+    h = _FF(bits)
+    h0 = h(bits.init)
+    if h0 is None:
+        raise PlanningFailure("the goal is unreachable even ignoring delete effects")
+    pre, add, delete, goal = bits.pre, bits.add, bits.delete, bits.goal
+    parent: dict[int, tuple[int, int] | None] = {bits.init: None}
+    frontier: list[tuple[int, int, int]] = [(h0, 0, bits.init)]
+    counter = 1
+    expanded = 0
+    ops = range(len(pre))
+    deadline = started + budget.time_s
+    while frontier:
+        _, _, state = heapq.heappop(frontier)
+        if goal & state == goal:
+            return _path(parent, state), expanded
+        expanded += 1
+        if expanded >= budget.max_nodes:
+            raise PlanningTimeout(f"node budget of {budget.max_nodes} exhausted",
+                                  nodes=expanded)
+        if expanded & 255 == 0 and time.perf_counter() > deadline:
+            raise PlanningTimeout(f"time budget of {budget.time_s:g} s exhausted",
+                                  nodes=expanded)
+        for o in ops:
+            p = pre[o]
+            if p & state != p:
+                continue
+            succ = (state & ~delete[o]) | add[o]
+            if succ in parent:
+                continue
+            value = h(succ)
+            parent[succ] = (state, o)
+            if value is None:
+                continue
+            heapq.heappush(frontier, (value, counter, succ))
+            counter += 1
+    raise PlanningFailure(
+        f"all {len(parent)} reachable states were explored and none satisfies the goal"
+    )
+
+
+def _path(parent: dict[int, tuple[int, int] | None], state: int) -> list[int]:
+    out = []
+    link = parent[state]
+    while link is not None:
+        state, op = link
+        out.append(op)
+        link = parent[state]
+    return out[::-1]
+
+
+class GreedyPlanner:
+    """Ground greedy best-first search with h_FF: the fast back end."""
+
+    name = "gbfs"
+
+    def solve(self, problem: Problem, budget: Budget) -> Plan:
+        started = time.perf_counter()
+        task = ground(problem)
+        check_goal_possible(task)
+        positive = compile_positive(task)
+        try:
+            ops, nodes = greedy_best_first(positive, budget, started)
+        except PlanningFailure as exc:
+            raise no_plan(problem, str(exc)) from None
+        steps = tuple(positive.operators[o].action for o in ops)
+        return Plan(
+            steps=steps,
+            ordering=deorder(task.init, steps),  # type: ignore[arg-type]
+            planner=self.name,
+            nodes=nodes,
+            time_s=time.perf_counter() - started,
+        )
+
+
+def check_goal_possible(task: GroundTask) -> None:
+    """Raise PlanningFailure when a goal comparison is false from the start."""
+    if task.goal_impossible:
+        raise PlanningFailure(
+            f"no plan: the goal needs {task.goal_impossible[0]}, which is false and "
+            "cannot change (attributes are static)",
+            reason=f"{task.goal_impossible[0]} is false",
+        )
+
+
+def no_plan(problem: Problem, search_said: str) -> PlanningFailure:
+    """Return the PlanningFailure for ``problem``, explaining why when it can."""
+    from toolwise.planning.diagnose import explain_unreachable
+
+    why = explain_unreachable(problem)
+    reason = why if why is not None else search_said
+    return PlanningFailure(f"no plan: {reason}", reason=reason)

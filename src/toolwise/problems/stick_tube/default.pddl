@@ -1,0 +1,10 @@
+; The default stick-and-tube task: get hold of the reward, which lies in the tube.
+(define (problem reward-in-tube)
+  (:domain stick-tube)
+  (:objects reward - box stick1 stick2 stick3 - stick tube1 - tube)
+  (:init (empty gripper) (in reward tube1)
+         (= (length tube1) 0.5) (= (width tube1) 0.1)
+         (= (length stick1) 0.3) (= (width stick1) 0.04)
+         (= (length stick2) 0.7) (= (width stick2) 0.05)
+         (= (length stick3) 0.8) (= (width stick3) 0.15))
+  (:goal (holding robot reward)))

@@ -1,0 +1,205 @@
+"""Grounding: from lifted action models to every applicable-in-principle action.
+
+Parameters are bound one at a time to objects of their type, and each
+condition is tested as soon as its variables are bound. Conditions on static
+predicates (ones no action adds or deletes) and comparisons between static
+attributes are decided here, so the search never sees them. "For no value"
+literals are expanded over the objects of the quantified variable's type.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from toolwise.core.logic import (
+    Atom,
+    Comparison,
+    Condition,
+    Const,
+    Literal,
+    Substitution,
+    Var,
+    comparison_holds,
+    substitute,
+    substitute_atom,
+)
+from toolwise.core.state import AbstractState
+from toolwise.strips.domain import Problem
+from toolwise.strips.model import ActionModel, GroundAction
+
+
+@dataclass(frozen=True, slots=True)
+class Pruned:
+    """A ground action ruled out at grounding time, and the condition that did it."""
+
+    action: str
+    condition: str
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class GroundTask:
+    """A problem with every action grounded and static facts decided.
+
+    ``goal_positive`` and ``goal_negative`` are the ground goal atoms that must
+    be true and false; ``goal_impossible`` names a goal comparison that is false.
+    """
+
+    problem: Problem
+    init: frozenset[Atom]
+    goal_positive: frozenset[Atom]
+    goal_negative: frozenset[Atom]
+    actions: tuple[GroundAction, ...]
+    static: frozenset[str]
+    goal_impossible: tuple[str, ...] = ()
+    pruned: tuple[Pruned, ...] = field(default=())
+
+
+def ground(problem: Problem, *, prune_static: bool = True) -> GroundTask:
+    """Ground every action of ``problem``'s domain over its objects.
+
+    Args:
+        problem: the task to ground.
+        prune_static: decide static literals here (the fast default). With
+            ``False`` they stay in the ground actions as ordinary atoms and the
+            actions ruled out by comparisons are listed in ``pruned``, which is
+            what the no-plan diagnosis wants.
+    """
+    domain = problem.domain
+    static = frozenset(sig.name for sig in domain.predicates) - domain.fluent_predicates()
+    typed = problem.objects_of_type()
+    actions: list[GroundAction] = []
+    pruned: list[Pruned] = []
+    for model in domain.actions:
+        grounder = _ActionGrounder(model, problem.init, typed, static if prune_static else frozenset())
+        for theta, failed in grounder.bindings(record=not prune_static):
+            if failed is not None:
+                args = ",".join(str(theta.get(v, v)) for v in model.variables)
+                pruned.append(
+                    Pruned(
+                        f"{model.name}({args})",
+                        str(failed),
+                        tuple(substitute_atom(a, theta) for a in model.add),
+                        tuple(substitute_atom(a, theta) for a in model.delete),
+                    )
+                )
+                continue
+            actions.append(grounder.build(theta))
+    goal_pos: set[Atom] = set()
+    goal_neg: set[Atom] = set()
+    impossible: list[str] = []
+    for cond in problem.goal:
+        if isinstance(cond, Comparison):
+            if not comparison_holds(cond, problem.init):
+                impossible.append(str(cond))
+        elif cond.positive:
+            goal_pos.add(cond.atom)
+        else:
+            goal_neg.add(cond.atom)
+    return GroundTask(
+        problem=problem,
+        init=problem.init.atoms,
+        goal_positive=frozenset(goal_pos),
+        goal_negative=frozenset(goal_neg),
+        actions=tuple(actions),
+        static=static if prune_static else frozenset(),
+        goal_impossible=tuple(impossible),
+        pruned=tuple(pruned),
+    )
+
+
+class _ActionGrounder:
+    """Enumerate the bindings of one action's parameters that pass static tests."""
+
+    def __init__(
+        self,
+        model: ActionModel,
+        init: AbstractState,
+        typed: dict[str, list[str]],
+        static: frozenset[str],
+    ) -> None:
+        self.model = model
+        self.init = init
+        self.typed = typed
+        self.static = static
+        quantified = {p.var for p in model.quantified}
+        # Each static test is attached to the parameter after which all its
+        # (non-quantified) variables are bound.
+        order = list(model.variables)
+        self.tests: list[list[Condition]] = [[] for _ in range(len(order) + 1)]
+        for cond in model.precondition:
+            if isinstance(cond, Literal) and cond.atom.predicate not in static:
+                continue
+            needed = cond.variables() - quantified
+            last = max((order.index(v) + 1 for v in needed), default=0)
+            self.tests[last].append(cond)
+
+    def bindings(self, *, record: bool) -> Iterator[tuple[Substitution, Condition | None]]:
+        yield from self._extend(Substitution(), 0, record)
+
+    def _extend(
+        self, theta: Substitution, depth: int, record: bool
+    ) -> Iterator[tuple[Substitution, Condition | None]]:
+        for cond in self.tests[depth]:
+            if not self._holds(cond, theta):
+                if record:
+                    yield theta, substitute(cond, theta)
+                return
+        if depth == len(self.model.parameters):
+            yield theta, None
+            return
+        param = self.model.parameters[depth]
+        for obj in self.typed.get(param.type, ()):
+            yield from self._extend(theta.bind(param.var, Const(obj)), depth + 1, record)
+
+    def _holds(self, cond: Condition, theta: Substitution) -> bool:
+        if isinstance(cond, Comparison):
+            ground = substitute(cond, theta)
+            assert isinstance(ground, Comparison)
+            return comparison_holds(ground, self.init)
+        pattern = substitute_atom(cond.atom, theta)
+        if cond.positive:
+            return pattern in self.init
+        return not any(a in self.init for a in self._expand(pattern, _sorted_vars(pattern)))
+
+    def _expand(self, pattern: Atom, free: list[Var]) -> Iterator[Atom]:
+        if not free:
+            yield pattern
+            return
+        var, rest = free[0], free[1:]
+        for obj in self.typed.get(self.model.parameter_type(var), ()):
+            yield from self._expand(substitute_atom(pattern, {var: Const(obj)}), rest)
+
+    def build(self, theta: Substitution) -> GroundAction:
+        positive: set[Atom] = set()
+        negative: set[Atom] = set()
+        for cond in self.model.precondition:
+            if isinstance(cond, Comparison) or cond.atom.predicate in self.static:
+                continue
+            pattern = substitute_atom(cond.atom, theta)
+            atoms = self._expand(pattern, _sorted_vars(pattern))
+            (positive if cond.positive else negative).update(atoms)
+        add = frozenset(substitute_atom(a, theta) for a in self.model.add)
+        delete = frozenset(substitute_atom(a, theta) for a in self.model.delete) - add
+        args = tuple(theta[v].value for v in self.model.variables)  # type: ignore[union-attr]
+        return GroundAction(
+            self.model.name, args, frozenset(positive), frozenset(negative), add, delete
+        )
+
+
+def _sorted_vars(atom: Atom) -> list[Var]:
+    return sorted(atom.variables(), key=lambda v: v.name)
+
+
+def ground_action(
+    problem: Problem, model: ActionModel, args: tuple[str | int | float, ...]
+) -> GroundAction:
+    """Return ``model`` applied to ``args`` over ``problem``'s objects.
+
+    Every condition stays in the result, static ones included, so the ground
+    action can be checked against any observed state (plan monitoring).
+    """
+    grounder = _ActionGrounder(model, problem.init, problem.objects_of_type(), frozenset())
+    return grounder.build(model.binding(args))

@@ -1,0 +1,145 @@
+from pathlib import Path
+
+import pytest
+
+from toolwise.core.errors import DomainError, InputError, ParseError
+from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal
+from toolwise.strips.pddl_read import load_problem, read_domain, read_problem
+from toolwise.strips.pddl_write import domain_to_pddl, problem_to_pddl
+from tests.conftest import DATA, carry_problem, sticks_problem
+
+DOMAINS = sorted((DATA / "pddl").glob("*.pddl"))
+
+
+def test_figure_2_reads_as_the_paper_writes_it(apriori):
+    pickup = apriori.action("pickup")
+    assert [str(c) for c in pickup.precondition] == ["empty(gripper)", "not in(Obj,Tube)"]
+    assert pickup.quantified[0].type == "tube"
+    assert [str(a) for a in pickup.add] == ["holding(robot,Obj)"]
+
+
+def test_numeric_comparisons_read_as_comparisons(learned):
+    pre = learned.action("push-from-tube").precondition
+    comps = [c for c in pre if isinstance(c, Comparison)]
+    assert [str(c) for c in comps] == ["length(Stick) > length(Tube)",
+                                       "width(Stick) < width(Tube)"]
+
+
+@pytest.mark.parametrize("path", DOMAINS, ids=lambda p: p.name)
+def test_domain_round_trips(path):
+    domain = read_domain(path.read_text())
+    again = read_domain(domain_to_pddl(domain))
+    assert again == domain
+
+
+def test_shipped_domain_round_trips(apriori):
+    assert read_domain(domain_to_pddl(apriori)) == apriori
+
+
+def test_problem_round_trips_with_values(learned):
+    problem = sticks_problem(learned, {"s1": (0.3, 0.04), "s2": (0.7, 0.05)})
+    again = read_problem(problem_to_pddl(problem), learned)
+    assert again == problem
+    assert again.init.value(Func("length", (Const("s2"),))) == 0.7
+
+
+def test_carry_problem_round_trips():
+    problem = carry_problem(5)
+    assert read_problem(problem_to_pddl(problem), problem.domain) == problem
+
+
+def test_the_pddl_package_reads_what_we_write(learned):
+    pddl = pytest.importorskip("pddl")
+    from pddl.logic.base import ExistsCondition, Not
+
+    text = domain_to_pddl(learned)
+    theirs = pddl.parse_domain_from_string(text) if hasattr(pddl, "parse_domain_from_string") \
+        else _parse_with_pddl(text)
+    names = {a.name for a in theirs.actions}
+    assert names == {a.name for a in learned.actions}
+    pickup = next(a for a in theirs.actions if a.name == "pickup")
+    negated = [op for op in pickup.precondition.operands if isinstance(op, Not)]
+    assert isinstance(negated[0].argument, ExistsCondition)
+
+
+def _parse_with_pddl(text: str):
+    from pddl.parser.domain import DomainParser
+
+    return DomainParser()(text)
+
+
+def test_the_pddl_package_reads_our_problems(learned):
+    pytest.importorskip("pddl")
+    from pddl.parser.problem import ProblemParser
+
+    problem = sticks_problem(learned, {"s1": (0.3, 0.04)})
+    theirs = ProblemParser()(problem_to_pddl(problem))
+    assert {o.name for o in theirs.objects} == {"reward", "s1", "tube1"}
+
+
+BAD_DOMAINS = {
+    "unbalanced": ("(define (domain d) (:predicates (p ?x))", "never closed", 1),
+    "unknown predicate": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
+                          "\n :precondition (q ?x) :effect (p ?x)))", "unknown predicate q", 4),
+    "arity": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x ?y)\n"
+              " :precondition (p ?x ?y) :effect (p ?x)))", "takes 1 arguments, got 2", 4),
+    "unknown type": ("(define (domain d)\n (:types a)\n (:predicates (p ?x - b)))",
+                     "unknown type b", None),
+    "undeclared variable": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters ()"
+                            "\n :effect (p ?z)))", "variable ?z is not declared", 4),
+    "unsupported effect": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
+                           "\n :effect (forall (?y) (p ?y))))", "not supported", 4),
+    "unsupported requirement": ("(define (domain d) (:requirements :durative-actions))",
+                                ":durative-actions is not supported", 1),
+    "empty": ("", "empty", None),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_DOMAINS))
+def test_bad_domains_name_the_line_and_the_fault(name):
+    text, message, line = BAD_DOMAINS[name]
+    with pytest.raises(InputError) as info:
+        read_domain(text, source="bad.pddl")
+    assert message in str(info.value)
+    assert str(info.value).startswith("bad.pddl")
+    if line is not None:
+        assert str(info.value).startswith(f"bad.pddl:{line}:")
+    assert isinstance(info.value, ParseError | DomainError)
+
+
+BAD_PROBLEMS = {
+    "undefined object": ("(:init (empty gripper) (in reward tube9))", "undefined object tube9"),
+    "undeclared goal predicate": ("(:init (empty gripper)) (:goal (has robot reward))",
+                                  "unknown predicate has"),
+    "arity": ("(:init (empty gripper reward))", "takes 1 arguments, got 2"),
+    "type": ("(:init (in tube1 reward))", "has type tube but in wants item"),
+    "wrong domain": ("", "but the domain is 'stick-tube'"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_PROBLEMS))
+def test_bad_problems_name_the_line_and_the_fault(name, apriori):
+    body, message = BAD_PROBLEMS[name]
+    domain_name = "other" if name == "wrong domain" else "stick-tube"
+    goal = "" if "(:goal" in body else "\n (:goal (holding robot reward))"
+    text = (f"(define (problem p) (:domain {domain_name})\n"
+            f" (:objects reward - box tube1 - tube)\n {body}{goal})")
+    with pytest.raises(InputError) as info:
+        read_problem(text, apriori, source="p.pddl")
+    assert message in str(info.value)
+    assert str(info.value).startswith("p.pddl:")
+
+
+def test_missing_file_is_input_error(apriori, tmp_path: Path):
+    with pytest.raises(InputError, match="no such file"):
+        load_problem(tmp_path / "nope.pddl", apriori)
+
+
+def test_negated_equality_reads_as_not_equal():
+    domain = read_domain("""(define (domain d) (:requirements :strips :equality)
+      (:predicates (at ?x)) (:action move :parameters (?a ?b)
+      :precondition (and (at ?a) (not (= ?a ?b))) :effect (and (at ?b) (not (at ?a)))))""")
+    pre = domain.action("move").precondition
+    assert isinstance(pre[0], Literal)
+    assert isinstance(pre[1], Comparison) and pre[1].op is CompOp.NE
+    assert read_domain(domain_to_pddl(domain)) == domain
