@@ -25,12 +25,12 @@ def learned() -> Domain:
     return load_domain(DATA / "pddl" / "stick_tube_learned.pddl")
 
 
-def sticks_problem(domain: Domain, sticks: dict[str, tuple[float, float]],
-                   tube: tuple[float, float] = (0.5, 0.1)) -> Problem:
+def sticks_problem(
+    domain: Domain, sticks: dict[str, tuple[float, float]], tube: tuple[float, float] = (0.5, 0.1)
+) -> Problem:
     """A reward in a tube of (length, width), with sticks of (length, width)."""
     names = " ".join(sticks)
-    values = " ".join(f"(= (length {n}) {ln}) (= (width {n}) {w})"
-                      for n, (ln, w) in sticks.items())
+    values = " ".join(f"(= (length {n}) {ln}) (= (width {n}) {w})" for n, (ln, w) in sticks.items())
     text = f"""(define (problem sticks) (:domain stick-tube)
       (:objects reward - box {names} - stick tube1 - tube)
       (:init (empty gripper) (in reward tube1) (= (length tube1) {tube[0]})
@@ -47,4 +47,6 @@ def carry_problem(n: int) -> Problem:
     goal = " ".join(f"(at b{i} roomb)" for i in range(n))
     return read_problem(
         f"(define (problem carry-{n}) (:domain carry) (:objects rooma roomb - room {balls} - ball)"
-        f" (:init (at-robot rooma) (free) {init}) (:goal (and {goal})))", domain)
+        f" (:init (at-robot rooma) (free) {init}) (:goal (and {goal})))",
+        domain,
+    )

@@ -49,8 +49,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args_list and args_list[0] in COMMANDS:
         name = args_list[0]
         module = _command_module(COMMANDS[name][0])
-        parser = argparse.ArgumentParser(prog=f"toolwise {name}",
-                                         description=COMMANDS[name][1])
+        parser = argparse.ArgumentParser(prog=f"toolwise {name}", description=COMMANDS[name][1])
         module.add_arguments(parser)
         args = parser.parse_args(args_list[1:])
         runner = module.run

@@ -52,8 +52,11 @@ def test_substitution_is_persistent():
 def test_match_joins_and_tests_negation_and_comparisons():
     state = AbstractState(
         [atom("stick(s1)"), atom("stick(s2)"), atom("tube(t1)"), atom("in(s2,t1)")],
-        {Func("length", (Const("s1"),)): 0.3, Func("length", (Const("s2"),)): 0.7,
-         Func("length", (Const("t1"),)): 0.5},
+        {
+            Func("length", (Const("s1"),)): 0.3,
+            Func("length", (Const("s2"),)): 0.7,
+            Func("length", (Const("t1"),)): 0.5,
+        },
     )
     conds = parse_conditions("stick(S), tube(T), length(S) > length(T)")
     found = [theta.walk(S) for theta in match(conds, state)]

@@ -16,14 +16,23 @@ from toolwise.core.syntax import (
 
 
 def test_the_papers_examples_read_and_print_the_same():
-    for text in ["holding(robot,stick1)", "not in(reward,tube1)", "Ls > Lt",
-                 "length(S) > length(T)", "width(S) < 0.2", "push-from-tube(p,s2,t1)", "free"]:
+    for text in [
+        "holding(robot,stick1)",
+        "not in(reward,tube1)",
+        "Ls > Lt",
+        "length(S) > length(T)",
+        "width(S) < 0.2",
+        "push-from-tube(p,s2,t1)",
+        "free",
+    ]:
         assert str(parse_condition(text)) == text
 
 
 def test_clause_round_trip():
-    text = ("useful(E) :- stick(E,S), tube(E,T), length(S,Ls), length(T,Lt), Ls > Lt, "
-            "width(S,Ws), width(T,Wt), Ws < Wt")
+    text = (
+        "useful(E) :- stick(E,S), tube(E,T), length(S,Ls), length(T,Lt), Ls > Lt, "
+        "width(S,Ws), width(T,Wt), Ws < Wt"
+    )
     clause = parse_clause(text)
     assert isinstance(clause, Clause) and len(clause.body) == 8
     assert str(clause) == text
@@ -51,9 +60,10 @@ def test_odd_strings_are_quoted():
 
 
 names = st.from_regex(r"[a-z][a-z0-9_]{0,6}(-[a-z0-9]{1,3})?", fullmatch=True).filter(
-    lambda s: s != "not")
+    lambda s: s != "not"
+)
 values = st.one_of(
-    st.integers(min_value=-10**12, max_value=10**12),
+    st.integers(min_value=-(10**12), max_value=10**12),
     st.floats(allow_nan=False, allow_infinity=False),
     st.text(max_size=12),
     names,
@@ -83,8 +93,10 @@ def test_every_comparison_round_trips(op, fname, var, number):
     assert parse_condition(str(comp)) == comp
 
 
-@pytest.mark.parametrize("bad", ["in(reward,", "in(reward tube1)", "not", "in(a,b))",
-                                 "3 >", "in(a,b) extra", "#", "Ls >> Lt"])
+@pytest.mark.parametrize(
+    "bad",
+    ["in(reward,", "in(reward tube1)", "not", "in(a,b))", "3 >", "in(a,b) extra", "#", "Ls >> Lt"],
+)
 def test_malformed_text_is_a_parse_error_naming_the_column(bad):
     with pytest.raises(ParseError, match="column"):
         parse_conditions(bad)

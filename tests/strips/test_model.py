@@ -6,15 +6,15 @@ from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_atom, parse_conditions
 from toolwise.strips.model import ActionModel, Parameter
 
-O, T = Var("Object"), Var("Tube")
+OBJ, T = Var("Obj"), Var("Tube")
 
 
 def pickup() -> ActionModel:
     return ActionModel(
         "pickup",
-        (Parameter(O, "item"),),
-        parse_conditions("empty(gripper), not in(Object,Tube)"),
-        (parse_atom("holding(robot,Object)"),),
+        (Parameter(OBJ, "item"),),
+        parse_conditions("empty(gripper), not in(Obj,Tube)"),
+        (parse_atom("holding(robot,Obj)"),),
         (parse_atom("empty(gripper)"),),
         (Parameter(T, "tube"),),
     )
@@ -48,7 +48,7 @@ def test_variables_out_of_scope_are_rejected():
     with pytest.raises(DomainError, match="effect"):
         ActionModel("bad", (), (), (Atom("p", (Var("X"),)),))
     with pytest.raises(DomainError, match="twice"):
-        ActionModel("bad", (Parameter(O), Parameter(O)))
+        ActionModel("bad", (Parameter(OBJ), Parameter(OBJ)))
 
 
 def test_binding_checks_arity():
@@ -58,12 +58,12 @@ def test_binding_checks_arity():
 
 def test_describe_reads_like_figure_2():
     text = pickup().describe()
-    assert "PRE: empty(gripper), not in(Object,Tube)" in text
-    assert "ADD: holding(robot,Object)" in text and "DEL: empty(gripper)" in text
+    assert "PRE: empty(gripper), not in(Obj,Tube)" in text
+    assert "ADD: holding(robot,Obj)" in text and "DEL: empty(gripper)" in text
 
 
 def test_rename_keeps_models_apart():
     renamed = pickup().rename("_3")
-    assert renamed.parameters[0].var == Var("Object_3")
+    assert renamed.parameters[0].var == Var("Obj_3")
     assert renamed.quantified[0].var == Var("Tube_3")
-    assert renamed.add == (Atom("holding", (Const("robot"), Var("Object_3"))),)
+    assert renamed.add == (Atom("holding", (Const("robot"), Var("Obj_3"))),)

@@ -2,11 +2,11 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import DATA, carry_problem, sticks_problem
 from toolwise.core.errors import DomainError, InputError, ParseError
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal
 from toolwise.strips.pddl_read import load_problem, read_domain, read_problem
 from toolwise.strips.pddl_write import domain_to_pddl, problem_to_pddl
-from tests.conftest import DATA, carry_problem, sticks_problem
 
 DOMAINS = sorted((DATA / "pddl").glob("*.pddl"))
 
@@ -21,8 +21,7 @@ def test_figure_2_reads_as_the_paper_writes_it(apriori):
 def test_numeric_comparisons_read_as_comparisons(learned):
     pre = learned.action("push-from-tube").precondition
     comps = [c for c in pre if isinstance(c, Comparison)]
-    assert [str(c) for c in comps] == ["length(Stick) > length(Tube)",
-                                       "width(Stick) < width(Tube)"]
+    assert [str(c) for c in comps] == ["length(Stick) > length(Tube)", "width(Stick) < width(Tube)"]
 
 
 @pytest.mark.parametrize("path", DOMAINS, ids=lambda p: p.name)
@@ -53,8 +52,11 @@ def test_the_pddl_package_reads_what_we_write(learned):
     from pddl.logic.base import ExistsCondition, Not
 
     text = domain_to_pddl(learned)
-    theirs = pddl.parse_domain_from_string(text) if hasattr(pddl, "parse_domain_from_string") \
+    theirs = (
+        pddl.parse_domain_from_string(text)
+        if hasattr(pddl, "parse_domain_from_string")
         else _parse_with_pddl(text)
+    )
     names = {a.name for a in theirs.actions}
     assert names == {a.name for a in learned.actions}
     pickup = next(a for a in theirs.actions if a.name == "pickup")
@@ -79,18 +81,39 @@ def test_the_pddl_package_reads_our_problems(learned):
 
 BAD_DOMAINS = {
     "unbalanced": ("(define (domain d) (:predicates (p ?x))", "never closed", 1),
-    "unknown predicate": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
-                          "\n :precondition (q ?x) :effect (p ?x)))", "unknown predicate q", 4),
-    "arity": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x ?y)\n"
-              " :precondition (p ?x ?y) :effect (p ?x)))", "takes 1 arguments, got 2", 4),
-    "unknown type": ("(define (domain d)\n (:types a)\n (:predicates (p ?x - b)))",
-                     "unknown type b", None),
-    "undeclared variable": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters ()"
-                            "\n :effect (p ?z)))", "variable ?z is not declared", 4),
-    "unsupported effect": ("(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
-                           "\n :effect (forall (?y) (p ?y))))", "not supported", 4),
-    "unsupported requirement": ("(define (domain d) (:requirements :durative-actions))",
-                                ":durative-actions is not supported", 1),
+    "unknown predicate": (
+        "(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
+        "\n :precondition (q ?x) :effect (p ?x)))",
+        "unknown predicate q",
+        4,
+    ),
+    "arity": (
+        "(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x ?y)\n"
+        " :precondition (p ?x ?y) :effect (p ?x)))",
+        "takes 1 arguments, got 2",
+        4,
+    ),
+    "unknown type": (
+        "(define (domain d)\n (:types a)\n (:predicates (p ?x - b)))",
+        "unknown type b",
+        None,
+    ),
+    "undeclared variable": (
+        "(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters ()\n :effect (p ?z)))",
+        "variable ?z is not declared",
+        4,
+    ),
+    "unsupported effect": (
+        "(define (domain d)\n (:predicates (p ?x))\n (:action a :parameters (?x)"
+        "\n :effect (forall (?y) (p ?y))))",
+        "not supported",
+        4,
+    ),
+    "unsupported requirement": (
+        "(define (domain d) (:requirements :durative-actions))",
+        ":durative-actions is not supported",
+        1,
+    ),
     "empty": ("", "empty", None),
 }
 
@@ -109,8 +132,10 @@ def test_bad_domains_name_the_line_and_the_fault(name):
 
 BAD_PROBLEMS = {
     "undefined object": ("(:init (empty gripper) (in reward tube9))", "undefined object tube9"),
-    "undeclared goal predicate": ("(:init (empty gripper)) (:goal (has robot reward))",
-                                  "unknown predicate has"),
+    "undeclared goal predicate": (
+        "(:init (empty gripper)) (:goal (has robot reward))",
+        "unknown predicate has",
+    ),
     "arity": ("(:init (empty gripper reward))", "takes 1 arguments, got 2"),
     "type": ("(:init (in tube1 reward))", "has type tube but in wants item"),
     "wrong domain": ("", "but the domain is 'stick-tube'"),
@@ -122,8 +147,10 @@ def test_bad_problems_name_the_line_and_the_fault(name, apriori):
     body, message = BAD_PROBLEMS[name]
     domain_name = "other" if name == "wrong domain" else "stick-tube"
     goal = "" if "(:goal" in body else "\n (:goal (holding robot reward))"
-    text = (f"(define (problem p) (:domain {domain_name})\n"
-            f" (:objects reward - box tube1 - tube)\n {body}{goal})")
+    text = (
+        f"(define (problem p) (:domain {domain_name})\n"
+        f" (:objects reward - box tube1 - tube)\n {body}{goal})"
+    )
     with pytest.raises(InputError) as info:
         read_problem(text, apriori, source="p.pddl")
     assert message in str(info.value)

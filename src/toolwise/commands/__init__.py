@@ -1,1 +1,4 @@
-"""Command implementations behind ``toolwise``; each module is imported only when its command runs."""
+"""Command implementations behind ``toolwise``.
+
+Each module is imported only when its command runs.
+"""

@@ -16,12 +16,12 @@ import math
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum
-from typing import TYPE_CHECKING, Union
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from toolwise.core.state import AbstractState
 
-Value = Union[str, int, float]
+Value = str | int | float
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,8 +71,8 @@ class Func:
         return f"{self.name}({','.join(str(a) for a in self.args)})"
 
 
-Term = Union[Var, Const, Func]
-SimpleTerm = Union[Var, Const]
+Term = Var | Const | Func
+SimpleTerm = Var | Const
 
 
 @dataclass(frozen=True, slots=True)
@@ -185,7 +185,7 @@ class Comparison:
         return f"{self.left} {self.op.value} {self.right}"
 
 
-Condition = Union[Literal, Comparison]
+Condition = Literal | Comparison
 
 
 @dataclass(frozen=True, slots=True)
@@ -270,10 +270,10 @@ EMPTY = Substitution()
 def substitute_term(term: Term, theta: Mapping[Var, Var | Const]) -> Term:
     """Apply ``theta`` to one term."""
     if isinstance(term, Var):
-        seen = term
-        while isinstance(seen, Var) and seen in theta:
-            seen = theta[seen]
-        return seen
+        found: Var | Const = term
+        while isinstance(found, Var) and found in theta:
+            found = theta[found]
+        return found
     if isinstance(term, Func):
         return Func(term.name, tuple(_sub_simple(a, theta) for a in term.args))
     return term
@@ -393,7 +393,9 @@ def _test_holds(cond: Condition, state: AbstractState, theta: Substitution) -> b
         pattern = substitute_atom(cond.atom, theta)
         if pattern.is_ground:
             return pattern not in state
-        return not any(match_atom(pattern, f) is not None for f in state.atoms_of(pattern.predicate))
+        return not any(
+            match_atom(pattern, f) is not None for f in state.atoms_of(pattern.predicate)
+        )
     ground = substitute(cond, theta)
     assert isinstance(ground, Comparison)
     if ground.variables():

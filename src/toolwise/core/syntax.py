@@ -23,6 +23,7 @@ import json
 import math
 import re
 from dataclasses import dataclass
+from typing import NoReturn
 
 from toolwise.core.errors import ParseError
 from toolwise.core.logic import (
@@ -102,7 +103,7 @@ class _Reader:
             i = m.end()
         return tokens
 
-    def fail(self, message: str, column: int | None = None) -> None:
+    def fail(self, message: str, column: int | None = None) -> NoReturn:
         if column is None:
             column = self.tokens[self.pos].column if self.pos < len(self.tokens) else len(self.text)
         raise ParseError(
@@ -239,8 +240,9 @@ def parse_ground_atom(text: str, *, source: str | None = None, line: int | None 
     atom = parse_atom(text, source=source, line=line)
     if not atom.is_ground:
         names = ", ".join(sorted(v.name for v in atom.variables()))
-        raise ParseError(f"{text!r} must be ground but has variables {names}", source=source,
-                         line=line)
+        raise ParseError(
+            f"{text!r} must be ground but has variables {names}", source=source, line=line
+        )
     return atom
 
 
@@ -256,8 +258,7 @@ def parse_literal(text: str, *, source: str | None = None, line: int | None = No
     """Read one literal: an atom, or ``not`` and an atom."""
     cond = parse_condition(text, source=source, line=line)
     if not isinstance(cond, Literal):
-        raise ParseError(f"expected a literal, found comparison {text!r}", source=source,
-                         line=line)
+        raise ParseError(f"expected a literal, found comparison {text!r}", source=source, line=line)
     return cond
 
 

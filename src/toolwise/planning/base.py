@@ -153,7 +153,7 @@ def deorder(init: frozenset[object], steps: tuple[GroundAction, ...]) -> frozens
         if i is not None:
             pairs.add((i, j))
         for k in range(n):
-            if k == i or k == j:
+            if k in (i, j):
                 continue
             undoes = steps[k].delete if positive else steps[k].add
             if atom in undoes:
@@ -173,7 +173,7 @@ def deorder(init: frozenset[object], steps: tuple[GroundAction, ...]) -> frozens
     for k, step in enumerate(steps):
         for atom in step.add | step.delete:
             for m in range(k + 1, n):
-                if atom in steps[m].add or atom in steps[m].delete:
-                    if (atom in steps[m].add) != (atom in step.add):
-                        pairs.add((k, m))
+                writes = atom in steps[m].add or atom in steps[m].delete
+                if writes and (atom in steps[m].add) != (atom in step.add):
+                    pairs.add((k, m))
     return transitive_reduction(n, pairs)

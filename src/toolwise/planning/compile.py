@@ -54,7 +54,9 @@ def compile_positive(task: GroundTask) -> PositiveTask:
     operators = []
     for action in task.actions:
         pre = {fact(a) for a in action.positive} | {fact(("not", a)) for a in action.negative}
-        add = {fact(a) for a in action.add} | {fact(("not", a)) for a in action.delete if a in negated}
+        add = {fact(a) for a in action.add} | {
+            fact(("not", a)) for a in action.delete if a in negated
+        }
         delete = {fact(a) for a in action.delete}
         delete |= {fact(("not", a)) for a in action.add if a in negated}
         operators.append(Operator(action, frozenset(pre), frozenset(add), frozenset(delete)))

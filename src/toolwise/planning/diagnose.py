@@ -80,8 +80,10 @@ class _Chain:
             head = f"the only action that could achieve {shown}, {op.action}, needs {need_text}"
         else:
             others = ", ".join(str(o.action) for o in ops[:3]) + (", ..." if len(ops) > 3 else "")
-            head = (f"every action that could achieve {shown} ({others}) needs something "
-                    f"unreachable: {op.action} needs {need_text}")
+            head = (
+                f"every action that could achieve {shown} ({others}) needs something "
+                f"unreachable: {op.action} needs {need_text}"
+            )
         return [head] + self.explain(need, seen | {fact}, depth + 1)
 
     def _never(self, key: Atom | tuple[str, Atom]) -> str:
@@ -90,7 +92,8 @@ class _Chain:
         else:
             atom, verb, fact_state = key, "adds", "is false at the start"
         ruled_out = [
-            p for p in self.task.pruned
+            p
+            for p in self.task.pruned
             if any(unify(a, atom) is not None for a in (p.delete if verb == "deletes" else p.add))
         ]
         text = f"{atom} {fact_state} and no action {verb} it"

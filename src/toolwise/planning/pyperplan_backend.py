@@ -45,8 +45,9 @@ class PyperplanPlanner:
             label = str(op.action)
             by_name[label] = op.action
             operators.append(Operator(label, facts(op.pre), facts(op.add), facts(op.delete)))
-        pp_task = Task(problem.name, frozenset(names), facts(positive.init),
-                       facts(positive.goal), operators)
+        pp_task = Task(
+            problem.name, frozenset(names), facts(positive.init), facts(positive.goal), operators
+        )
         heuristic = _Budgeted(hFFHeuristic(pp_task), budget, started)
         solution = greedy_best_first_search(pp_task, heuristic)
         if solution is None:
@@ -54,7 +55,7 @@ class PyperplanPlanner:
         steps = tuple(by_name[op.name] for op in solution)
         return Plan(
             steps=steps,
-            ordering=deorder(task.init, steps),  # type: ignore[arg-type]
+            ordering=deorder(task.init, steps),
             planner=self.name,
             nodes=heuristic.calls,
             time_s=time.perf_counter() - started,
@@ -73,11 +74,13 @@ class _Budgeted:
     def __call__(self, node: Any) -> Any:
         self.calls += 1
         if self.calls > self.budget.max_nodes:
-            raise PlanningTimeout(f"node budget of {self.budget.max_nodes} exhausted",
-                                  nodes=self.calls)
+            raise PlanningTimeout(
+                f"node budget of {self.budget.max_nodes} exhausted", nodes=self.calls
+            )
         if self.calls & 63 == 0 and time.perf_counter() > self.deadline:
-            raise PlanningTimeout(f"time budget of {self.budget.time_s:g} s exhausted",
-                                  nodes=self.calls)
+            raise PlanningTimeout(
+                f"time budget of {self.budget.time_s:g} s exhausted", nodes=self.calls
+            )
         return self.heuristic(node)
 
 

@@ -99,9 +99,7 @@ class _FF:
         return len(chosen)
 
 
-def greedy_best_first(
-    task: PositiveTask, budget: Budget, started: float
-) -> tuple[list[int], int]:
+def greedy_best_first(task: PositiveTask, budget: Budget, started: float) -> tuple[list[int], int]:
     """Return the operator indices of a plan and the number of expansions.
 
     Raises:
@@ -126,11 +124,9 @@ def greedy_best_first(
             return _path(parent, state), expanded
         expanded += 1
         if expanded >= budget.max_nodes:
-            raise PlanningTimeout(f"node budget of {budget.max_nodes} exhausted",
-                                  nodes=expanded)
+            raise PlanningTimeout(f"node budget of {budget.max_nodes} exhausted", nodes=expanded)
         if expanded & 255 == 0 and time.perf_counter() > deadline:
-            raise PlanningTimeout(f"time budget of {budget.time_s:g} s exhausted",
-                                  nodes=expanded)
+            raise PlanningTimeout(f"time budget of {budget.time_s:g} s exhausted", nodes=expanded)
         for o in ops:
             p = pre[o]
             if p & state != p:
@@ -176,7 +172,7 @@ class GreedyPlanner:
         steps = tuple(positive.operators[o].action for o in ops)
         return Plan(
             steps=steps,
-            ordering=deorder(task.init, steps),  # type: ignore[arg-type]
+            ordering=deorder(task.init, steps),
             planner=self.name,
             nodes=nodes,
             time_s=time.perf_counter() - started,

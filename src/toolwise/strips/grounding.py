@@ -73,7 +73,9 @@ def ground(problem: Problem, *, prune_static: bool = True) -> GroundTask:
     actions: list[GroundAction] = []
     pruned: list[Pruned] = []
     for model in domain.actions:
-        grounder = _ActionGrounder(model, problem.init, typed, static if prune_static else frozenset())
+        grounder = _ActionGrounder(
+            model, problem.init, typed, static if prune_static else frozenset()
+        )
         for theta, failed in grounder.bindings(record=not prune_static):
             if failed is not None:
                 args = ",".join(str(theta.get(v, v)) for v in model.variables)

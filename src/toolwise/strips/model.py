@@ -161,7 +161,7 @@ class ActionModel:
             if found is None:
                 continue
             if objects_of_type is None or all(
-                found[v].value in objects_of_type.get(self.parameter_type(v), ())  # type: ignore[union-attr]
+                str(_value(found[v])) in objects_of_type.get(self.parameter_type(v), ())
                 for v in pattern.variables()
             ):
                 return True
@@ -180,11 +180,11 @@ class ActionModel:
         theta.update({p.var: Var(p.var.name + suffix) for p in self.quantified})
         return ActionModel(
             self.name,
-            tuple(Parameter(theta[p.var], p.type) for p in self.parameters),  # type: ignore[arg-type]
+            tuple(Parameter(theta[p.var], p.type) for p in self.parameters),
             tuple(substitute(c, theta) for c in self.precondition),
             tuple(substitute_atom(a, theta) for a in self.add),
             tuple(substitute_atom(a, theta) for a in self.delete),
-            tuple(Parameter(theta[p.var], p.type) for p in self.quantified),  # type: ignore[arg-type]
+            tuple(Parameter(theta[p.var], p.type) for p in self.quantified),
         )
 
     def signature(self) -> str:
@@ -231,3 +231,7 @@ class GroundAction:
         if not self.args:
             return self.name
         return f"{self.name}({','.join(str(Const(a)) for a in self.args)})"
+
+
+def _value(term: Var | Const) -> object:
+    return term.value if isinstance(term, Const) else term

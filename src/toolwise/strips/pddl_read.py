@@ -18,7 +18,7 @@ check this reader against the ``pddl`` package on every domain we ship.
 
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 from toolwise.core.errors import DomainError, InputError, ParseError
 from toolwise.core.logic import (
@@ -51,21 +51,24 @@ SUPPORTED_REQUIREMENTS = frozenset(
 _COMPARISONS = {">": CompOp.GT, "<": CompOp.LT, ">=": CompOp.GE, "<=": CompOp.LE, "=": CompOp.EQ}
 
 
-def load_domain(path: str | Path) -> Domain:
+def load_domain(path: str | os.PathLike[str]) -> Domain:
     """Read a domain file; errors name the file and line."""
     return read_domain(_read_text(path), source=str(path))
 
 
-def load_problem(path: str | Path, domain: Domain) -> Problem:
+def load_problem(path: str | os.PathLike[str], domain: Domain) -> Problem:
     """Read a problem file against ``domain``; errors name the file and line."""
     return read_problem(_read_text(path), domain, source=str(path))
 
 
-def _read_text(path: str | Path) -> str:
+def _read_text(path: str | os.PathLike[str]) -> str:
+    # Plain open() rather than pathlib: importing pathlib costs more start-up
+    # than reading a file does (see ``toolwise bench plan``).
     try:
-        return Path(path).read_text(encoding="utf-8")
+        with open(path, encoding="utf-8") as handle:
+            return handle.read()
     except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
+        raise InputError(f"{os.fspath(path)}: no such file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"{path}: cannot read: {exc}") from None
 
@@ -178,16 +181,18 @@ class _Reader:
     def fexp(self, node: SExpr, scope: dict[Var, str]) -> Term:
         if isinstance(node, Symbol):
             try:
-                return Const(float(node.text) if "." in node.text or "e" in node.text
-                             else int(node.text))
+                return Const(
+                    float(node.text) if "." in node.text or "e" in node.text else int(node.text)
+                )
             except ValueError:
                 return self.term(node, scope)
         if not node.items:
             raise self.fail(node, "empty numeric expression")
         name = self.symbol(node.items[0], "a function name")
         if name in {"+", "-", "*", "/"}:
-            raise self.fail(node, f"arithmetic ({name} ...) is not supported; "
-                                  "compare attributes directly")
+            raise self.fail(
+                node, f"arithmetic ({name} ...) is not supported; compare attributes directly"
+            )
         func = Func(name, tuple(self.term(a, scope) for a in node.items[1:]))
         if self.checker is not None:
             self.checker.scope = scope
@@ -267,8 +272,9 @@ class _DomainReader(_Reader):
             if key == ":requirements":
                 self.requirements(sec)
             elif key == ":types":
-                types = [(c, p) for c, p, _ in self.typed_list(sec.items[1:], ":types")
-                         if c != OBJECT]
+                types = [
+                    (c, p) for c, p, _ in self.typed_list(sec.items[1:], ":types") if c != OBJECT
+                ]
             elif key == ":constants":
                 constants = [(c, t) for c, t, _ in self.typed_list(sec.items[1:], ":constants")]
             elif key == ":predicates":
@@ -283,8 +289,9 @@ class _DomainReader(_Reader):
         types += [(p, OBJECT) for _, p in types if p != OBJECT and p not in declared]
         types = list(dict.fromkeys(types))
         try:
-            skeleton = Domain(name, tuple(types), tuple(constants), tuple(predicates),
-                              tuple(functions))
+            skeleton = Domain(
+                name, tuple(types), tuple(constants), tuple(predicates), tuple(functions)
+            )
         except DomainError as exc:
             raise DomainError(f"{self.source}: {exc.message}", source=self.source) from None
         self.checker = Checker(skeleton, {})
@@ -298,8 +305,11 @@ class _DomainReader(_Reader):
         for item in sec.items[1:]:
             req = self.symbol(item, "a requirement")
             if req not in SUPPORTED_REQUIREMENTS:
-                raise self.fail(item, f"requirement {req} is not supported "
-                                      f"(supported: {' '.join(sorted(SUPPORTED_REQUIREMENTS))})")
+                raise self.fail(
+                    item,
+                    f"requirement {req} is not supported "
+                    f"(supported: {' '.join(sorted(SUPPORTED_REQUIREMENTS))})",
+                )
 
     def signature(self, node: SExpr, what: str) -> Signature:
         if not isinstance(node, SList) or not node.items:
@@ -356,11 +366,18 @@ class _DomainReader(_Reader):
         precondition = self.condition(pre, scope, quantified) if pre is not None else []
         add, delete = self.effect(fields.get(":effect"), scope, name)
         try:
-            return ActionModel(name, tuple(params), tuple(precondition), tuple(add),
-                               tuple(delete), tuple(quantified))
+            return ActionModel(
+                name,
+                tuple(params),
+                tuple(precondition),
+                tuple(add),
+                tuple(delete),
+                tuple(quantified),
+            )
         except DomainError as exc:
-            raise DomainError(f"{self.source}:{sec.line}: {exc.message}", source=self.source,
-                              line=sec.line) from None
+            raise DomainError(
+                f"{self.source}:{sec.line}: {exc.message}", source=self.source, line=sec.line
+            ) from None
 
     def effect(
         self, node: SExpr | None, scope: dict[Var, str], name: str
@@ -383,8 +400,15 @@ class _DomainReader(_Reader):
                 if len(part.items) != 2:
                     raise self.fail(part, "(not ...) takes one atom")
                 delete.append(self.atom(part.items[1], scope))
-            elif head in {"forall", "when", "increase", "decrease", "assign",
-                          "scale-up", "scale-down"}:
+            elif head in {
+                "forall",
+                "when",
+                "increase",
+                "decrease",
+                "assign",
+                "scale-up",
+                "scale-down",
+            }:
                 raise self.fail(part, f"action {name}: ({head} ...) effects are not supported")
             else:
                 add.append(self.atom(part, scope))
@@ -409,8 +433,10 @@ class _ProblemReader(_Reader):
             if key == ":domain":
                 dname = self.symbol(sec.items[1], "a domain name") if len(sec.items) == 2 else ""
                 if dname != self.domain.name:
-                    raise self.fail(sec, f"problem is for domain {dname!r}, "
-                                         f"but the domain is {self.domain.name!r}")
+                    raise self.fail(
+                        sec,
+                        f"problem is for domain {dname!r}, but the domain is {self.domain.name!r}",
+                    )
             elif key == ":requirements":
                 continue
             elif key == ":objects":
@@ -440,8 +466,9 @@ class _ProblemReader(_Reader):
             if required not in seen:
                 raise self.fail(top, f"the problem has no ({required} ...) section")
         try:
-            return Problem(name, self.domain, tuple(objects), AbstractState(init, values),
-                           tuple(goal))
+            return Problem(
+                name, self.domain, tuple(objects), AbstractState(init, values), tuple(goal)
+            )
         except DomainError as exc:
             raise DomainError(f"{self.source}: {exc.message}", source=self.source) from None
 
@@ -462,6 +489,7 @@ class _ProblemReader(_Reader):
             values[func] = value.value  # type: ignore[assignment]
             return
         if isinstance(item, SList) and item.head() == "not":
-            raise self.fail(item, "negative facts are not needed in :init "
-                                  "(what is not listed is false)")
+            raise self.fail(
+                item, "negative facts are not needed in :init (what is not listed is false)"
+            )
         init.append(self.atom(item, {}))

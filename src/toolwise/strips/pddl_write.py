@@ -44,7 +44,10 @@ def domain_to_pddl(domain: Domain) -> str:
 
 def problem_to_pddl(problem: Problem) -> str:
     """Return ``problem`` as PDDL text."""
-    lines = [f"(define (problem {_name(problem.name)})", f"  (:domain {_name(problem.domain.name)})"]
+    lines = [
+        f"(define (problem {_name(problem.name)})",
+        f"  (:domain {_name(problem.domain.name)})",
+    ]
     if problem.objects:
         lines.append(f"  (:objects {_typed(problem.objects)})")
     lines.append("  (:init")
@@ -79,8 +82,10 @@ def requirements(domain: Domain) -> list[str]:
 
 
 def _is_numeric(comp: Comparison) -> bool:
-    return any(isinstance(t, Func) or (isinstance(t, Const) and t.is_number)
-               for t in (comp.left, comp.right))
+    return any(
+        isinstance(t, Func) or (isinstance(t, Const) and t.is_number)
+        for t in (comp.left, comp.right)
+    )
 
 
 def _name(name: str) -> str:
@@ -114,8 +119,9 @@ def _typed_sequence(items: list[tuple[str, str]]) -> str:
     bare_from = len(items)
     while bare_from > 0 and items[bare_from - 1][1] == OBJECT:
         bare_from -= 1
-    return " ".join(name if i >= bare_from else f"{name} - {typ}"
-                    for i, (name, typ) in enumerate(items))
+    return " ".join(
+        name if i >= bare_from else f"{name} - {typ}" for i, (name, typ) in enumerate(items)
+    )
 
 
 def _signature(sig: Signature) -> str:

@@ -50,8 +50,9 @@ def read_sexpr(text: str, source: str) -> SList:
             line += tok.count("\n")
             continue
         if top is not None:
-            raise ParseError(f"unexpected {tok!r} after the end of the definition",
-                             source=source, line=line)
+            raise ParseError(
+                f"unexpected {tok!r} after the end of the definition", source=source, line=line
+            )
         if tok == "(":
             stack.append(([], line))
         elif tok == ")":
@@ -68,8 +69,9 @@ def read_sexpr(text: str, source: str) -> SList:
                 raise ParseError(f"expected '(', found {tok!r}", source=source, line=line)
             stack[-1][0].append(Symbol(tok.lower(), line))
     if stack:
-        raise ParseError("unbalanced '(': the list opened here is never closed",
-                         source=source, line=stack[-1][1])
+        raise ParseError(
+            "unbalanced '(': the list opened here is never closed", source=source, line=stack[-1][1]
+        )
     if top is None:
         raise ParseError("the file is empty", source=source, line=None)
     return top

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from toolwise.core.logic import Atom, Literal
+from toolwise.core.logic import Atom, Const, Literal, Var
 from toolwise.planning.compile import compile_positive
 from toolwise.planning.pop.bindings import Bindings
 from toolwise.strips.domain import Problem
@@ -60,6 +60,10 @@ class AdditiveCosts:
         for atom, c in table.get(literal.atom.predicate, ()):
             if c == INFINITY:
                 break
-            if all(str(g.value) in d for g, d in zip(atom.args, domains, strict=True)):
+            if all(_name(g) in d for g, d in zip(atom.args, domains, strict=True)):
                 return c
         return INFINITY
+
+
+def _name(term: Var | Const) -> str:
+    return str(term.value) if isinstance(term, Const) else term.name

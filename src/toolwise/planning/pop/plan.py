@@ -87,8 +87,9 @@ class PartialPlan:
             return None
         if a == START or b == FINISH or self.precedes(a, b):
             return self
-        return PartialPlan(self.steps, self.before | {(a, b)}, self.links, self.agenda,
-                           self.bindings)
+        return PartialPlan(
+            self.steps, self.before | {(a, b)}, self.links, self.agenda, self.bindings
+        )
 
     def with_bindings(self, bindings: Bindings) -> PartialPlan:
         return PartialPlan(self.steps, self.before, self.links, self.agenda, bindings)

@@ -83,8 +83,7 @@ class _POP:
             if nodes > budget.max_nodes:
                 raise PlanningTimeout(f"node budget of {budget.max_nodes} exhausted", nodes=nodes)
             if nodes & 63 == 0 and time.perf_counter() > deadline:
-                raise PlanningTimeout(f"time budget of {budget.time_s:g} s exhausted",
-                                      nodes=nodes)
+                raise PlanningTimeout(f"time budget of {budget.time_s:g} s exhausted", nodes=nodes)
             threat = self.first_threat(plan, definite=True)
             if threat is None and not plan.agenda:
                 threat = self.first_threat(plan, definite=False)
@@ -112,8 +111,9 @@ class _POP:
         goal_literals = tuple(c for c in self.problem.goal if isinstance(c, Literal))
         finish = ActionModel("finish", (), goal_literals)
         agenda = tuple(OpenCondition(lit, FINISH) for lit in goal_literals)
-        return PartialPlan((start, finish), frozenset(), (), agenda,
-                           Bindings(self.problem.init.values))
+        return PartialPlan(
+            (start, finish), frozenset(), (), agenda, Bindings(self.problem.init.values)
+        )
 
     def rank(self, plan: PartialPlan) -> float:
         """Return steps so far plus the estimated steps still needed."""
@@ -137,7 +137,9 @@ class _POP:
             for step in plan.action_steps():
                 if step in (link.producer, link.consumer):
                     continue
-                if not (plan.can_order(link.producer, step) and plan.can_order(step, link.consumer)):
+                if not (
+                    plan.can_order(link.producer, step) and plan.can_order(step, link.consumer)
+                ):
                     continue
                 model = plan.steps[step]
                 undoing = model.delete if link.literal.positive else model.add
@@ -169,7 +171,7 @@ class _POP:
     def support_cheapest(self, plan: PartialPlan) -> list[PartialPlan]:
         best: list[PartialPlan] | None = None
         for i, cond in enumerate(plan.agenda):
-            rest = plan.agenda[:i] + plan.agenda[i + 1:]
+            rest = plan.agenda[:i] + plan.agenda[i + 1 :]
             options = list(self.supports(plan, cond, rest))
             if best is None or len(options) < len(best):
                 best = options
@@ -230,8 +232,9 @@ class _POP:
         bindings: Bindings,
         agenda: tuple[OpenCondition, ...],
     ) -> PartialPlan:
-        ordered = PartialPlan(plan.steps, plan.before, plan.links + (Link(producer, lit, consumer),),
-                              agenda, bindings)
+        ordered = PartialPlan(
+            plan.steps, plan.before, plan.links + (Link(producer, lit, consumer),), agenda, bindings
+        )
         result = ordered.order(producer, consumer)
         assert result is not None, "a support is only offered when it can be ordered"
         return result
@@ -263,8 +266,9 @@ class _POP:
     @staticmethod
     def constrain(bindings: Bindings, comp: Comparison) -> Bindings | None:
         objects = isinstance(comp.left, Var | Const) and isinstance(comp.right, Var | Const)
-        if objects and not any(isinstance(t, Const) and t.is_number
-                               for t in (comp.left, comp.right)):
+        if objects and not any(
+            isinstance(t, Const) and t.is_number for t in (comp.left, comp.right)
+        ):
             left, right = comp.left, comp.right
             assert not isinstance(left, Func) and not isinstance(right, Func)
             if comp.op is CompOp.EQ:
@@ -301,8 +305,11 @@ class _POP:
         order: list[int] = []
         placed: set[int] = set()
         while len(order) < len(ids):
-            ready = [s for s in ids if s not in placed
-                     and not any(plan.precedes(o, s) for o in ids if o not in placed)]
+            ready = [
+                s
+                for s in ids
+                if s not in placed and not any(plan.precedes(o, s) for o in ids if o not in placed)
+            ]
             order.append(min(ready))
             placed.add(order[-1])
         position = {step: i for i, step in enumerate(order)}

@@ -1,0 +1,327 @@
+"""``toolwise bench plan``: every planner back end against pyperplan, same run.
+
+Tasks: the project's own domains (stick-tube with its a-priori actions, one
+solvable goal and the unsolvable reward goal) and carry-N, a robot carrying
+N balls one at a time between two rooms, for N from 4 to 20.
+
+For each task and back end it measures
+
+* in-process time: parse, ground and search inside this process;
+* whole-process time: ``python -m toolwise plan`` as a user runs it, start-up
+  included;
+
+and, for pure STRIPS tasks, the same for pyperplan itself
+(``python -m pyperplan -s gbf -H hff``). Whole-process runs are interleaved
+between the peers after a warm-up run each, and toolwise's bytecode is
+compiled first (as ``pip install`` does), so neither side pays for a cold
+cache. Figures are medians over ``repeats`` runs. The target: the default
+back end takes at most 1.5x pyperplan's whole-process time up to N = 12.
+"""
+
+from __future__ import annotations
+
+import compileall
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.planning.base import DEFAULT_PLANNER, PLANNERS, Budget, get_planner
+from toolwise.strips.pddl_read import load_domain, load_problem
+from toolwise.strips.pddl_write import problem_to_pddl
+
+TARGET_RATIO = 1.5
+TARGET_MAX_N = 12
+CARRY_SIZES = (4, 6, 8, 10, 12, 16, 20)
+
+CARRY_DOMAIN = """(define (domain carry)
+  (:requirements :strips :typing)
+  (:types room ball)
+  (:predicates (at-robot ?r - room) (at ?b - ball ?r - room) (free) (carrying ?b - ball))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robot ?from) :effect (and (at-robot ?to) (not (at-robot ?from))))
+  (:action pick :parameters (?b - ball ?r - room)
+    :precondition (and (at ?b ?r) (at-robot ?r) (free))
+    :effect (and (carrying ?b) (not (at ?b ?r)) (not (free))))
+  (:action drop :parameters (?b - ball ?r - room)
+    :precondition (and (carrying ?b) (at-robot ?r))
+    :effect (and (at ?b ?r) (free) (not (carrying ?b)))))
+"""
+
+
+@dataclass(frozen=True, slots=True)
+class BenchConfig:
+    """What the planning benchmark runs."""
+
+    repeats: int = 5
+    sizes: tuple[int, ...] = CARRY_SIZES
+    backends: tuple[str, ...] = tuple(sorted(PLANNERS))
+    budget_s: float = 10.0
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    name: str
+    domain: Path
+    problem: Path
+    strips_only: bool
+    size: int | None = None
+
+
+def carry_problem_text(n: int) -> str:
+    balls = " ".join(f"b{i}" for i in range(n))
+    init = " ".join(f"(at b{i} rooma)" for i in range(n))
+    goal = " ".join(f"(at b{i} roomb)" for i in range(n))
+    return (
+        f"(define (problem carry-{n}) (:domain carry)\n"
+        f"  (:objects rooma roomb - room {balls} - ball)\n"
+        f"  (:init (at-robot rooma) (free) {init})\n  (:goal (and {goal})))\n"
+    )
+
+
+def make_tasks(folder: Path, sizes: tuple[int, ...]) -> list[Task]:
+    """Write every benchmark task into ``folder`` and return them."""
+    from toolwise.problems import stick_tube
+
+    tasks = []
+    st_domain = folder / "stick-tube.pddl"
+    st_domain.write_text(stick_tube.apriori_domain_text())
+    base = stick_tube.default_problem()
+    for goal, label in (
+        ("(holding robot stick2)", "stick-tube-stick"),
+        ("(holding robot reward)", "stick-tube-reward"),
+    ):
+        text = problem_to_pddl(base).replace("(:goal (holding robot reward))", f"(:goal {goal})")
+        path = folder / f"{label}.pddl"
+        path.write_text(text)
+        tasks.append(Task(label, st_domain, path, strips_only=False))
+    carry = folder / "carry.pddl"
+    carry.write_text(CARRY_DOMAIN)
+    for n in sizes:
+        path = folder / f"carry-{n}.pddl"
+        path.write_text(carry_problem_text(n))
+        tasks.append(Task(f"carry-{n}", carry, path, strips_only=True, size=n))
+    return tasks
+
+
+def _median_time(run: Callable[[], object], repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def _subprocess(cmd: list[str], cwd: Path) -> Callable[[], int]:
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+
+    def run() -> int:
+        return subprocess.run(
+            cmd, cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False
+        ).returncode
+
+    return run
+
+
+def _in_process(task: Task, backend: str, budget: Budget) -> dict[str, Any]:
+    outcome: dict[str, Any] = {}
+
+    def run() -> None:
+        domain = load_domain(task.domain)
+        problem = load_problem(task.problem, domain)
+        try:
+            plan = get_planner(backend).solve(problem, budget)
+            outcome.update(outcome="plan", plan_length=len(plan.steps), nodes=plan.nodes)
+        except PlanningFailure:
+            outcome.update(outcome="no-plan")
+        except PlanningTimeout:
+            outcome.update(outcome="timeout")
+
+    outcome["in_process_s"] = _median_time(run, 1)
+    return outcome
+
+
+def _pyperplan_in_process(task: Task) -> float:
+    import logging
+
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+    from pyperplan.planner import search_plan
+    from pyperplan.search import greedy_best_first_search
+
+    logging.disable(logging.CRITICAL)
+    try:
+        return _median_time(
+            lambda: search_plan(
+                str(task.domain), str(task.problem), greedy_best_first_search, hFFHeuristic
+            ),
+            1,
+        )
+    finally:
+        logging.disable(logging.NOTSET)
+
+
+def run_benchmark(
+    config: BenchConfig, progress: Callable[[str], None] = lambda _: None
+) -> dict[str, Any]:
+    """Run the planning benchmark and return its figures (JSON-ready)."""
+    package = Path(__file__).resolve().parent.parent
+    compileall.compile_dir(str(package), quiet=1)
+    budget = Budget(time_s=config.budget_s)
+    results: list[dict[str, Any]] = []
+    timed_out: set[str] = set()
+    with tempfile.TemporaryDirectory(prefix="toolwise-bench-") as tmp:
+        folder = Path(tmp)
+        for task in make_tasks(folder, config.sizes):
+            progress(task.name)
+            row: dict[str, Any] = {"task": task.name, "n": task.size, "backends": {}}
+            peers: dict[str, Callable[[], int]] = {}
+            for backend in config.backends:
+                if backend in timed_out:
+                    row["backends"][backend] = {
+                        "outcome": "skipped",
+                        "note": "timed out on a smaller task",
+                    }
+                    continue
+                figures = _in_process(task, backend, budget)
+                row["backends"][backend] = figures
+                if figures["outcome"] == "timeout":
+                    timed_out.add(backend)
+                    continue
+                peers[backend] = _subprocess(
+                    [
+                        sys.executable,
+                        "-m",
+                        "toolwise",
+                        "plan",
+                        str(task.domain),
+                        str(task.problem),
+                        "--planner",
+                        backend,
+                        "--timeout",
+                        str(config.budget_s),
+                    ],
+                    folder,
+                )
+            if task.strips_only:
+                copy = folder / "pyperplan" / task.name
+                copy.mkdir(parents=True, exist_ok=True)
+                shutil.copy(task.domain, copy / "domain.pddl")
+                shutil.copy(task.problem, copy / "problem.pddl")
+                row["pyperplan"] = {"in_process_s": _pyperplan_in_process(task)}
+                peers["pyperplan-cli"] = _subprocess(
+                    [
+                        sys.executable,
+                        "-m",
+                        "pyperplan",
+                        "-s",
+                        "gbf",
+                        "-H",
+                        "hff",
+                        "domain.pddl",
+                        "problem.pddl",
+                    ],
+                    copy,
+                )
+            whole = _interleaved(peers, config.repeats)
+            for name, seconds in whole.items():
+                if name == "pyperplan-cli":
+                    row["pyperplan"]["whole_process_s"] = seconds
+                else:
+                    row["backends"][name]["whole_process_s"] = seconds
+            _ratios(row)
+            results.append(row)
+    return {
+        "benchmark": "plan",
+        "default": DEFAULT_PLANNER,
+        "repeats": config.repeats,
+        "tasks": results,
+        "target": _target(results),
+    }
+
+
+def _interleaved(peers: dict[str, Callable[[], int]], repeats: int) -> dict[str, float]:
+    """Time each peer's whole process, alternating between peers run by run."""
+    for run in peers.values():
+        run()  # warm-up: file caches, bytecode
+    times: dict[str, list[float]] = {name: [] for name in peers}
+    for _ in range(repeats):
+        for name, run in peers.items():
+            start = time.perf_counter()
+            run()
+            times[name].append(time.perf_counter() - start)
+    return {name: statistics.median(ts) for name, ts in times.items()}
+
+
+def _ratios(row: dict[str, Any]) -> None:
+    peer = row.get("pyperplan")
+    if peer is None:
+        return
+    for figures in row["backends"].values():
+        if "whole_process_s" in figures:
+            figures["whole_process_ratio"] = figures["whole_process_s"] / peer["whole_process_s"]
+        if "in_process_s" in figures and figures.get("outcome") == "plan":
+            figures["in_process_ratio"] = figures["in_process_s"] / peer["in_process_s"]
+
+
+def _target(results: list[dict[str, Any]]) -> dict[str, Any]:
+    worst = 0.0
+    for row in results:
+        n = row.get("n")
+        if n is None or n > TARGET_MAX_N:
+            continue
+        ratio = row["backends"].get(DEFAULT_PLANNER, {}).get("whole_process_ratio")
+        if ratio is not None:
+            worst = max(worst, ratio)
+    return {
+        "backend": DEFAULT_PLANNER,
+        "max_whole_process_ratio": TARGET_RATIO,
+        "up_to_n": TARGET_MAX_N,
+        "worst_whole_process_ratio": worst,
+        "met": 0 < worst <= TARGET_RATIO,
+    }
+
+
+def render_table(report: dict[str, Any]) -> str:
+    """Return the report as a plain-text table with the ratios."""
+    lines = ["(peer) is pyperplan's own command: python -m pyperplan -s gbf -H hff", ""]
+    lines += [
+        f"{'task':<20}{'back end':<12}{'outcome':<9}{'in-proc s':>10}{'whole s':>9}"
+        f"{'x pyperplan':>12}"
+    ]
+    for row in report["tasks"]:
+        peer = row.get("pyperplan")
+        for name, fig in row["backends"].items():
+            ratio = fig.get("whole_process_ratio")
+            lines.append(
+                f"{row['task']:<20}{name:<12}{fig.get('outcome', ''):<9}"
+                f"{_fmt(fig.get('in_process_s')):>10}{_fmt(fig.get('whole_process_s')):>9}"
+                f"{'' if ratio is None else f'{ratio:.2f}':>12}"
+            )
+        if peer:
+            lines.append(
+                f"{row['task']:<20}{'(peer)':<12}{'plan':<9}"
+                f"{_fmt(peer['in_process_s']):>10}{_fmt(peer['whole_process_s']):>9}"
+                f"{'1.00':>12}"
+            )
+    t = report["target"]
+    verdict = "met" if t["met"] else "NOT met"
+    lines.append(
+        f"\ntarget: {t['backend']} within {t['max_whole_process_ratio']}x pyperplan's "
+        f"whole-process time up to N={t['up_to_n']}: worst "
+        f"{t['worst_whole_process_ratio']:.2f}x, {verdict}"
+    )
+    return "\n".join(lines)
+
+
+def _fmt(seconds: float | None) -> str:
+    return "" if seconds is None else f"{seconds:.3f}"

@@ -1,0 +1,71 @@
+"""``toolwise bench NAME``: run a benchmark and print ratios against its peers."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any
+
+from toolwise.core.errors import InputError
+
+BENCHMARKS = ("plan",)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("name", choices=[*BENCHMARKS, "all"], help="which benchmark")
+    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    parser.add_argument(
+        "--repeats",
+        type=int,
+        default=5,
+        metavar="K",
+        help="whole-process runs per peer and task (default: %(default)s)",
+    )
+    parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.repeats < 1:
+        raise InputError(f"--repeats must be at least 1, not {args.repeats}")
+    names = BENCHMARKS if args.name == "all" else (args.name,)
+    reports: dict[str, Any] = {}
+    for name in names:
+        reports[name] = _run_one(name, args)
+    if args.json:
+        print(json.dumps(reports[names[0]] if len(names) == 1 else reports, indent=2))
+    return 0
+
+
+def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
+    from toolwise.bench import plan
+
+    if name != "plan":
+        raise InputError(f"unknown benchmark {name!r}")
+    config = plan.BenchConfig(repeats=args.repeats)
+    report = _with_progress(
+        lambda say: plan.run_benchmark(config, say), args.quiet, total=len(config.sizes) + 2
+    )
+    if not args.json:
+        print(plan.render_table(report))
+    return report
+
+
+def _with_progress(work: Any, quiet: bool, total: int) -> dict[str, Any]:
+    if quiet:
+        return work(lambda _: None)  # type: ignore[no-any-return]
+    from rich.progress import Progress
+
+    with Progress(transient=True, console=_stderr_console()) as bar:
+        task = bar.add_task("benchmark", total=total)
+
+        def say(label: str) -> None:
+            bar.update(task, advance=1, description=label)
+
+        return work(say)  # type: ignore[no-any-return]
+
+
+def _stderr_console() -> Any:
+    from rich.console import Console
+
+    return Console(file=sys.stderr)

@@ -1,0 +1,83 @@
+"""The layout is the architecture: imports go one way (DESIGN.md section 2)."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parent.parent / "src" / "toolwise"
+
+# package -> project packages (and third-party modules) it must never import
+FORBIDDEN = {
+    "core": {
+        "strips",
+        "planning",
+        "world",
+        "perception",
+        "executor",
+        "motion",
+        "manipulation",
+        "observer",
+        "generaliser",
+        "agent",
+        "problems",
+        "viz",
+        "cli",
+        "commands",
+        "bench",
+        "mujoco",
+    },
+    "strips": {"planning", "world", "executor", "problems", "mujoco", "agent"},
+    "planning": {"world", "executor", "problems", "mujoco", "agent"},
+    "observer": {"world", "executor", "problems", "mujoco"},
+    "generaliser": {"world", "executor", "problems", "mujoco"},
+    "motion": {"mujoco", "world"},
+}
+
+
+def imports_of(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.add(node.module)
+    return out
+
+
+def top_names(modules: set[str]) -> set[str]:
+    out = set()
+    for m in modules:
+        parts = m.split(".")
+        out.add(parts[1] if parts[0] == "toolwise" and len(parts) > 1 else parts[0])
+    return out
+
+
+@pytest.mark.parametrize("package", sorted(FORBIDDEN))
+def test_imports_go_one_way(package):
+    folder = PACKAGE / package
+    if not folder.exists():
+        pytest.skip(f"{package} does not exist yet")
+    for path in folder.rglob("*.py"):
+        bad = top_names(imports_of(path)) & FORBIDDEN[package]
+        assert not bad, f"{path.relative_to(PACKAGE)} imports {sorted(bad)}"
+
+
+def test_only_world_imports_mujoco():
+    for path in PACKAGE.rglob("*.py"):
+        if path.relative_to(PACKAGE).parts[0] == "world":
+            continue
+        assert "mujoco" not in top_names(imports_of(path)), path
+
+
+def test_every_module_says_what_it_is():
+    for path in PACKAGE.rglob("*.py"):
+        tree = ast.parse(path.read_text())
+        assert ast.get_docstring(tree), f"{path.relative_to(PACKAGE)} has no module docstring"
+
+
+def test_modules_stay_readable_in_one_sitting():
+    for path in PACKAGE.rglob("*.py"):
+        lines = len(path.read_text().splitlines())
+        assert lines <= 500, f"{path.relative_to(PACKAGE)} has {lines} lines"

@@ -1,0 +1,33 @@
+"""The planning benchmark runs end to end and reports its figures."""
+
+import subprocess
+import sys
+
+from toolwise.bench.plan import BenchConfig, render_table, run_benchmark
+
+
+def test_plan_benchmark_reports_ratios_against_pyperplan():
+    report = run_benchmark(BenchConfig(repeats=1, sizes=(4,), backends=("auto", "gbfs")))
+    rows = {row["task"]: row for row in report["tasks"]}
+    carry = rows["carry-4"]
+    assert carry["pyperplan"]["whole_process_s"] > 0
+    for name in ("auto", "gbfs"):
+        figures = carry["backends"][name]
+        assert figures["outcome"] == "plan" and figures["plan_length"] == 15
+        assert figures["whole_process_ratio"] > 0 and figures["in_process_ratio"] > 0
+    assert rows["stick-tube-reward"]["backends"]["gbfs"]["outcome"] == "no-plan"
+    assert report["target"]["up_to_n"] == 12
+    assert "x pyperplan" in render_table(report)
+
+
+def test_bench_command_rejects_unknown_names():
+    out = subprocess.run(
+        [sys.executable, "-m", "toolwise", "bench", "nope"], capture_output=True, text=True
+    )
+    assert out.returncode == 2
+    ok = subprocess.run(
+        [sys.executable, "-m", "toolwise", "bench", "plan", "--repeats", "0"],
+        capture_output=True,
+        text=True,
+    )
+    assert ok.returncode == 2 and "repeats" in ok.stderr
