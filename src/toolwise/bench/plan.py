@@ -14,8 +14,11 @@ and, for pure STRIPS tasks, the same for pyperplan itself
 (``python -m pyperplan -s gbf -H hff``). Whole-process runs are interleaved
 between the peers after a warm-up run each, and toolwise's bytecode is
 compiled first (as ``pip install`` does), so neither side pays for a cold
-cache. Figures are medians over ``repeats`` runs. The target: the default
-back end takes at most 1.5x pyperplan's whole-process time up to N = 12.
+cache. Whole-process ratios compare the fastest of ``repeats`` runs: on a
+shared machine interference only ever adds time, so the minimum is the
+estimate of what a process costs (medians are reported beside it). The
+target: the default back end takes at most 1.5x pyperplan's whole-process
+time up to N = 12.
 """
 
 from __future__ import annotations
@@ -61,7 +64,7 @@ CARRY_DOMAIN = """(define (domain carry)
 class BenchConfig:
     """What the planning benchmark runs."""
 
-    repeats: int = 5
+    repeats: int = 10
     sizes: tuple[int, ...] = CARRY_SIZES
     backends: tuple[str, ...] = tuple(sorted(PLANNERS))
     budget_s: float = 10.0
@@ -233,11 +236,10 @@ def run_benchmark(
                     copy,
                 )
             whole = _interleaved(peers, config.repeats)
-            for name, seconds in whole.items():
-                if name == "pyperplan-cli":
-                    row["pyperplan"]["whole_process_s"] = seconds
-                else:
-                    row["backends"][name]["whole_process_s"] = seconds
+            for name, times in whole.items():
+                target = row["pyperplan"] if name == "pyperplan-cli" else row["backends"][name]
+                target["whole_process_s"] = min(times)
+                target["whole_process_median_s"] = statistics.median(times)
             _ratios(row)
             results.append(row)
     return {
@@ -249,7 +251,7 @@ def run_benchmark(
     }
 
 
-def _interleaved(peers: dict[str, Callable[[], int]], repeats: int) -> dict[str, float]:
+def _interleaved(peers: dict[str, Callable[[], int]], repeats: int) -> dict[str, list[float]]:
     """Time each peer's whole process, alternating between peers run by run."""
     for run in peers.values():
         run()  # warm-up: file caches, bytecode
@@ -259,7 +261,7 @@ def _interleaved(peers: dict[str, Callable[[], int]], repeats: int) -> dict[str,
             start = time.perf_counter()
             run()
             times[name].append(time.perf_counter() - start)
-    return {name: statistics.median(ts) for name, ts in times.items()}
+    return times
 
 
 def _ratios(row: dict[str, Any]) -> None:

@@ -18,7 +18,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--repeats",
         type=int,
-        default=5,
+        default=10,
         metavar="K",
         help="whole-process runs per peer and task (default: %(default)s)",
     )
