@@ -13,11 +13,10 @@ import time
 from typing import Any
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
-from toolwise.planning.base import Budget, Plan, deorder
-from toolwise.planning.compile import compile_positive
-from toolwise.planning.search import check_goal_possible, no_plan
+from toolwise.planning.base import Budget, Plan
+from toolwise.planning.compile import PositiveTask
+from toolwise.planning.search import solve_ground
 from toolwise.strips.domain import Problem
-from toolwise.strips.grounding import ground
 
 
 class PyperplanPlanner:
@@ -26,40 +25,30 @@ class PyperplanPlanner:
     name = "pyperplan"
 
     def solve(self, problem: Problem, budget: Budget) -> Plan:
-        from pyperplan.heuristics.relaxation import hFFHeuristic
-        from pyperplan.search import greedy_best_first_search
-        from pyperplan.task import Operator, Task
+        return solve_ground(problem, budget, self.name, pyperplan_search)
 
-        started = time.perf_counter()
-        task = ground(problem)
-        check_goal_possible(task)
-        positive = compile_positive(task)
-        names = [f"f{i}" for i in range(len(positive.facts))]
 
-        def facts(ids: frozenset[int]) -> frozenset[str]:
-            return frozenset(names[i] for i in ids)
+def pyperplan_search(task: PositiveTask, budget: Budget, started: float) -> tuple[list[int], int]:
+    """Search ``task`` with pyperplan's GBFS and h_FF; return operator indices and nodes."""
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+    from pyperplan.search import greedy_best_first_search
+    from pyperplan.task import Operator, Task
 
-        by_name: dict[str, Any] = {}
-        operators = []
-        for op in positive.operators:
-            label = str(op.action)
-            by_name[label] = op.action
-            operators.append(Operator(label, facts(op.pre), facts(op.add), facts(op.delete)))
-        pp_task = Task(
-            problem.name, frozenset(names), facts(positive.init), facts(positive.goal), operators
-        )
-        heuristic = _Budgeted(hFFHeuristic(pp_task), budget, started)
-        solution = greedy_best_first_search(pp_task, heuristic)
-        if solution is None:
-            raise no_plan(problem, "pyperplan's search space is exhausted")
-        steps = tuple(by_name[op.name] for op in solution)
-        return Plan(
-            steps=steps,
-            ordering=deorder(task.init, steps),
-            planner=self.name,
-            nodes=heuristic.calls,
-            time_s=time.perf_counter() - started,
-        )
+    names = [f"f{i}" for i in range(len(task.facts))]
+
+    def facts(ids: frozenset[int]) -> frozenset[str]:
+        return frozenset(names[i] for i in ids)
+
+    operators = [
+        Operator(str(i), facts(op.pre), facts(op.add), facts(op.delete))
+        for i, op in enumerate(task.operators)
+    ]
+    pp_task = Task("toolwise", frozenset(names), facts(task.init), facts(task.goal), operators)
+    heuristic = _Budgeted(hFFHeuristic(pp_task), budget, started)
+    solution = greedy_best_first_search(pp_task, heuristic)
+    if solution is None:
+        raise PlanningFailure("pyperplan's search space is exhausted")
+    return [int(op.name) for op in solution], heuristic.calls
 
 
 class _Budgeted:

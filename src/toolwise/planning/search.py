@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
@@ -161,22 +162,36 @@ class GreedyPlanner:
     name = "gbfs"
 
     def solve(self, problem: Problem, budget: Budget) -> Plan:
-        started = time.perf_counter()
-        task = ground(problem)
-        check_goal_possible(task)
-        positive = compile_positive(task)
-        try:
-            ops, nodes = greedy_best_first(positive, budget, started)
-        except PlanningFailure as exc:
-            raise no_plan(problem, str(exc)) from None
-        steps = tuple(positive.operators[o].action for o in ops)
-        return Plan(
-            steps=steps,
-            ordering=deorder(task.init, steps),
-            planner=self.name,
-            nodes=nodes,
-            time_s=time.perf_counter() - started,
-        )
+        return solve_ground(problem, budget, self.name, greedy_best_first)
+
+
+GroundSearch = Callable[[PositiveTask, Budget, float], tuple[list[int], int]]
+
+
+def solve_ground(problem: Problem, budget: Budget, name: str, search: GroundSearch) -> Plan:
+    """Ground and compile ``problem``, run ``search`` on it, and return the plan.
+
+    What every ground back end shares: static facts decided at grounding, a
+    goal comparison that is false from the start reported at once, a failed
+    search turned into a diagnosis, and the total order deordered.
+    ``search(task, budget, started)`` returns operator indices and nodes.
+    """
+    started = time.perf_counter()
+    task = ground(problem)
+    check_goal_possible(task)
+    positive = compile_positive(task)
+    try:
+        ops, nodes = search(positive, budget, started)
+    except PlanningFailure as exc:
+        raise no_plan(problem, str(exc)) from None
+    steps = tuple(positive.operators[o].action for o in ops)
+    return Plan(
+        steps=steps,
+        ordering=deorder(task.init, steps),
+        planner=name,
+        nodes=nodes,
+        time_s=time.perf_counter() - started,
+    )
 
 
 def check_goal_possible(task: GroundTask) -> None:
