@@ -9,7 +9,7 @@ from typing import Any
 
 from toolwise.core.errors import InputError
 
-BENCHMARKS = ("plan",)
+BENCHMARKS = ("plan", "sim")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -38,6 +38,13 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
+    if name == "sim":
+        from toolwise.bench import sim
+
+        report = _with_progress(lambda say: sim.run_benchmark(progress=say), args.quiet, total=3)
+        if not args.json:
+            print(sim.render_table(report))
+        return report
     from toolwise.bench import plan
 
     if name != "plan":

@@ -9,11 +9,17 @@ from __future__ import annotations
 
 import importlib
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 from toolwise.core.errors import InputError
 
+if TYPE_CHECKING:
+    from toolwise.world.scene import SceneSpec
+
 PROBLEMS: dict[str, str] = {
     "stick-tube": "toolwise.problems.stick_tube",
+    "ramp": "toolwise.problems.ramp",
+    "tray": "toolwise.problems.tray",
 }
 
 
@@ -23,3 +29,18 @@ def get_problem(name: str) -> ModuleType:
         known = ", ".join(sorted(PROBLEMS))
         raise InputError(f"unknown problem {name!r} (known: {known})")
     return importlib.import_module(PROBLEMS[name])
+
+
+def make_scene(problem: str, seed: int = 0) -> SceneSpec:
+    """Return the scene of a registered problem's instance ``seed``, or of a TOML spec.
+
+    ``problem`` is a registered name, or the path of a ``.toml`` scene spec
+    (see :mod:`toolwise.world.spec`), in which case ``seed`` is not used.
+    """
+    if problem.endswith(".toml"):
+        from toolwise.world.spec import load_scene
+
+        return load_scene(problem)
+    get_problem(problem)
+    scene_module = importlib.import_module(PROBLEMS[problem] + ".scene")
+    return scene_module.make_scene(seed)  # type: ignore[no-any-return]

@@ -13,6 +13,7 @@ from toolwise.strips.domain import Domain, Problem
 from toolwise.strips.pddl_read import read_domain, read_problem
 
 NAME = "stick-tube"
+DESCRIPTION = "a reward in a tube the gripper cannot enter; sticks lie around"
 
 
 def apriori_domain_text() -> str:

@@ -1,0 +1,267 @@
+"""The object library: what can be in a scene, with its size and attributes.
+
+Every object is one :class:`ObjectSpec`: a kind, a pose on the floor (or on
+top of another object), its dimensions and, for some kinds, a few extra
+fields. Dimensions are metres and mean the same thing for every kind:
+``length`` along the object's own x axis, ``width`` along its y axis,
+``height`` up. For a tube they are its *inside*: the length of the passage,
+the width of the opening and the clearance under the roof.
+
+* ``box`` (a reward or any small load) and ``stick``: movable boxes.
+* ``tube``: two side walls and a roof, open at both ends, fixed to the floor.
+* ``platform``: a fixed block to climb onto.
+* ``ramp``: a movable wedge rising along +x from 0 to ``height``.
+* ``tray``: a movable plate with a rim of height ``rim`` (0 for none); with
+  ``upside_down`` the rim points down and the plate is on top.
+* ``wall``: a fixed wall along its x axis, with an optional doorway of width
+  ``doorway`` centred at ``door_offset`` along it.
+
+Specs are validated on construction; a bad value is a :class:`SpecError`
+naming the object, the field and the value. This module does not import
+MuJoCo: perception and tests use the specs without a simulator.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from enum import Enum
+
+from toolwise.core.errors import SpecError
+
+
+class Kind(Enum):
+    """The kinds of object the library can build."""
+
+    BOX = "box"
+    STICK = "stick"
+    TUBE = "tube"
+    PLATFORM = "platform"
+    RAMP = "ramp"
+    TRAY = "tray"
+    WALL = "wall"
+
+    @property
+    def movable(self) -> bool:
+        return self in (Kind.BOX, Kind.STICK, Kind.RAMP, Kind.TRAY)
+
+
+_NAME = re.compile(r"[a-z][a-z0-9_]*")
+
+TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
+TRAY_PLATE = 0.01  # m, thickness of a tray's plate
+TRAY_RIM = 0.008  # m, thickness of a tray's rim
+WALL_THICKNESS = 0.1  # m
+
+COLOURS: dict[str, tuple[float, float, float]] = {
+    "red": (0.85, 0.15, 0.12),
+    "green": (0.2, 0.65, 0.25),
+    "blue": (0.15, 0.35, 0.85),
+    "yellow": (0.95, 0.8, 0.15),
+    "orange": (0.95, 0.5, 0.1),
+    "purple": (0.55, 0.25, 0.7),
+    "brown": (0.55, 0.35, 0.15),
+    "grey": (0.55, 0.55, 0.55),
+    "white": (0.92, 0.92, 0.9),
+    "black": (0.1, 0.1, 0.1),
+}
+
+DEFAULT_MASS = {Kind.BOX: 0.2, Kind.STICK: 0.3, Kind.RAMP: 4.0, Kind.TRAY: 0.6}
+
+
+@dataclass(frozen=True, slots=True)
+class Part:
+    """One solid box of an object, in the object's frame (for overlap checks)."""
+
+    x: float
+    y: float
+    z: float
+    half: tuple[float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectSpec:
+    """One object in a scene; see the module docstring for the kinds."""
+
+    name: str
+    kind: Kind
+    x: float
+    y: float
+    length: float
+    width: float
+    height: float
+    yaw: float = 0.0
+    mass: float = 0.0
+    colour: str = "grey"
+    on: str | None = None
+    rim: float = 0.0
+    upside_down: bool = False
+    doorway: float = 0.0
+    door_offset: float = 0.0
+    z: float = field(default=0.0, compare=True)
+
+    def __post_init__(self) -> None:
+        where = f"object {self.name!r}"
+        if not isinstance(self.name, str) or not _NAME.fullmatch(self.name):
+            raise SpecError(
+                f"{where}: a name is a lower-case letter, then letters, digits or '_'",
+                field="name",
+                value=self.name,
+            )
+        for fname in ("length", "width", "height"):
+            value = getattr(self, fname)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+                raise SpecError(
+                    f"{where}: {fname} must be a positive number, not {value!r}",
+                    field=fname,
+                    value=value,
+                )
+        for fname in ("x", "y", "yaw", "z"):
+            value = getattr(self, fname)
+            if not (isinstance(value, int | float) and math.isfinite(value)):
+                raise SpecError(
+                    f"{where}: {fname} must be a finite number, not {value!r}",
+                    field=fname,
+                    value=value,
+                )
+        if self.kind.movable and self.mass <= 0:
+            object.__setattr__(self, "mass", DEFAULT_MASS[self.kind])
+        if self.mass < 0:
+            raise SpecError(
+                f"{where}: mass must be positive, not {self.mass!r}", field="mass", value=self.mass
+            )
+        if self.colour not in COLOURS:
+            raise SpecError(
+                f"{where}: unknown colour {self.colour!r} (known: {', '.join(sorted(COLOURS))})",
+                field="colour",
+                value=self.colour,
+            )
+        if self.rim < 0 or (self.rim > 0 and self.kind is not Kind.TRAY):
+            raise SpecError(
+                f"{where}: rim must be 0, or positive on a tray, not {self.rim!r}",
+                field="rim",
+                value=self.rim,
+            )
+        if self.doorway < 0 or (self.doorway > 0 and self.kind is not Kind.WALL):
+            raise SpecError(
+                f"{where}: doorway must be 0, or positive on a wall",
+                field="doorway",
+                value=self.doorway,
+            )
+        if self.kind is Kind.WALL and self.doorway >= self.length:
+            raise SpecError(
+                f"{where}: the doorway ({self.doorway}) must be narrower than the "
+                f"wall ({self.length})",
+                field="doorway",
+                value=self.doorway,
+            )
+
+    @property
+    def movable(self) -> bool:
+        return self.kind.movable
+
+    @property
+    def rgba(self) -> tuple[float, float, float, float]:
+        return (*COLOURS[self.colour], 1.0)
+
+    @property
+    def top(self) -> float:
+        """Height of the object's top surface above its base."""
+        if self.kind is Kind.TUBE:
+            return self.height + TUBE_WALL
+        if self.kind is Kind.TRAY:
+            return TRAY_PLATE + self.rim
+        return self.height
+
+    @property
+    def support(self) -> float:
+        """Height above the object's base of the surface things rest on.
+
+        For an upright tray that is its plate, inside the rim; upside down,
+        it is the flat bottom of the plate, now on top of the rim.
+        """
+        if self.kind is Kind.TRAY:
+            return TRAY_PLATE + (self.rim if self.upside_down else 0.0)
+        return self.top
+
+    @property
+    def slope(self) -> float:
+        """A ramp's angle of rise, in radians."""
+        return math.atan2(self.height, self.length)
+
+    def parts(self) -> tuple[Part, ...]:
+        """Return the solid boxes the object is made of, in its own frame."""
+        half_l, half_w = self.length / 2, self.width / 2
+        if self.kind is Kind.TUBE:
+            wall_y = half_w + TUBE_WALL / 2
+            half_wall = (half_l, TUBE_WALL / 2, self.height / 2)
+            roof = Part(
+                0, 0, self.height + TUBE_WALL / 2, (half_l, half_w + TUBE_WALL, TUBE_WALL / 2)
+            )
+            return (
+                Part(0, wall_y, self.height / 2, half_wall),
+                Part(0, -wall_y, self.height / 2, half_wall),
+                roof,
+            )
+        if self.kind is Kind.TRAY:
+            return _tray_parts(self)
+        if self.kind is Kind.WALL and self.doorway > 0:
+            return _wall_parts(self)
+        return (Part(0, 0, self.height / 2, (half_l, half_w, self.height / 2)),)
+
+    def attributes(self) -> dict[str, float]:
+        """Return the numeric attributes a learner may use as background facts."""
+        out = {"length": self.length, "width": self.width, "height": self.height}
+        if self.movable:
+            out["mass"] = self.mass
+        if self.kind is Kind.RAMP:
+            out["slope"] = self.slope
+        if self.kind is Kind.TRAY:
+            out["rim"] = self.rim
+            out["area"] = self.length * self.width
+        return out
+
+    def symbols(self) -> dict[str, str]:
+        """Return the symbolic attributes: colour and, for trays, orientation."""
+        out = {"colour": self.colour}
+        if self.kind is Kind.TRAY:
+            out["orientation"] = "down" if self.upside_down else "up"
+        return out
+
+
+def _tray_parts(tray: ObjectSpec) -> tuple[Part, ...]:
+    half_l, half_w = tray.length / 2, tray.width / 2
+    if tray.rim == 0:
+        return (Part(0, 0, TRAY_PLATE / 2, (half_l, half_w, TRAY_PLATE / 2)),)
+    rim_z = TRAY_PLATE + tray.rim / 2
+    plate_z = TRAY_PLATE / 2
+    if tray.upside_down:
+        rim_z, plate_z = tray.rim / 2, tray.rim + TRAY_PLATE / 2
+    r = TRAY_RIM / 2
+    return (
+        Part(0, 0, plate_z, (half_l, half_w, TRAY_PLATE / 2)),
+        Part(half_l - r, 0, rim_z, (r, half_w, tray.rim / 2)),
+        Part(-half_l + r, 0, rim_z, (r, half_w, tray.rim / 2)),
+        Part(0, half_w - r, rim_z, (half_l - 2 * r, r, tray.rim / 2)),
+        Part(0, -half_w + r, rim_z, (half_l - 2 * r, r, tray.rim / 2)),
+    )
+
+
+def _wall_parts(wall: ObjectSpec) -> tuple[Part, ...]:
+    half_l = wall.length / 2
+    gap_lo = wall.door_offset - wall.doorway / 2
+    gap_hi = wall.door_offset + wall.doorway / 2
+    if gap_lo <= -half_l or gap_hi >= half_l:
+        raise SpecError(
+            f"object {wall.name!r}: the doorway runs off the end of the wall",
+            field="door_offset",
+            value=wall.door_offset,
+        )
+    h = wall.height / 2
+    left = (gap_lo + half_l) / 2
+    right = (half_l - gap_hi) / 2
+    return (
+        Part(-half_l + left, 0, h, (left, wall.width / 2, h)),
+        Part(half_l - right, 0, h, (right, wall.width / 2, h)),
+    )

@@ -1,0 +1,61 @@
+"""Random placement of objects on free floor, for seeded instance generators.
+
+Generators propose poses from a ``np.random.Generator`` and keep one only if
+the scene it makes is valid (no overlaps). The number of tries is bounded, so
+a crowded request fails with a clear :class:`SpecError` instead of looping.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+
+import numpy as np
+
+from toolwise.core.errors import SpecError
+from toolwise.world.objects import ObjectSpec
+from toolwise.world.scene import SceneSpec
+
+MAX_TRIES = 200
+CLEARANCE = 0.08  # m kept free around every placed object, so the robot can get at it
+
+
+def place_all(
+    rng: np.random.Generator,
+    make: Callable[[tuple[ObjectSpec, ...]], SceneSpec],
+    fixed: tuple[ObjectSpec, ...],
+    loose: list[ObjectSpec],
+    region: tuple[float, float, float, float],
+) -> SceneSpec:
+    """Place each of ``loose`` at a random free pose within ``region``.
+
+    Args:
+        rng: the seeded generator every draw comes from.
+        make: builds (and so validates) a scene from a tuple of objects.
+        fixed: objects already placed.
+        loose: objects to place; their x, y and yaw are drawn here.
+        region: (x_min, x_max, y_min, y_max) of floor to place them on.
+    """
+    placed = list(fixed)
+    for obj in loose:
+        for _ in range(MAX_TRIES):
+            x = float(rng.uniform(region[0], region[1]))
+            y = float(rng.uniform(region[2], region[3]))
+            yaw = float(rng.uniform(-np.pi, np.pi))
+            candidate = replace(obj, x=x, y=y, yaw=yaw)
+            padded = replace(
+                candidate, length=obj.length + 2 * CLEARANCE, width=obj.width + 2 * CLEARANCE
+            )
+            try:
+                make((*placed, padded))
+            except SpecError:
+                continue
+            placed.append(candidate)
+            break
+        else:
+            raise SpecError(
+                f"could not place {obj.name!r} on free floor in {MAX_TRIES} tries",
+                field="objects",
+                value=obj.name,
+            )
+    return make(tuple(placed))

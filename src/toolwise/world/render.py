@@ -1,0 +1,117 @@
+"""Render a simulated scene to pictures and videos, headless.
+
+Two cameras: ``top``, looking straight down on the whole arena, and
+``perspective``, looking over the scene at an angle. Frames are RGB arrays;
+:func:`write_png` and :class:`VideoWriter` put them in files. When no OpenGL
+platform can be had (no EGL, no OSMesa, no display), the first render raises
+:class:`RenderingUnavailable` with a one-line reason, and nothing else in the
+library is affected: simulation never needs rendering.
+"""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+import numpy as np
+
+from toolwise.core.errors import InputError, ToolwiseError
+from toolwise.world._mujoco import GL_BACKEND, mujoco
+from toolwise.world.mjcf import view_circle
+from toolwise.world.sim import Simulator
+
+
+class RenderingUnavailable(ToolwiseError):
+    """No OpenGL platform is available to render with."""
+
+
+class Camera(Enum):
+    """The views a scene can be rendered from."""
+
+    TOP = "top"
+    PERSPECTIVE = "perspective"
+
+
+class FrameRenderer:
+    """Render frames of one simulator from one camera."""
+
+    def __init__(
+        self,
+        sim: Simulator,
+        camera: Camera = Camera.PERSPECTIVE,
+        width: int = 640,
+        height: int = 480,
+    ) -> None:
+        self.sim = sim
+        self.camera = camera
+        try:
+            self._renderer = mujoco.Renderer(sim.model, height, width)
+        except Exception as exc:  # MuJoCo raises several types when GL is missing
+            backend = GL_BACKEND or "none found"
+            raise RenderingUnavailable(
+                f"cannot render: no OpenGL context (MUJOCO_GL={backend}): "
+                f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}; "
+                "install EGL or OSMesa (apt-get install libegl1 or libosmesa6)"
+            ) from None
+        cx, cy, radius = view_circle(sim.scene)
+        self._free = mujoco.MjvCamera()
+        self._free.lookat[:] = (cx, cy, 0.0)
+        self._free.distance = 2.0 * radius
+        self._free.elevation = -42.0
+        self._free.azimuth = 215.0
+
+    def frame(self) -> np.ndarray:
+        """Return the current view as an (height, width, 3) uint8 array."""
+        mujoco.mj_forward(self.sim.model, self.sim.data)
+        if self.camera is Camera.TOP:
+            self._renderer.update_scene(self.sim.data, camera="top")
+        else:
+            self._renderer.update_scene(self.sim.data, camera=self._free)
+        image: np.ndarray = self._renderer.render().copy()
+        return image
+
+    def close(self) -> None:
+        self._renderer.close()
+
+    def __enter__(self) -> FrameRenderer:
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+
+def write_png(frame: np.ndarray, path: str | Path) -> None:
+    """Write one frame as a PNG file."""
+    import imageio.v3 as iio
+
+    iio.imwrite(Path(path), frame)
+
+
+class VideoWriter:
+    """Write frames to an MP4 file (H.264 through imageio-ffmpeg)."""
+
+    def __init__(self, path: str | Path, fps: float = 20.0) -> None:
+        import imageio
+
+        self.path = Path(path)
+        if self.path.suffix.lower() != ".mp4":
+            raise InputError(f"{path}: videos are written as .mp4")
+        self._writer = imageio.get_writer(
+            str(self.path), fps=fps, codec="libx264", quality=7, macro_block_size=8
+        )
+
+    def add(self, frame: np.ndarray) -> None:
+        self._writer.append_data(frame)
+
+    def close(self) -> None:
+        self._writer.close()
+
+    def __enter__(self) -> VideoWriter:
+        return self
+
+    def __exit__(
+        self, kind: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()

@@ -1,0 +1,64 @@
+"""The simulator: determinism, sensing noise, velocities and divergence."""
+
+import numpy as np
+import pytest
+
+from toolwise.core.errors import SimulationError
+from toolwise.problems import make_scene
+from toolwise.world._mujoco import mujoco
+from toolwise.world.sim import SimConfig, Simulator
+
+
+def trajectory(seed: int, config: SimConfig | None = None):
+    sim = Simulator(make_scene("stick-tube", seed), config or SimConfig())
+    states = [sim.run(0.3, 0.2, 2.0), sim.run(0.0, -0.6, 1.0), sim.run(0.25, 0.0, 2.0)]
+    return states
+
+
+def test_same_seed_same_instance_same_trajectory():
+    assert make_scene("stick-tube", 7) == make_scene("stick-tube", 7)
+    assert make_scene("stick-tube", 7) != make_scene("stick-tube", 8)
+    assert trajectory(7) == trajectory(7)
+
+
+@pytest.mark.parametrize("problem", ["stick-tube", "ramp", "tray"])
+def test_every_problem_makes_distinct_valid_instances(problem):
+    scenes = [make_scene(problem, seed) for seed in range(5)]
+    assert len({s for s in scenes}) == 5
+    for scene in scenes:
+        Simulator(scene).advance(0.1)
+
+
+def test_noise_is_seeded_and_has_the_asked_spread():
+    config = SimConfig(gps_sigma=0.01, seed=3)
+    sim_a, sim_b = (Simulator(make_scene("stick-tube", 1), config) for _ in range(2))
+    xs = []
+    for _ in range(300):
+        a, b = sim_a.observe(), sim_b.observe()
+        assert a == b
+        xs.append(a.body("robot").x - sim_a.true_state().body("robot").x)
+    assert 0.008 < float(np.std(xs)) < 0.012
+
+
+def test_velocities_agree_with_mujoco():
+    sim = Simulator(make_scene("stick-tube", 1))
+    sim.run(0.3, 0.4, 2.0)
+    mujoco.mj_forward(sim.model, sim.data)
+    state = sim.true_state()
+    for name in ("robot", "reward"):
+        v = np.zeros(6)
+        body = sim.model.body(name).id
+        mujoco.mj_objectVelocity(sim.model, sim.data, mujoco.mjtObj.mjOBJ_XBODY, body, v, 0)
+        assert np.allclose(v[3:], state.body(name).linear_velocity, atol=1e-9)
+        assert np.allclose(v[:3], state.body(name).angular_velocity, atol=1e-9)
+        assert np.allclose(sim.data.xpos[body], state.body(name).position, atol=1e-12)
+
+
+def test_a_diverging_simulation_names_the_time_and_the_body():
+    sim = Simulator(make_scene("stick-tube", 1))
+    sim.advance(0.2)
+    joint = sim.model.joint("reward_free")
+    sim.data.qvel[joint.dofadr[0]] = np.nan
+    with pytest.raises(SimulationError, match="reward") as info:
+        sim.advance(0.05)
+    assert info.value.info["body"] == "reward" and info.value.info["time_s"] > 0.2

@@ -1,0 +1,101 @@
+"""Bad scene specs are SpecErrors that name the file, the field and the value."""
+
+import subprocess
+import sys
+
+import pytest
+
+from tests.world.helpers import empty_scene
+from toolwise.core.errors import SpecError
+from toolwise.world.objects import Kind, ObjectSpec
+from toolwise.world.spec import load_scene
+
+GOOD = """name = "mine"
+[robot]
+x = 0.0
+y = 0.0
+[[objects]]
+name = "tube1"
+kind = "tube"
+x = 1.5
+y = 0.0
+yaw = 1.5708
+length = 0.5
+width = 0.1
+height = 0.08
+[[objects]]
+name = "reward"
+kind = "box"
+x = 1.5
+y = 0.0
+length = 0.06
+width = 0.06
+height = 0.06
+colour = "yellow"
+"""
+
+
+def write(tmp_path, text):
+    path = tmp_path / "scene.toml"
+    path.write_text(text)
+    return path
+
+
+def test_a_good_spec_loads(tmp_path):
+    scene = load_scene(write(tmp_path, GOOD))
+    assert scene.name == "mine" and scene.object("reward").colour == "yellow"
+
+
+@pytest.mark.parametrize(
+    "change,field,value",
+    [
+        (("length = 0.5", "length = -0.5"), "objects[0].length", -0.5),
+        (("width = 0.06", "width = 0.0"), "objects[1].width", 0.0),
+        (('kind = "tube"', 'kind = "teapot"'), "objects[0].kind", "teapot"),
+        (("height = 0.08\n", ""), "objects[0].height", None),
+        (('colour = "yellow"', 'colour = "plaid"'), "objects[1].colour", "plaid"),
+        (("x = 1.5\ny = 0.0\nyaw", 'x = "far"\ny = 0.0\nyaw'), "objects[0].x", "far"),
+    ],
+)
+def test_bad_fields_are_named(tmp_path, change, field, value):
+    path = write(tmp_path, GOOD.replace(*change, 1))
+    with pytest.raises(SpecError) as info:
+        load_scene(path)
+    message = str(info.value)
+    assert message.startswith(str(path)) and field in message
+    assert info.value.info["field"] == field and info.value.info["value"] == value
+
+
+def test_overlapping_bodies_are_refused(tmp_path):
+    crowded = GOOD + GOOD[GOOD.index('[[objects]]\nname = "reward"') :].replace(
+        '"reward"', '"reward2"'
+    )
+    with pytest.raises(SpecError, match="'reward' and 'reward2' overlap"):
+        load_scene(write(tmp_path, crowded))
+
+
+def test_an_object_on_the_robot_is_refused():
+    box = ObjectSpec("box1", Kind.BOX, 0.0, 0.0, 0.1, 0.1, 0.1)
+    with pytest.raises(SpecError, match="overlap"):
+        empty_scene(box)
+
+
+def test_a_reward_in_a_tube_is_not_an_overlap(tmp_path):
+    load_scene(write(tmp_path, GOOD))
+
+
+def test_malformed_toml_names_the_file(tmp_path):
+    path = write(tmp_path, "name = \n")
+    with pytest.raises(SpecError, match="not valid TOML"):
+        load_scene(path)
+
+
+def test_the_cli_reports_a_bad_spec_in_one_line(tmp_path):
+    path = write(tmp_path, GOOD.replace("length = 0.5", "length = -0.5"))
+    out = subprocess.run(
+        [sys.executable, "-m", "toolwise", "render", str(path), "--out", str(tmp_path / "x.png")],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 2
+    assert len(out.stderr.strip().splitlines()) == 1 and "objects[0].length" in out.stderr
