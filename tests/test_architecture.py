@@ -32,6 +32,28 @@ FORBIDDEN = {
     "observer": {"world", "executor", "problems", "mujoco"},
     "generaliser": {"world", "executor", "problems", "mujoco"},
     "motion": {"mujoco", "world"},
+    "world": {
+        "perception",
+        "executor",
+        "motion",
+        "manipulation",
+        "observer",
+        "generaliser",
+        "agent",
+        "problems",
+        "planning",
+    },
+    "perception": {
+        "executor",
+        "motion",
+        "manipulation",
+        "observer",
+        "generaliser",
+        "agent",
+        "problems",
+        "planning",
+        "mujoco",
+    },
 }
 
 

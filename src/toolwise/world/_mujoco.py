@@ -2,9 +2,12 @@
 
 MuJoCo picks its OpenGL platform once, when it is imported, from
 ``MUJOCO_GL``. Unless the user set it, toolwise picks EGL when ``libEGL``
-loads, else OSMesa when it is installed, and otherwise leaves rendering
-unavailable; simulation works either way. Every module of ``world`` imports
-MuJoCo from here, and nothing outside ``world`` imports MuJoCo at all.
+loads, else OSMesa when it is installed. If importing MuJoCo with the chosen
+platform fails (``MUJOCO_GL=osmesa`` without OSMesa makes ``import mujoco``
+itself raise), the reason is kept in :data:`GL_ERROR` and MuJoCo is imported
+with OpenGL disabled: simulation never depends on rendering, and rendering
+then fails with that reason. Every module of ``world`` imports MuJoCo from
+here, and nothing outside ``world`` imports MuJoCo at all.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import os
+import sys
 
 
 def _choose_gl() -> str | None:
@@ -32,7 +36,16 @@ def _choose_gl() -> str | None:
 
 
 GL_BACKEND = _choose_gl()
+GL_ERROR: str | None = None if GL_BACKEND else "no EGL or OSMesa library was found"
 
-import mujoco  # noqa: E402  (MUJOCO_GL must be set before this import)
+try:
+    import mujoco  # MUJOCO_GL must be set before this import
+except (RuntimeError, AttributeError, OSError) as exc:
+    GL_ERROR = f"MUJOCO_GL={GL_BACKEND} does not work here ({type(exc).__name__}: {exc})"
+    GL_BACKEND = None
+    for name in [m for m in sys.modules if m.split(".")[0] in ("mujoco", "OpenGL")]:
+        del sys.modules[name]
+    os.environ["MUJOCO_GL"] = "disable"
+    import mujoco
 
-__all__ = ["mujoco", "GL_BACKEND"]
+__all__ = ["mujoco", "GL_BACKEND", "GL_ERROR"]

@@ -20,7 +20,7 @@ from toolwise.world.scene import SceneSpec
 TIMESTEP = 0.008  # s
 FLOOR_FRICTION = "1.0 0.01 0.001"
 TOP_FOVY = 50.0  # degrees
-TUBE_ALPHA = 0.45  # tubes are drawn see-through, so what is inside shows
+TUBE_ALPHA = 0.3  # tubes are drawn see-through, so what is inside shows
 
 
 def view_circle(scene: SceneSpec) -> tuple[float, float, float]:

@@ -18,9 +18,11 @@ from typing import Any
 import numpy as np
 
 from toolwise.core.errors import InputError, ToolwiseError
-from toolwise.world._mujoco import GL_BACKEND, mujoco
+from toolwise.world._mujoco import GL_BACKEND, GL_ERROR, mujoco
 from toolwise.world.mjcf import view_circle
 from toolwise.world.sim import Simulator
+
+_INSTALL_HINT = "install EGL or OSMesa (apt-get install libegl1 or libosmesa6)"
 
 
 class RenderingUnavailable(ToolwiseError):
@@ -46,14 +48,15 @@ class FrameRenderer:
     ) -> None:
         self.sim = sim
         self.camera = camera
+        if GL_BACKEND is None:
+            raise RenderingUnavailable(f"cannot render: {GL_ERROR}; {_INSTALL_HINT}")
         try:
             self._renderer = mujoco.Renderer(sim.model, height, width)
         except Exception as exc:  # MuJoCo raises several types when GL is missing
-            backend = GL_BACKEND or "none found"
+            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             raise RenderingUnavailable(
-                f"cannot render: no OpenGL context (MUJOCO_GL={backend}): "
-                f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}; "
-                "install EGL or OSMesa (apt-get install libegl1 or libosmesa6)"
+                f"cannot render: no OpenGL context with MUJOCO_GL={GL_BACKEND} ({first}); "
+                f"{_INSTALL_HINT}"
             ) from None
         cx, cy, radius = view_circle(sim.scene)
         self._free = mujoco.MjvCamera()
