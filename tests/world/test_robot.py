@@ -72,3 +72,32 @@ def test_closing_on_nothing_holds_nothing():
     sim.set_gripper(closed=True)
     state = sim.advance(0.5)
     assert state.gripper.held is None and state.gripper.opening < 0.01
+
+
+def test_the_gripper_cannot_reach_into_a_tube():
+    from toolwise.world.objects import Kind, ObjectSpec
+
+    tube = ObjectSpec("tube1", Kind.TUBE, 0.8, 0.0, 0.5, 0.12, 0.08)
+    reward = ObjectSpec("reward", Kind.BOX, 0.8, 0.0, 0.06, 0.06, 0.06)
+    scene = empty_scene(tube, reward)
+    sim = Simulator(scene)
+    sim.set_gripper(closed=False)
+    state = sim.run(0.25, 0.0, 4.0)  # straight into the tube's open end
+    assert "in(reward,tube1)" in {str(a) for a in abstract_state(scene, state).atoms}
+    assert state.body("robot").x < 0.8 - 0.25 - 0.05, "the robot stops at the mouth"
+
+
+@pytest.mark.parametrize("side", ["tall end", "side"])
+def test_a_ramp_can_be_pushed(side):
+    from toolwise.world.objects import Kind, ObjectSpec
+
+    # The robot faces +x; the ramp's tall end (local +x) faces it, or its side does.
+    yaw = math.pi if side == "tall end" else math.pi / 2
+    ramp = ObjectSpec("ramp1", Kind.RAMP, 0.9, 0.0, 0.5, 0.4, 0.12, yaw=yaw)
+    sim = Simulator(empty_scene(ramp))
+    sim.set_lift(0.02)
+    start = sim.observe().body("ramp1")
+    state = sim.run(0.2, 0.0, 5.0)
+    moved = state.body("ramp1")
+    assert moved.x - start.x > 0.3
+    assert abs(math.remainder(moved.yaw - start.yaw, 2 * math.pi)) < 0.3

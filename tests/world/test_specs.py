@@ -99,3 +99,12 @@ def test_the_cli_reports_a_bad_spec_in_one_line(tmp_path):
     )
     assert out.returncode == 2
     assert len(out.stderr.strip().splitlines()) == 1 and "objects[0].length" in out.stderr
+
+
+def test_the_watch_place_must_be_free():
+    from toolwise.world.robot import RobotSpec
+    from toolwise.world.scene import SceneSpec
+
+    box = ObjectSpec("box1", Kind.BOX, 2.0, 2.0, 0.1, 0.1, 0.1)
+    with pytest.raises(SpecError, match="'box1' and 'learner' overlap"):
+        SceneSpec("s", (box,), watch=RobotSpec("learner", 2.0, 2.0, 0.0))

@@ -5,8 +5,9 @@ where the acting robot starts, where a learner parks to watch a rival, the
 rooms (named rectangles of floor) and the size of the arena. It checks itself
 when made. Names are unique; an object ``on`` another must name one that
 exists, and its height is worked out from it; and no two solid parts overlap
-at the start, the robot's body included. A reward inside a tube does not
-overlap the tube, whose parts are its walls and roof.
+at the start, the robot's body included, and the place where a learner
+parks to watch is free too. A reward inside a tube does not overlap the
+tube, whose parts are its walls and roof.
 """
 
 from __future__ import annotations
@@ -133,9 +134,10 @@ def _solids(scene: SceneSpec) -> list[_Solid]:
     for obj in scene.objects:
         for part in obj.parts():
             out.append(_world_solid(obj.name, obj.x, obj.y, obj.yaw, obj.z, part))
-    r = scene.robot
-    for x, y, z, hx, hy, hz in robot_solids():
-        out.append(_world_solid(r.name, r.x, r.y, r.yaw, 0.0, Part(x, y, z, (hx, hy, hz))))
+    robots = [scene.robot] + ([scene.watch] if scene.watch is not None else [])
+    for r in robots:
+        for x, y, z, hx, hy, hz in robot_solids():
+            out.append(_world_solid(r.name, r.x, r.y, r.yaw, 0.0, Part(x, y, z, (hx, hy, hz))))
     return out
 
 
