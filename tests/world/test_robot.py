@@ -25,7 +25,7 @@ def test_it_turns_in_place():
     assert 1.0 < robot.yaw < 1.6
 
 
-@pytest.mark.parametrize("degrees", [15.0, 28.0])
+@pytest.mark.parametrize("degrees", [15.0, 26.0])
 def test_it_climbs_a_ramp_onto_the_platform(degrees):
     scene = ramp_to_platform(degrees)
     sim = Simulator(scene)

@@ -7,6 +7,7 @@ a crowded request fails with a clear :class:`SpecError` instead of looping.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import replace
 
@@ -18,6 +19,7 @@ from toolwise.world.scene import SceneSpec
 
 MAX_TRIES = 200
 CLEARANCE = 0.08  # m kept free around every placed object, so the robot can get at it
+ROBOT_CLEARANCE = 0.55  # m from the robot's start to any placed object's nearest corner
 
 
 def place_all(
@@ -43,6 +45,8 @@ def place_all(
             y = float(rng.uniform(region[2], region[3]))
             yaw = float(rng.uniform(-np.pi, np.pi))
             candidate = replace(obj, x=x, y=y, yaw=yaw)
+            if _too_close_to_start(candidate, make(tuple(placed))):
+                continue
             padded = replace(
                 candidate, length=obj.length + 2 * CLEARANCE, width=obj.width + 2 * CLEARANCE
             )
@@ -59,3 +63,10 @@ def place_all(
                 value=obj.name,
             )
     return make(tuple(placed))
+
+
+def _too_close_to_start(obj: ObjectSpec, scene: SceneSpec) -> bool:
+    """Keep a free circle around the robot's start, wide enough to turn in."""
+    reach = math.hypot(obj.length, obj.width) / 2
+    gap = math.hypot(obj.x - scene.robot.x, obj.y - scene.robot.y) - reach
+    return gap < ROBOT_CLEARANCE

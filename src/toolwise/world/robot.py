@@ -10,9 +10,9 @@ The caster is a frictionless sphere; its ``priority`` makes that hold against
 the floor, since MuJoCo otherwise takes the larger friction of the two geoms.
 
 Measured in this model (``tests/world/test_robot.py``): driving at 0.25 m/s
-with the lift raised, it climbs a ramp of up to 28 degrees onto a platform
-0.15 m high and fails at 30 degrees, with wheels of friction 2.0 and at most
-10 N m of torque each.
+with the lift raised, it climbs a ramp of up to 26 degrees onto a platform
+0.15 m high; from 27 to 29 degrees it sometimes stalls at the crest, and at
+30 degrees it fails. Wheels have friction 2.0 and at most 10 N m of torque.
 """
 
 from __future__ import annotations
@@ -22,8 +22,10 @@ from dataclasses import dataclass
 WHEEL_RADIUS = 0.08  # m
 AXLE_LENGTH = 0.34  # m, between the wheels' contact points
 LIFT_RANGE = (0.0, 0.3)  # m, height of the fingers' base above the floor
-FINGER_TRAVEL = 0.06  # m each finger moves in from fully open
-FINGER_HALF_GAP = 0.052  # m, half the gap between the open fingers' inner faces
+FINGER_Y = 0.075  # m, each open finger's centre off the robot's axis
+FINGER_HALF_THICKNESS = 0.008  # m
+FINGER_TRAVEL = 0.075  # m each finger moves in from fully open
+FINGER_HALF_GAP = FINGER_Y - FINGER_HALF_THICKNESS  # m, half the open gap (13.4 cm in all)
 CHASSIS_HALF = (0.2, 0.15, 0.06)
 CHASSIS_X = -0.08  # m, chassis centre behind the axle
 GRIPPER_X = 0.15  # m, the lift's position ahead of the axle
@@ -102,16 +104,16 @@ def robot_body(spec: RobotSpec) -> str:
                damping="5"/>
         <geom name="{n}_palm" type="box" size="0.02 0.11 0.02" pos="0 0 {PALM_Z}" mass="0.3"
               rgba=".3 .3 .3 1"/>
-        <body name="{n}_finger_l" pos="0.06 0.06 {FINGER_Z}">
+        <body name="{n}_finger_l" pos="0.06 {FINGER_Y} {FINGER_Z}">
           <joint name="{n}_finger_l" type="slide" axis="0 1 0" range="-{FINGER_TRAVEL} 0"
                  damping="2"/>
-          <geom name="{n}_finger_l" type="box" size="0.05 0.008 0.02" mass="0.05"
+          <geom name="{n}_finger_l" type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
                 friction="1.5 0.02 0.001" rgba=".65 .65 .65 1"/>
         </body>
-        <body name="{n}_finger_r" pos="0.06 -0.06 {FINGER_Z}">
+        <body name="{n}_finger_r" pos="0.06 {-FINGER_Y} {FINGER_Z}">
           <joint name="{n}_finger_r" type="slide" axis="0 1 0" range="0 {FINGER_TRAVEL}"
                  damping="2"/>
-          <geom name="{n}_finger_r" type="box" size="0.05 0.008 0.02" mass="0.05"
+          <geom name="{n}_finger_r" type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
                 friction="1.5 0.02 0.001" rgba=".65 .65 .65 1"/>
         </body>
       </body>

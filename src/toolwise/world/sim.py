@@ -46,6 +46,7 @@ class SimConfig:
     gps_sigma: float = 0.0
     yaw_sigma: float = 0.0
     seed: int | None = 0
+    slipping_grasps: int = 0  # a fault to inject: the first N grasps do not take hold
 
 
 class Simulator:
@@ -92,6 +93,8 @@ class Simulator:
             if o.movable
         }
         self._closed = False
+        self._slips_left = config.slipping_grasps
+        self._slipping = False
         self._clock = 0.0
         self._bad_qacc = 0
         self.held: str | None = None
@@ -127,9 +130,11 @@ class Simulator:
         travel = FINGER_TRAVEL if closed else 0.0
         self.data.ctrl[self._act["finger_l"]] = -travel
         self.data.ctrl[self._act["finger_r"]] = travel
-        if not closed and self.held is not None:
-            self.data.eq_active[self._welds[self.held]] = 0
-            self.held = None
+        if not closed:
+            self._slipping = False
+            if self.held is not None:
+                self.data.eq_active[self._welds[self.held]] = 0
+                self.held = None
 
     def advance(self, duration: float) -> PrimitiveState:
         # Count steps against the commanded clock, so that durations which are
@@ -224,7 +229,11 @@ class Simulator:
                         touched.setdefault(owner, set()).add(finger)
         for obj, fingers in sorted(touched.items()):
             if len(fingers) == 2:
-                self._engage(obj)
+                if self._slips_left > 0:
+                    self._slips_left -= 1
+                    self._slipping = True
+                if not self._slipping:
+                    self._engage(obj)
                 return
 
     def _engage(self, obj: str) -> None:

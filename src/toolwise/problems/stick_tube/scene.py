@@ -38,7 +38,7 @@ def make_scene(seed: int = 0, n_sticks: int = 4) -> SceneSpec:
                 0.0,
                 0.0,
                 length=round(float(rng.uniform(0.25, 1.0)), 3),
-                width=round(float(rng.uniform(0.02, 0.1)), 3),
+                width=round(float(rng.uniform(0.02, 0.09)), 3),
                 height=0.03,
                 colour=colour,
             )

@@ -1,0 +1,378 @@
+"""The robot's hand-coded behaviours, each with its STRIPS model.
+
+* ``goto``: plan a path of primitives with the RRT, run it, and replan from
+  the observed pose whenever the robot drifts from the plan.
+* ``pickup(Obj)``: go to a pose in front of the object's grip point, steer
+  the last centimetres with feedback, close the gripper and lift. A grasp
+  that does not hold is retried from a fresh approach, up to a bound.
+* ``drop(Obj)``: lower the lift, open the gripper and back away.
+
+Behaviours are registered in :data:`BEHAVIOURS` by the name of the action
+they carry out. They never include a tool behaviour (pushing a reward out of
+a tube, pushing a ramp, climbing, carrying on a tray): those are what the
+robot learns.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.core.logic import Atom, Var
+from toolwise.core.syntax import parse_atom, parse_conditions
+from toolwise.executor.drive import pose_of, run_primitive, steer_to
+from toolwise.executor.worldmodel import holding_footprint, workspace
+from toolwise.motion.geometry import Workspace
+from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
+from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
+from toolwise.strips.model import ActionModel, Parameter
+from toolwise.world.interface import RobotInterface
+from toolwise.world.objects import Kind
+from toolwise.world.robot import GRIPPER_X
+from toolwise.world.scene import SceneSpec
+
+GRASPABLE = (Kind.BOX, Kind.STICK)
+STICK_END_X = 0.19  # m ahead of the robot's origin, where a stick's end sits in a grip
+BOX_CENTRE_X = GRIPPER_X + 0.06  # m, a box centred between the fingers
+APPROACH_M = 0.3  # m back from the grasp pose, where the final straight approach starts
+SETTLED_M = 0.02  # m off the grasp pose that still closes on the object (fingers 13.4 cm apart)
+
+
+@dataclass(frozen=True, slots=True)
+class BehaviourConfig:
+    """Budgets and tolerances of the behaviours."""
+
+    rrt: RRTConfig = RRTConfig(time_s=1.0)
+    replan_drift_m: float = 0.12
+    max_replans: int = 8
+    max_grasp_tries: int = 3
+    carry_lift: float = 0.1
+    # The RRT only has to get near; the feedback controller does the rest.
+    goal_tolerance_m: float = 0.15
+
+
+@dataclass
+class Context:
+    """What a behaviour works with: the robot, the scene and its motion model."""
+
+    robot: RobotInterface
+    scene: SceneSpec
+    primitives: tuple[CalibratedPrimitive, ...]
+    rng: np.random.Generator
+    config: BehaviourConfig = field(default_factory=BehaviourConfig)
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """How a behaviour ended: success, the reason if not, and what it took."""
+
+    success: bool
+    reason: str = ""
+    replans: int = 0
+    retries: int = 0
+
+
+def _model(name: str, params: str, pre: str, add: str, delete: str, free: str = "") -> ActionModel:
+    def typed(text: str) -> tuple[Parameter, ...]:
+        out = []
+        for item in filter(None, (p.strip() for p in text.split(","))):
+            var, _, typ = item.partition(" - ")
+            out.append(Parameter(Var(var.strip()), typ.strip() or "object"))
+        return tuple(out)
+
+    def atoms(text: str) -> tuple[Atom, ...]:
+        return tuple(parse_atom(a.strip()) for a in text.split(";") if a.strip())
+
+    return ActionModel(
+        name, typed(params), parse_conditions(pre), atoms(add), atoms(delete), typed(free)
+    )
+
+
+PICKUP_MODEL = _model(
+    "pickup",
+    "Obj - item",
+    "empty(gripper), not in(Obj,Tube)",
+    "holding(robot,Obj)",
+    "empty(gripper)",
+    free="Tube - tube",
+)
+DROP_MODEL = _model(
+    "drop", "Obj - item", "holding(robot,Obj)", "empty(gripper)", "holding(robot,Obj)"
+)
+
+
+# -- goto --------------------------------------------------------------------
+
+
+def uniform_sampler(
+    bounds: tuple[float, float, float, float],
+) -> Callable[[np.random.Generator], Pose]:
+    """Return a sampler of poses uniform over ``bounds`` and every heading."""
+    x0, x1, y0, y1 = bounds
+
+    def sample(rng: np.random.Generator) -> Pose:
+        return (
+            float(rng.uniform(x0, x1)),
+            float(rng.uniform(y0, y1)),
+            float(rng.uniform(-math.pi, math.pi)),
+        )
+
+    return sample
+
+
+def goto(ctx: Context, goal: PoseGoal, ignore: tuple[str, ...] = ()) -> Outcome:
+    """Drive into ``goal`` along RRT paths, replanning when the robot drifts."""
+    cfg = ctx.config
+    replans = 0
+    while True:
+        state = ctx.robot.observe()
+        pose = pose_of(state, ctx.scene.robot.name)
+        if bool(goal.reached(np.array(pose))):
+            return Outcome(True, replans=replans)
+        space = workspace(ctx.scene, state, ignore, holding_footprint(ctx.scene, state))
+        if not space.clearance_ok(*pose):
+            low = [r.name for r in space.obstacles if _is_low(ctx.scene, r.name)]
+            if not (_escape(ctx, space, pose) or _escape(ctx, space.without(low), pose)):
+                return Outcome(False, "boxed in: no primitive leads to a free pose", replans)
+            replans += 1
+            continue
+        sample = uniform_sampler(space.bounds)
+        try:
+            plan = plan_rrt(pose, goal, ctx.primitives, space.valid, sample, ctx.rng, cfg.rrt)
+        except (PlanningFailure, PlanningTimeout) as exc:
+            return Outcome(False, f"no path to ({goal.x:.2f}, {goal.y:.2f}): {exc}", replans)
+        by_name = {p.name: p.primitive for p in ctx.primitives}
+        drifted = False
+        for name, expected in zip(plan.primitives, plan.poses[1:], strict=True):
+            state = run_primitive(ctx.robot, by_name[name])
+            x, y, _ = pose_of(state, ctx.scene.robot.name)
+            if math.hypot(x - expected[0], y - expected[1]) > cfg.replan_drift_m:
+                drifted = True
+                break
+        if not drifted:
+            final = pose_of(ctx.robot.observe(), ctx.scene.robot.name)
+            if bool(goal.reached(np.array(final))):
+                return Outcome(True, replans=replans)
+        replans += 1
+        if replans > cfg.max_replans:
+            return Outcome(False, f"still off the path after {cfg.max_replans} replans", replans)
+
+
+LOW_OBJECT_M = 0.05  # m; the robot can drive off objects this low (a stick lying flat)
+
+
+def _is_low(scene: SceneSpec, part: str) -> bool:
+    return scene.object(part.split("#")[0]).height <= LOW_OBJECT_M
+
+
+def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
+    """From a pose too close to something, run one primitive that ends clear of it.
+
+    Reversing is tried first: a robot is usually too close to what is ahead.
+    """
+    order = sorted(ctx.primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
+    for prim in order:
+        end = compose(pose, prim.mean)
+        if space.clearance_ok(*end):
+            run_primitive(ctx.robot, prim.primitive)
+            return True
+    return False
+
+
+# -- pickup and drop -----------------------------------------------------------
+
+
+def grasp_poses(ctx: Context, obj: str) -> list[Pose]:
+    """Return robot poses that put ``obj`` between the fingers, nearest first."""
+    spec = ctx.scene.object(obj)
+    state = ctx.robot.observe()
+    body = state.body(obj)
+    robot = pose_of(state, ctx.scene.robot.name)
+    poses: list[Pose] = []
+    if spec.kind is Kind.STICK:
+        for sign in (1.0, -1.0):
+            # Approach an end along the stick: u points from that end into the stick.
+            ux, uy = -sign * math.cos(body.yaw), -sign * math.sin(body.yaw)
+            ex = body.x + sign * math.cos(body.yaw) * spec.length / 2
+            ey = body.y + sign * math.sin(body.yaw) * spec.length / 2
+            poses.append((ex - STICK_END_X * ux, ey - STICK_END_X * uy, math.atan2(uy, ux)))
+    else:
+        for k in range(4):
+            heading = wrap(body.yaw + k * math.pi / 2)
+            poses.append(
+                (
+                    body.x - BOX_CENTRE_X * math.cos(heading),
+                    body.y - BOX_CENTRE_X * math.sin(heading),
+                    heading,
+                )
+            )
+    return sorted(poses, key=lambda p: math.hypot(p[0] - robot[0], p[1] - robot[1]))
+
+
+def pickup(ctx: Context, obj: str) -> Outcome:
+    """Grasp ``obj`` and lift it; retry a grasp that does not hold."""
+    spec = ctx.scene.object(obj)
+    if spec.kind not in GRASPABLE:
+        return Outcome(False, f"cannot grasp {obj}: a {spec.kind.value} does not fit the gripper")
+    if ctx.robot.observe().gripper.held is not None:
+        return Outcome(False, "the gripper is not empty")
+    replans = 0
+    for attempt in range(ctx.config.max_grasp_tries):
+        ctx.robot.set_gripper(closed=False)
+        ctx.robot.set_lift(0.0)
+        outcome = _approach(ctx, obj)
+        replans += outcome.replans
+        if not outcome.success:
+            if attempt + 1 == ctx.config.max_grasp_tries:
+                return Outcome(False, outcome.reason, replans, attempt)
+            continue
+        ctx.robot.set_gripper(closed=True)
+        ctx.robot.advance(0.4)
+        state = ctx.robot.observe()
+        if state.gripper.held == obj:
+            ctx.robot.set_lift(ctx.config.carry_lift)
+            ctx.robot.advance(0.6)
+            return Outcome(True, replans=replans, retries=attempt)
+        ctx.robot.set_gripper(closed=False)
+        _back_off(ctx)
+    return Outcome(
+        False,
+        f"the grasp of {obj} did not hold after {ctx.config.max_grasp_tries} tries",
+        replans,
+        ctx.config.max_grasp_tries,
+    )
+
+
+def _approach(ctx: Context, obj: str) -> Outcome:
+    """Reach a grasp pose of ``obj``: RRT to a pre-grasp pose, then straight in.
+
+    The pre-grasp pose is ``APPROACH_M`` back along the approach, or nearer or
+    further when that is blocked; as a last resort one that only low objects
+    (sticks lying flat, which the robot can push or drive over) are in the way of.
+    """
+    reasons = []
+    state = ctx.robot.observe()
+    full = workspace(ctx.scene, state)
+    low = [r.name for r in full.obstacles if _is_low(ctx.scene, r.name)]
+    choices: list[tuple[Pose, Pose, Workspace, tuple[str, ...]]] = [
+        (grasp, back, full, ())
+        for grasp in grasp_poses(ctx, obj)[:2]
+        for back in _pre_grasps(grasp)
+    ]
+    choices += [
+        (grasp, back, full.without(low), tuple(sorted({n.split("#")[0] for n in low})))
+        for grasp in grasp_poses(ctx, obj)[:2]
+        for back in _pre_grasps(grasp)
+    ]
+    tried = 0
+    for grasp, back, space, ignore in choices:
+        if not space.clearance_ok(*back):
+            continue
+        tried += 1
+        if tried > 2:
+            break
+        # Plan to the position only: the controller turns and aligns the last
+        # stretch (heading-constrained RRT goals cost ten times more to reach).
+        moved = goto(
+            ctx, PoseGoal(back[0], back[1], None, ctx.config.goal_tolerance_m), ignore=ignore
+        )
+        if not moved.success:
+            reasons.append(moved.reason)
+            continue
+        steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0)
+        arrived, _ = steer_to(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
+        if arrived and _settle_on(ctx, obj, grasp):
+            return Outcome(True, replans=moved.replans)
+        reasons.append("could not steer onto the grasp pose")
+    if not tried:
+        reasons.append("no free approach")
+    return Outcome(False, f"cannot reach {obj}: " + "; ".join(reasons))
+
+
+def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> bool:
+    """Close the loop on the object: check the grip against where it is now.
+
+    Objects get nudged on the way in. The grasp pose nearest the one planned
+    is recomputed from the object's observed pose; if the robot is off it, it
+    backs straight out and comes straight in again (turning with the fingers
+    around the object would shove it aside).
+    """
+    for _ in range(corrections):
+        current = min(
+            grasp_poses(ctx, obj),
+            key=lambda g: (
+                math.hypot(g[0] - planned[0], g[1] - planned[1]) + abs(wrap(g[2] - planned[2]))
+            ),
+        )
+        robot = pose_of(ctx.robot.observe(), ctx.scene.robot.name)
+        error = relative(robot, current)
+        # Along the axis the fingers allow the grip point from 4 cm short of the
+        # planned pose to 5 cm past it; across, SETTLED_M either way.
+        if abs(error.dy) < SETTLED_M and abs(error.dtheta) < 0.08 and -0.05 < error.dx < 0.04:
+            return True
+        back = (
+            current[0] - APPROACH_M * math.cos(current[2]),
+            current[1] - APPROACH_M * math.sin(current[2]),
+            current[2],
+        )
+        _back_off(ctx, APPROACH_M * 0.8)
+        steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0)
+        arrived, _ = steer_to(
+            ctx.robot, current, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0
+        )
+        if not arrived:
+            return False
+        planned = current
+    return False
+
+
+def _behind(robot: Pose, target: Pose) -> bool:
+    """Return whether ``target`` lies behind the robot (so it should back up to it)."""
+    dx, dy = target[0] - robot[0], target[1] - robot[1]
+    return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < 0
+
+
+def _pre_grasps(grasp: Pose) -> list[Pose]:
+    out = []
+    for distance in (APPROACH_M, APPROACH_M * 0.7, APPROACH_M * 1.5):
+        out.append(
+            (
+                grasp[0] - distance * math.cos(grasp[2]),
+                grasp[1] - distance * math.sin(grasp[2]),
+                grasp[2],
+            )
+        )
+    return out
+
+
+def _back_off(ctx: Context, distance: float = 0.25) -> None:
+    x, y, th = pose_of(ctx.robot.observe(), ctx.scene.robot.name)
+    target = (x - distance * math.cos(th), y - distance * math.sin(th), th)
+    steer_to(ctx.robot, target, tolerance_m=0.03, tolerance_rad=0.2, timeout_s=4.0, reverse=True)
+
+
+def drop(ctx: Context, obj: str) -> Outcome:
+    """Put ``obj`` down where the robot stands and back away from it."""
+    if ctx.robot.observe().gripper.held != obj:
+        return Outcome(False, f"not holding {obj}")
+    ctx.robot.set_lift(0.0)
+    ctx.robot.advance(0.6)
+    ctx.robot.set_gripper(closed=False)
+    ctx.robot.advance(0.5)
+    _back_off(ctx)
+    if ctx.robot.observe().gripper.held is not None:
+        return Outcome(False, f"{obj} is still held")
+    return Outcome(True)
+
+
+Behaviour = Callable[..., Outcome]
+
+# action name -> (its STRIPS model, the behaviour that carries it out)
+BEHAVIOURS: dict[str, tuple[ActionModel, Behaviour]] = {
+    "pickup": (PICKUP_MODEL, pickup),
+    "drop": (DROP_MODEL, drop),
+}

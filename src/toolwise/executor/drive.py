@@ -1,0 +1,81 @@
+"""Low-level driving: run a primitive, and steer to a pose with feedback.
+
+These are the only functions that send motion commands; behaviours are built
+from them. They speak to the robot through :class:`RobotInterface` alone.
+"""
+
+from __future__ import annotations
+
+import math
+
+from toolwise.core.primitive import PrimitiveState
+from toolwise.motion.primitives import STOP_S, Pose, Primitive, wrap
+from toolwise.world.interface import RobotInterface
+
+MAX_V = 0.25  # m/s of the feedback controller
+MAX_OMEGA = 1.2  # rad/s
+REALIGN = 4.0  # leave the turning phase only past this many position tolerances
+
+
+def pose_of(state: PrimitiveState, name: str) -> Pose:
+    """Return the floor pose (x, y, heading) of a body."""
+    body = state.body(name)
+    return (body.x, body.y, body.yaw)
+
+
+def run_primitive(robot: RobotInterface, primitive: Primitive) -> PrimitiveState:
+    """Run one primitive: the command for its duration, then stand still."""
+    robot.drive(primitive.v, primitive.omega)
+    robot.advance(primitive.duration)
+    robot.drive(0.0, 0.0)
+    return robot.advance(STOP_S)
+
+
+def steer_to(
+    robot: RobotInterface,
+    target: Pose,
+    *,
+    name: str = "robot",
+    tolerance_m: float = 0.01,
+    tolerance_rad: float = 0.03,
+    timeout_s: float = 10.0,
+    reverse: bool = False,
+    control_dt: float = 0.05,
+) -> tuple[bool, PrimitiveState]:
+    """Drive to ``target`` with a feedback controller; return (arrived, last state).
+
+    A proportional controller on distance and bearing (forward, or backward
+    with ``reverse``), then on heading once the position is reached: the last
+    centimetres that primitives are too coarse for.
+    """
+    state = robot.observe()
+    waited = 0.0
+    aligning = False
+    while waited < timeout_s:
+        x, y, th = pose_of(state, name)
+        dx, dy = target[0] - x, target[1] - y
+        distance = math.hypot(dx, dy)
+        # Hysteresis: once in position, keep turning unless the turn itself has
+        # carried the robot well away (turning on the spot drifts a little).
+        aligning = distance < (REALIGN * tolerance_m if aligning else tolerance_m)
+        if aligning:
+            turn = wrap(target[2] - th)
+            if abs(turn) < tolerance_rad:
+                robot.drive(0.0, 0.0)
+                return True, robot.advance(control_dt)
+            v, omega = 0.0, _clip(2.5 * turn, MAX_OMEGA)
+        else:
+            bearing = math.atan2(dy, dx) + (math.pi if reverse else 0.0)
+            error = wrap(bearing - th)
+            ahead = distance * math.cos(error) * (-1 if reverse else 1)
+            v = _clip(1.5 * ahead, MAX_V) if abs(error) < 0.6 else 0.0
+            omega = _clip(3.0 * error, MAX_OMEGA)
+        robot.drive(v, omega)
+        state = robot.advance(control_dt)
+        waited += control_dt
+    robot.drive(0.0, 0.0)
+    return False, robot.advance(control_dt)
+
+
+def _clip(value: float, limit: float) -> float:
+    return max(-limit, min(limit, value))

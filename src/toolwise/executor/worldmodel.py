@@ -1,0 +1,66 @@
+"""The robot's 2-D model of the world for motion planning.
+
+Turns a scene and an observed primitive state into a
+:class:`~toolwise.motion.geometry.Workspace`: every solid part of every
+object, at its observed pose, is an oriented rectangle. Objects the robot is
+about to grasp or is holding are left out, and so are parts too high to hit.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from toolwise.core.primitive import PrimitiveState
+from toolwise.motion.geometry import ROBOT_FOOTPRINT, Footprint, Rect, Workspace
+from toolwise.world.objects import Kind
+from toolwise.world.robot import GRIPPER_X
+from toolwise.world.scene import SceneSpec
+
+CLEAR_HEIGHT = 0.3  # m; parts wholly above this do not block the robot
+MARGIN = 0.1  # m kept clear of the arena's edge
+
+
+def workspace(
+    scene: SceneSpec,
+    state: PrimitiveState,
+    ignore: Iterable[str] = (),
+    footprint: Footprint = ROBOT_FOOTPRINT,
+) -> Workspace:
+    """Return the obstacles of ``scene`` as observed in ``state``, minus ``ignore``."""
+    skip = set(ignore)
+    if state.gripper.held is not None:
+        skip.add(state.gripper.held)
+    rects = []
+    for obj in scene.objects:
+        if obj.name in skip or obj.kind is Kind.TRAY and obj.rim == 0:
+            continue
+        body = state.body(obj.name)
+        c, s = math.cos(body.yaw), math.sin(body.yaw)
+        for i, part in enumerate(obj.parts()):
+            if body.z + part.z - part.half[2] > CLEAR_HEIGHT:
+                continue
+            rects.append(
+                Rect(
+                    f"{obj.name}#{i}",
+                    body.x + c * part.x - s * part.y,
+                    body.y + s * part.x + c * part.y,
+                    body.yaw,
+                    part.half[0],
+                    part.half[1],
+                )
+            )
+    a = scene.arena - MARGIN
+    return Workspace(rects, (-a, a, -a, a), footprint)
+
+
+def holding_footprint(scene: SceneSpec, state: PrimitiveState) -> Footprint:
+    """Return the robot's footprint with whatever it holds, held straight ahead."""
+    held = state.gripper.held
+    if held is None:
+        return ROBOT_FOOTPRINT
+    spec = scene.object(held)
+    robot, obj = state.body(scene.robot.name), state.body(held)
+    reach = math.hypot(obj.x - robot.x, obj.y - robot.y) + spec.length / 2
+    start = max(GRIPPER_X, reach - spec.length)
+    return ROBOT_FOOTPRINT.with_tool(spec.length, spec.width, start)
