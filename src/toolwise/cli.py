@@ -20,6 +20,7 @@ from toolwise.core.errors import InputError, ToolwiseError
 COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "show what toolwise can do on the stick-and-tube problem"),
     "plan": ("plan", "plan with a PDDL domain and problem"),
+    "execute": ("execute", "plan with the a-priori actions and carry the plan out"),
     "problems": ("problems", "list the built-in problems and their scenes"),
     "render": ("render", "render a scene to a picture or a short video"),
     "bench": ("bench", "run a benchmark and print ratios against its peers"),

@@ -24,7 +24,7 @@ import numpy as np
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Atom, Var
 from toolwise.core.syntax import parse_atom, parse_conditions
-from toolwise.executor.drive import pose_of, run_primitive, steer_to
+from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.geometry import Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
@@ -189,7 +189,7 @@ def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
 def grasp_poses(ctx: Context, obj: str) -> list[Pose]:
     """Return robot poses that put ``obj`` between the fingers, nearest first."""
     spec = ctx.scene.object(obj)
-    state = ctx.robot.observe()
+    state = averaged(ctx.robot)
     body = state.body(obj)
     robot = pose_of(state, ctx.scene.robot.name)
     poses: list[Pose] = []
@@ -308,7 +308,7 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
                 math.hypot(g[0] - planned[0], g[1] - planned[1]) + abs(wrap(g[2] - planned[2]))
             ),
         )
-        robot = pose_of(ctx.robot.observe(), ctx.scene.robot.name)
+        robot = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
         error = relative(robot, current)
         # Along the axis the fingers allow the grip point from 4 cm short of the
         # planned pose to 5 cm past it; across, SETTLED_M either way.

@@ -8,13 +8,51 @@ from __future__ import annotations
 
 import math
 
-from toolwise.core.primitive import PrimitiveState
+from toolwise.core.primitive import BodyState, PrimitiveState
 from toolwise.motion.primitives import STOP_S, Pose, Primitive, wrap
 from toolwise.world.interface import RobotInterface
 
 MAX_V = 0.25  # m/s of the feedback controller
 MAX_OMEGA = 1.2  # rad/s
 REALIGN = 4.0  # leave the turning phase only past this many position tolerances
+GAIN = 0.3  # share of (reading - prediction) the pose estimate takes each control step
+
+
+READINGS = 8  # position readings averaged when precision matters
+
+
+def averaged(robot: RobotInterface, readings: int = READINGS) -> PrimitiveState:
+    """Return one observation whose floor poses average several readings.
+
+    With noisy positioning (the paper's robot had a noisy GPS) the last
+    centimetres need better than one reading; averaging eight cuts the noise
+    by a factor of almost three. Headings are averaged as angles.
+    """
+    states = [robot.observe() for _ in range(readings)]
+    if readings == 1:
+        return states[0]
+    bodies = []
+    for i, body in enumerate(states[0].bodies):
+        xs = [s.bodies[i].x for s in states]
+        ys = [s.bodies[i].y for s in states]
+        yaw = math.atan2(
+            sum(math.sin(s.bodies[i].yaw) for s in states),
+            sum(math.cos(s.bodies[i].yaw) for s in states),
+        )
+        turn = wrap(yaw - body.yaw)
+        c, s_ = math.cos(turn / 2), math.sin(turn / 2)
+        w, x, y, z = body.quaternion
+        quat = (c * w - s_ * z, c * x - s_ * y, c * y + s_ * x, c * z + s_ * w)
+        bodies.append(
+            BodyState(
+                body.name,
+                (sum(xs) / readings, sum(ys) / readings, body.z),
+                quat,
+                body.linear_velocity,
+                body.angular_velocity,
+            )
+        )
+    return PrimitiveState(states[0].time, tuple(bodies), states[0].gripper, states[0].contacts)
 
 
 def pose_of(state: PrimitiveState, name: str) -> Pose:
@@ -48,11 +86,12 @@ def steer_to(
     with ``reverse``), then on heading once the position is reached: the last
     centimetres that primitives are too coarse for.
     """
-    state = robot.observe()
+    state = averaged(robot)
+    estimate = pose_of(state, name)
     waited = 0.0
     aligning = False
     while waited < timeout_s:
-        x, y, th = pose_of(state, name)
+        x, y, th = estimate
         dx, dy = target[0] - x, target[1] - y
         distance = math.hypot(dx, dy)
         # Hysteresis: once in position, keep turning unless the turn itself has
@@ -71,10 +110,29 @@ def steer_to(
             v = _clip(1.5 * ahead, MAX_V) if abs(error) < 0.6 else 0.0
             omega = _clip(3.0 * error, MAX_OMEGA)
         robot.drive(v, omega)
-        state = robot.advance(control_dt)
+        robot.advance(control_dt)
+        state = averaged(robot)
+        estimate = _fuse(estimate, v, omega, control_dt, pose_of(state, name))
         waited += control_dt
     robot.drive(0.0, 0.0)
     return False, robot.advance(control_dt)
+
+
+def _fuse(estimate: Pose, v: float, omega: float, dt: float, measured: Pose) -> Pose:
+    """Predict the pose from the command, then move it toward the measurement.
+
+    A complementary filter: odometry is smooth but drifts, positioning is
+    noisy but does not drift; ``GAIN`` of the difference is trusted each step.
+    """
+    x, y, th = estimate
+    x += v * dt * math.cos(th)
+    y += v * dt * math.sin(th)
+    th = wrap(th + omega * dt)
+    return (
+        x + GAIN * (measured[0] - x),
+        y + GAIN * (measured[1] - y),
+        wrap(th + GAIN * wrap(measured[2] - th)),
+    )
 
 
 def _clip(value: float, limit: float) -> float:

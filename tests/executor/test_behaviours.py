@@ -1,0 +1,81 @@
+"""Calibration, pickup and drop in the simulator, and the faults they survive."""
+
+import math
+
+import numpy as np
+import pytest
+
+from toolwise.executor.behaviours import Context, drop, pickup
+from toolwise.executor.calibration import calibrate, default_primitives
+from toolwise.motion.primitives import ROBOT_PRIMITIVES, kinematic
+from toolwise.problems import make_scene
+from toolwise.world.sim import SimConfig, Simulator
+
+
+def test_each_primitive_is_calibrated_against_the_simulator():
+    measured = {c.name: c for c in calibrate(repeats=3)}
+    assert set(measured) == {p.name for p in ROBOT_PRIMITIVES}
+    for prim in ROBOT_PRIMITIVES:
+        c, model = measured[prim.name], kinematic(prim)
+        assert c.samples == 3
+        # Same direction as the model, within 40 % of its size, and repeatable.
+        assert math.copysign(1, c.mean.dx) == math.copysign(1, model.dx) or abs(model.dx) < 1e-6
+        assert abs(c.mean.dtheta - model.dtheta) <= 0.4 * abs(model.dtheta) + 0.02
+        assert c.std.dx < 0.02 and c.std.dtheta < 0.08
+
+
+def run_pickup_and_drop(problem, seed, obj, config=None):
+    scene = make_scene(problem, seed)
+    sim = Simulator(scene, config or SimConfig(seed=seed))
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
+    picked = pickup(ctx, obj)
+    held = sim.observe().gripper.held
+    dropped = drop(ctx, obj) if picked.success else None
+    return picked, held, dropped, sim
+
+
+@pytest.mark.parametrize(
+    "problem,obj,seed",
+    [
+        ("stick-tube", "stick1", 1),
+        ("stick-tube", "stick3", 2),
+        ("tray", "item1", 1),
+        ("tray", "item4", 3),
+    ],
+)
+def test_pickup_and_drop(problem, obj, seed):
+    picked, held, dropped, sim = run_pickup_and_drop(problem, seed, obj)
+    assert picked.success, picked.reason
+    assert held == obj
+    assert dropped.success and sim.observe().gripper.held is None
+    assert sim.observe().body(obj).z < 0.02, "dropped onto the floor"
+
+
+def test_the_reward_once_out_of_the_tube_can_be_picked_up():
+    scene = make_scene("stick-tube", 4)
+    sim = Simulator(scene)
+    sim.place("reward", 1.6, 0.9)  # pushed out of the tube's end
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(4))
+    assert pickup(ctx, "reward").success
+
+
+def test_ramps_and_trays_do_not_fit_the_gripper():
+    for problem, obj in (("ramp", "ramp1"), ("tray", "tray1")):
+        scene = make_scene(problem, 0)
+        ctx = Context(Simulator(scene), scene, default_primitives(), np.random.default_rng(0))
+        outcome = pickup(ctx, obj)
+        assert not outcome.success and "does not fit the gripper" in outcome.reason
+
+
+def test_a_grasp_that_fails_the_first_time_is_retried():
+    picked, held, _, _ = run_pickup_and_drop(
+        "stick-tube", 1, "stick1", SimConfig(slipping_grasps=1)
+    )
+    assert picked.success and picked.retries == 1 and held == "stick1"
+
+
+def test_pickup_copes_with_one_centimetre_of_positioning_noise():
+    picked, held, dropped, _ = run_pickup_and_drop(
+        "stick-tube", 2, "stick2", SimConfig(gps_sigma=0.01, seed=2)
+    )
+    assert picked.success and held == "stick2" and dropped.success
