@@ -43,3 +43,21 @@ def test_sim_benchmark_reports_real_time_factors():
         assert row["sim_time_s"] == 10.0 and row["headless_real_time_factor"] > 1.0
     assert report["target"]["min_headless_real_time_factor"] == 100.0
     assert "real time" in render_table(report)
+
+
+def test_rrt_benchmark_reports_median_and_p95():
+    from toolwise.bench.rrt import run_benchmark as run_rrt
+
+    report = run_rrt(instances=1, goals=3)
+    for row in report["scenes"]:
+        assert row["tasks"] == 3 and row["median_s"] > 0 and row["p95_s"] >= row["median_s"]
+    assert report["target"]["max_median_s"] == 0.020
+
+
+def test_executor_benchmark_reports_success_rates():
+    from toolwise.bench.executor import run_benchmark as run_executor
+
+    report = run_executor(placements=2)
+    assert {r["kind"] for r in report["kinds"]} == {"stick", "box"}
+    for row in report["kinds"]:
+        assert 0.0 <= row["success_rate"] <= 1.0 and row["real_time_factor"] > 1.0

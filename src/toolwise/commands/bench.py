@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from typing import Any
 
 from toolwise.core.errors import InputError
 
-BENCHMARKS = ("plan", "sim")
+BENCHMARKS = ("plan", "sim", "rrt", "executor")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -38,23 +39,23 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
-    if name == "sim":
-        from toolwise.bench import sim
+    if name == "plan":
+        from toolwise.bench import plan
 
-        report = _with_progress(lambda say: sim.run_benchmark(progress=say), args.quiet, total=3)
+        config = plan.BenchConfig(repeats=args.repeats)
+        report: dict[str, Any] = _with_progress(
+            lambda say: plan.run_benchmark(config, say), args.quiet, total=len(config.sizes) + 2
+        )
         if not args.json:
-            print(sim.render_table(report))
+            print(plan.render_table(report))
         return report
-    from toolwise.bench import plan
-
-    if name != "plan":
+    if name not in BENCHMARKS:
         raise InputError(f"unknown benchmark {name!r}")
-    config = plan.BenchConfig(repeats=args.repeats)
-    report = _with_progress(
-        lambda say: plan.run_benchmark(config, say), args.quiet, total=len(config.sizes) + 2
-    )
+    module = importlib.import_module(f"toolwise.bench.{name}")
+    total = 100 if name == "executor" else 3
+    report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
     if not args.json:
-        print(plan.render_table(report))
+        print(module.render_table(report))
     return report
 
 
