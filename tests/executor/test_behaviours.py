@@ -79,3 +79,36 @@ def test_pickup_copes_with_one_centimetre_of_positioning_noise():
         "stick-tube", 2, "stick2", SimConfig(gps_sigma=0.01, seed=2)
     )
     assert picked.success and held == "stick2" and dropped.success
+
+
+def test_goto_an_object_and_a_room():
+    from toolwise.executor.behaviours import goto_object, goto_room
+
+    scene = make_scene("tray", 2)
+    sim = Simulator(scene)
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(2))
+    assert goto_object(ctx, "tray1").success
+    robot, tray = sim.observe().body("robot"), sim.observe().body("tray1")
+    assert abs(math.hypot(robot.x - tray.x, robot.y - tray.y) - 0.6) <= 0.16
+    outcome = goto_room(ctx, "room2")
+    assert outcome.success, outcome.reason
+    assert scene.room("room2").contains(
+        sim.observe().body("robot").x, sim.observe().body("robot").y
+    )
+
+
+def test_the_executor_carries_an_item_to_the_other_room():
+    from toolwise.executor.domain import apriori_domain
+    from toolwise.executor.executor import Executor
+    from toolwise.executor.tasks import task_for
+    from toolwise.perception.abstract import abstract_state
+
+    scene = make_scene("tray", 3)
+    sim = Simulator(scene)
+    domain = apriori_domain(rooms=True)
+    task = task_for(
+        scene, domain, "holding(robot,item2), at(robot,room2)", abstract_state(scene, sim.observe())
+    )
+    report = Executor(sim, scene, task, default_primitives(), np.random.default_rng(3)).run()
+    assert report.success, report.reason
+    assert report.executed == ["pickup(item2)", "goto(room1,room2)"]

@@ -67,7 +67,7 @@ def test_no_plan_is_reported_not_flailed():
 
 def test_the_problems_pddl_has_the_behaviours_models():
     shipped = {a.name: a for a in stick_tube.apriori_domain().actions}
-    generic = {a.name: a for a in apriori_domain().actions}
+    generic = {a.name: a for a in apriori_domain(rooms=False).actions}
     assert shipped == generic
 
 

@@ -69,3 +69,15 @@ def test_the_kinematic_model_of_each_primitive():
     assert moves["turn-left"].dtheta > 0 > moves["turn-right"].dtheta
     assert moves["forward-left"].dy > 0 > moves["forward-right"].dy
     assert len(ROBOT_PRIMITIVES) == 8
+
+
+def test_a_goal_can_be_any_region_of_poses():
+    from toolwise.motion.rrt import RegionGoal
+
+    # The far half of the arena, beyond the wall: a region, not a pose.
+    region = RegionGoal(
+        lambda p: p[..., 0] > 1.0,
+        lambda rng: (float(rng.uniform(1.0, 3.0)), float(rng.uniform(-3, 3)), 0.0),
+    )
+    result = plan(3, goal=region)
+    assert result.poses[-1][0] > 1.0

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--video {args.video}: videos are written as .mp4")
     scene = make_scene(args.problem, args.seed)
     sim = Simulator(scene, SimConfig(gps_sigma=args.noise, seed=args.seed))
-    domain = apriori_domain(scene.name)
+    domain = apriori_domain(scene.name, rooms=bool(scene.rooms))
     task = task_for(scene, domain, args.goal, abstract_state(scene, sim.observe()))
     with ExitStack() as stack:
         on_frame = None

@@ -28,7 +28,7 @@ from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.geometry import Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
-from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
+from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
 from toolwise.strips.model import ActionModel, Parameter
 from toolwise.world.interface import RobotInterface
 from toolwise.world.objects import Kind
@@ -100,6 +100,9 @@ PICKUP_MODEL = _model(
     "empty(gripper)",
     free="Tube - tube",
 )
+GOTO_MODEL = _model(
+    "goto", "From - room, To - room", "at(robot,From)", "at(robot,To)", "at(robot,From)"
+)
 DROP_MODEL = _model(
     "drop", "Obj - item", "holding(robot,Obj)", "empty(gripper)", "holding(robot,Obj)"
 )
@@ -124,7 +127,7 @@ def uniform_sampler(
     return sample
 
 
-def goto(ctx: Context, goal: PoseGoal, ignore: tuple[str, ...] = ()) -> Outcome:
+def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcome:
     """Drive into ``goal`` along RRT paths, replanning when the robot drifts."""
     cfg = ctx.config
     replans = 0
@@ -144,7 +147,7 @@ def goto(ctx: Context, goal: PoseGoal, ignore: tuple[str, ...] = ()) -> Outcome:
         try:
             plan = plan_rrt(pose, goal, ctx.primitives, space.valid, sample, ctx.rng, cfg.rrt)
         except (PlanningFailure, PlanningTimeout) as exc:
-            return Outcome(False, f"no path to ({goal.x:.2f}, {goal.y:.2f}): {exc}", replans)
+            return Outcome(False, f"no path there: {exc}", replans)
         by_name = {p.name: p.primitive for p in ctx.primitives}
         drifted = False
         for name, expected in zip(plan.primitives, plan.poses[1:], strict=True):
@@ -181,6 +184,57 @@ def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
             run_primitive(ctx.robot, prim.primitive)
             return True
     return False
+
+
+NEAR_OBJECT_M = 0.6  # m from an object's centre that counts as "at" it, give or take 0.15
+ROOM_MARGIN_M = 0.5  # m inside a room's walls that a goto aims for
+
+
+def goto_object(ctx: Context, obj: str, distance: float = NEAR_OBJECT_M) -> Outcome:
+    """Go to within ``distance`` (+- 0.15 m) of an object's centre, facing any way."""
+    body = ctx.robot.observe().body(obj)
+    cx, cy = body.x, body.y
+
+    def contains(poses: np.ndarray) -> np.ndarray:
+        gap = np.hypot(poses[..., 0] - cx, poses[..., 1] - cy)
+        result: np.ndarray = np.abs(gap - distance) <= 0.15
+        return result
+
+    def sample(rng: np.random.Generator) -> Pose:
+        angle = float(rng.uniform(-math.pi, math.pi))
+        return (
+            cx + distance * math.cos(angle),
+            cy + distance * math.sin(angle),
+            wrap(angle + math.pi),
+        )
+
+    return goto(ctx, RegionGoal(contains, sample))
+
+
+def goto_room(ctx: Context, room: str) -> Outcome:
+    """Go anywhere in ``room`` at least ``ROOM_MARGIN_M`` inside its bounds."""
+    r = ctx.scene.room(room)
+    x0, x1 = r.x_min + ROOM_MARGIN_M, r.x_max - ROOM_MARGIN_M
+    y0, y1 = r.y_min + ROOM_MARGIN_M, r.y_max - ROOM_MARGIN_M
+
+    def contains(poses: np.ndarray) -> np.ndarray:
+        x, y = poses[..., 0], poses[..., 1]
+        result: np.ndarray = (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+        return result
+
+    def sample(rng: np.random.Generator) -> Pose:
+        return (
+            float(rng.uniform(x0, x1)),
+            float(rng.uniform(y0, y1)),
+            float(rng.uniform(-math.pi, math.pi)),
+        )
+
+    return goto(ctx, RegionGoal(contains, sample))
+
+
+def goto_between_rooms(ctx: Context, origin: str, room: str) -> Outcome:
+    """The ``goto(From,To)`` action: drive from one room into another."""
+    return goto_room(ctx, room)
 
 
 # -- pickup and drop -----------------------------------------------------------
@@ -375,4 +429,6 @@ Behaviour = Callable[..., Outcome]
 BEHAVIOURS: dict[str, tuple[ActionModel, Behaviour]] = {
     "pickup": (PICKUP_MODEL, pickup),
     "drop": (DROP_MODEL, drop),
+    "goto": (GOTO_MODEL, goto_between_rooms),
 }
+ROOM_ACTIONS = frozenset({"goto"})  # only scenes with rooms need these

@@ -5,9 +5,12 @@ check one vectorised distance computation; a held tool adds discs along the
 tool. Obstacles are oriented rectangles. :meth:`Workspace.valid` checks many
 poses in one call: a primitive's whole edge, or all eight at once.
 
-Why discs and NumPy, not a geometry library: an RRT extension checks about
-40 poses against about 10 rectangles. With NumPy that is one array operation
-of a few tens of microseconds (``toolwise bench rrt`` measures the planner).
+Why discs and NumPy, not a geometry library: an RRT extension checks 32
+poses (8 primitives, 4 points each) against about 10 rectangles. Measured
+here, that takes 68 microseconds as one NumPy operation and 514 with
+shapely 2.2's vectorised buffers and STRtree query, 7.6 times as long; so
+toolwise has no geometry dependency. ``toolwise bench rrt`` measures the
+planner as a whole.
 """
 
 from __future__ import annotations

@@ -24,6 +24,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -32,6 +33,45 @@ from toolwise.motion.primitives import CalibratedPrimitive, Pose, edge_points
 
 Validity = Callable[[np.ndarray], np.ndarray]
 Sampler = Callable[[np.random.Generator], Pose]
+
+
+class GoalRegion(Protocol):
+    """Where the RRT must get to: a test over poses and a way to sample it.
+
+    :class:`PoseGoal` is one; :class:`RegionGoal` wraps any predicate.
+    """
+
+    @property
+    def theta(self) -> float | None: ...
+
+    def reached(self, poses: np.ndarray) -> np.ndarray: ...
+
+    def near(self, poses: np.ndarray) -> np.ndarray: ...
+
+    def sample(self, rng: np.random.Generator) -> Pose: ...
+
+
+@dataclass(frozen=True, slots=True)
+class RegionGoal:
+    """A goal given as a predicate over poses, with a sampler of poses in it.
+
+    Args:
+        contains: maps poses of shape (..., 3) to booleans.
+        sampler: draws a pose inside the region.
+    """
+
+    contains: Callable[[np.ndarray], np.ndarray]
+    sampler: Sampler
+    theta: float | None = None
+
+    def reached(self, poses: np.ndarray) -> np.ndarray:
+        return self.contains(poses)
+
+    def near(self, poses: np.ndarray) -> np.ndarray:
+        return self.contains(poses)
+
+    def sample(self, rng: np.random.Generator) -> Pose:
+        return self.sampler(rng)
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,7 +128,7 @@ class MotionPlan:
 
 def plan_rrt(
     start: Pose,
-    goal: PoseGoal,
+    goal: GoalRegion,
     primitives: Sequence[CalibratedPrimitive],
     is_valid: Validity,
     sample_state: Sampler,
@@ -219,7 +259,7 @@ def _extend(
 def _complete(
     tree: _Tree,
     node: int,
-    goal: PoseGoal,
+    goal: GoalRegion,
     edges: _EdgeModel,
     is_valid: Validity,
     max_steps: int = 8,
