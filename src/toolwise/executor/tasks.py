@@ -22,7 +22,7 @@ def scene_objects(scene: SceneSpec, domain: Domain) -> tuple[tuple[str, str], ..
     """Return the scene's objects typed by the domain (untyped kinds are left out)."""
     declared = {child for child, _ in domain.types} | {OBJECT}
     constants = {name for name, _ in domain.constants}
-    objects = [
+    objects: list[tuple[str, str]] = [
         (o.name, o.kind.value)
         for o in scene.objects
         if o.kind.value in declared and o.name not in constants
