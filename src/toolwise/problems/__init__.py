@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 from toolwise.core.errors import InputError
 
 if TYPE_CHECKING:
+    from toolwise.strips.domain import Domain
     from toolwise.world.scene import SceneSpec
 
 PROBLEMS: dict[str, str] = {
@@ -29,6 +30,18 @@ def get_problem(name: str) -> ModuleType:
         known = ", ".join(sorted(PROBLEMS))
         raise InputError(f"unknown problem {name!r} (known: {known})")
     return importlib.import_module(PROBLEMS[name])
+
+
+def apriori_domain(problem: str) -> Domain:
+    """Return the actions a registered problem gives the robot a priori (its apriori.pddl)."""
+    from importlib.resources import files
+
+    from toolwise.strips.pddl_read import read_domain
+
+    get_problem(problem)
+    package = PROBLEMS[problem]
+    text = files(package).joinpath("apriori.pddl").read_text(encoding="utf-8")
+    return read_domain(text, source=f"{package.rsplit('.', 1)[-1]}/apriori.pddl")
 
 
 def make_scene(problem: str, seed: int = 0) -> SceneSpec:

@@ -1,0 +1,364 @@
+"""Explain a demonstration with the robot's own actions (the paper's Figure 5).
+
+``generate_explanation`` follows the figure::
+
+    pre_lits             <- literals that occur in any action's precondition
+    currently_applicable <- actions applicable in the start state
+    S_prev <- S_0
+    for each state S:
+        if some A in currently_applicable terminates in S   (applicable, and
+                its effects, not all true in S_prev, are all true in S):
+            append A; currently_applicable <- actions applicable in S; S_prev <- S
+        else:
+            unexplained <- (S - S_prev) intersected with pre_lits
+            if unexplained is not empty (it makes some action's precondition
+                    literal true: it "activates" that precondition):
+                append a novel behaviour whose effects are unexplained
+                currently_applicable <- actions applicable in S; S_prev <- S
+
+and adds what the paper says was needed in practice, and what the issue asks:
+
+* jitter is removed first (:mod:`.jitter`);
+* when several actions terminate at once, every choice is followed, and the
+  explanation kept is one where every step supports a precondition of a later
+  step (the support constraint), the shortest such;
+* several novel behaviours: a novel behaviour's own preconditions are taken to
+  be what held at its start about its objects, and the scan is repeated with
+  those added to ``pre_lits``, so that a change which enables a later novel
+  behaviour (the ramp arriving against the platform) is found too;
+* each novel behaviour records its effects, the objects involved, the tool (the
+  object held during it, or else the one the robot touched most) and its time
+  window.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from enum import Enum
+
+from toolwise.core.errors import ToolwiseError
+from toolwise.core.logic import Atom, Const, Literal
+from toolwise.core.state import AbstractState
+from toolwise.observer.jitter import remove_jitter
+from toolwise.observer.traces import Demonstration, Observation
+from toolwise.strips.domain import Domain, Problem
+from toolwise.strips.grounding import ground
+from toolwise.strips.model import OBJECT, GroundAction
+
+MAX_ROUNDS = 3  # rounds of "novel preconditions" before the explanation is final
+MAX_EXPLANATIONS = 64  # alternative explanations followed when actions tie
+# Contact and proximity say how the rival acts, not what it achieves: they are
+# never a novel behaviour's effect or precondition.
+INTERACTION = frozenset({"touching", "next_to"})
+
+
+class ExplanationFailure(ToolwiseError):
+    """The trace cannot be explained; ``info["state"]`` is where it stops making sense."""
+
+
+class StepKind(Enum):
+    ACTION = "action"
+    NOVEL = "novel"
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One step of an explanation: a known action, or a novel behaviour."""
+
+    kind: StepKind
+    name: str
+    t_start: float
+    t_end: float
+    effects: tuple[Literal, ...] = ()
+    objects: tuple[str, ...] = ()
+    tool: str | None = None
+    preconditions: tuple[Literal, ...] = field(default=(), compare=False)
+
+    def to_json(self) -> dict[str, object]:
+        out: dict[str, object] = {
+            "kind": self.kind.value,
+            "name": self.name,
+            "t_start": self.t_start,
+            "t_end": self.t_end,
+        }
+        if self.kind is StepKind.NOVEL:
+            out.update(
+                effects=[str(e) for e in self.effects], objects=list(self.objects), tool=self.tool
+            )
+        return out
+
+
+@dataclass(frozen=True, slots=True)
+class Explanation:
+    """The steps that explain a trace, and whether the support constraint holds."""
+
+    steps: tuple[Step, ...]
+    supported: bool
+
+    @property
+    def novel(self) -> tuple[Step, ...]:
+        return tuple(s for s in self.steps if s.kind is StepKind.NOVEL)
+
+    def names(self) -> list[str]:
+        return [s.name for s in self.steps]
+
+
+def explain(demo: Demonstration, domain: Domain, jitter_s: float = 0.5) -> Explanation:
+    """Return the explanation of ``demo`` with ``domain``'s actions."""
+    observations = remove_jitter(demo.observations, jitter_s)
+    actions = _ground_actions(demo, domain, observations)
+    scanner = _Scanner(observations, actions, {c for c, _ in domain.constants}, demo.goal)
+    extra: frozenset[tuple[bool, Atom]] = frozenset()
+    best: Explanation | None = None
+    for _ in range(MAX_ROUNDS):
+        best = scanner.best(extra)
+        grown = extra | {(lit.positive, lit.atom) for s in best.novel for lit in s.preconditions}
+        if grown == extra:
+            break
+        extra = grown
+    assert best is not None
+    return best
+
+
+def _ground_actions(
+    demo: Demonstration, domain: Domain, observations: tuple[Observation, ...]
+) -> tuple[GroundAction, ...]:
+    objects = infer_types(demo, domain, observations)
+    problem = Problem(
+        "demonstration", domain, tuple(sorted(objects.items())), observations[0].state, ()
+    )
+    return ground(problem, prune_static=False).actions
+
+
+def infer_types(
+    demo: Demonstration, domain: Domain, observations: tuple[Observation, ...]
+) -> dict[str, str]:
+    """Type every object: as the trace says, else the most specific its atoms allow."""
+    constants = {c for c, _ in domain.constants}
+    signatures = {s.name: s.arg_types for s in domain.predicates}
+    seen: dict[str, list[str]] = {}
+    for obs in observations:
+        for atom in obs.state.atoms:
+            for arg, typ in zip(atom.args, signatures.get(atom.predicate, ()), strict=False):
+                name = str(arg.value) if isinstance(arg, Const) else str(arg)
+                if name not in constants:
+                    seen.setdefault(name, []).append(typ)
+    out = {}
+    for name, types in seen.items():
+        specific = [t for t in set(types) if all(domain.is_subtype(t, u) for u in types)]
+        out[name] = demo.objects.get(name, specific[0] if specific else OBJECT)
+    for name, typ in demo.objects.items():
+        out.setdefault(name, typ)
+    return out
+
+
+class _Scanner:
+    """The scan of Figure 5 over one trace, with its alternatives."""
+
+    def __init__(
+        self,
+        observations: tuple[Observation, ...],
+        actions: tuple[GroundAction, ...],
+        constants: set[str],
+        goal: tuple[Literal, ...] = (),
+    ) -> None:
+        self.obs = observations
+        # The goal, when the trace names one, is the precondition of a last
+        # pseudo-action: reaching it is as interesting as enabling an action.
+        if goal:
+            actions = actions + (
+                GroundAction(
+                    "goal",
+                    (),
+                    frozenset(g.atom for g in goal if g.positive),
+                    frozenset(g.atom for g in goal if not g.positive),
+                    frozenset(),
+                    frozenset(),
+                ),
+            )
+        self.actions = actions
+        self.constants = constants
+        self.pre_lits: frozenset[tuple[bool, Atom]] = frozenset(
+            {(True, a) for act in actions for a in act.positive}
+            | {(False, a) for act in actions for a in act.negative}
+        )
+        self.effect_atoms = frozenset(a for act in actions for a in act.add | act.delete)
+        self.relevant_atoms = self.effect_atoms | {a for _, a in self.pre_lits}
+
+    def best(self, extra: frozenset[tuple[bool, Atom]]) -> Explanation:
+        pre_lits = self.pre_lits | extra
+        found = []
+        for steps, prev in self._scan(0, 0, self._applicable(0), [], pre_lits):
+            self._check_complete(prev, pre_lits)
+            found.append(Explanation(tuple(steps), _supported(steps)))
+            if len(found) >= MAX_EXPLANATIONS:
+                break
+        found.sort(key=lambda e: (not e.supported, len(e.steps)))
+        return found[0]
+
+    def _applicable(self, index: int) -> list[GroundAction]:
+        state = self.obs[index].state
+        return [a for a in self.actions if a.name != "goal" and a.applicable(state)]
+
+    def _scan(
+        self,
+        start: int,
+        prev: int,
+        applicable: list[GroundAction],
+        steps: list[Step],
+        pre_lits: frozenset[tuple[bool, Atom]],
+    ) -> Iterator[tuple[list[Step], int]]:
+        steps = list(steps)
+        novel_count = sum(1 for s in steps if s.kind is StepKind.NOVEL)
+        for i in range(max(start, 1), len(self.obs)):
+            state, before = self.obs[i].state, self.obs[prev].state
+            terminated = [a for a in applicable if _terminates(a, state, before)]
+            if len(terminated) > 1:
+                for action in terminated:
+                    branch = steps + [self._action_step(action, prev, i)]
+                    yield from self._scan(i + 1, i, self._applicable(i), branch, pre_lits)
+                return
+            if terminated:
+                steps.append(self._action_step(terminated[0], prev, i))
+                applicable, prev = self._applicable(i), i
+                continue
+            unexplained = frozenset(
+                lit
+                for lit in _diff(before, state) & pre_lits
+                if lit[1].predicate not in INTERACTION
+            )
+            # Figure 5's "activates preconditions": each unexplained literal makes
+            # some action's precondition literal true (the intersection above); the
+            # action itself may still wait on other literals (pickup(reward) waits
+            # for the stick to be dropped).
+            if unexplained:
+                novel_count += 1
+                steps.append(self._novel_step(novel_count, unexplained, prev, i))
+                applicable, prev = self._applicable(i), i
+        yield steps, prev
+
+    def _action_step(self, action: GroundAction, start: int, end: int) -> Step:
+        effects = tuple(Literal(a) for a in sorted(action.add, key=str)) + tuple(
+            Literal(a, False) for a in sorted(action.delete, key=str)
+        )
+        pre = tuple(Literal(a) for a in sorted(action.positive, key=str)) + tuple(
+            Literal(a, False) for a in sorted(action.negative, key=str)
+        )
+        return Step(
+            StepKind.ACTION,
+            str(action),
+            self.obs[start].t,
+            self.obs[end].t,
+            effects,
+            tuple(str(x) for x in action.args),
+            None,
+            pre,
+        )
+
+    def _novel_step(
+        self, k: int, unexplained: frozenset[tuple[bool, Atom]], start: int, end: int
+    ) -> Step:
+        effects = tuple(
+            Literal(a, positive)
+            for positive, a in sorted(unexplained, key=lambda e: (str(e[1]), e[0]))
+        )
+        tool = self._tool(start, end)
+        involved: list[str] = [tool] if tool else []
+        for lit in effects:
+            for arg in lit.atom.args:
+                name = str(arg.value) if isinstance(arg, Const) else str(arg)
+                if name not in self.constants and name not in involved:
+                    involved.append(name)
+        # What held just before the effects appeared, about the behaviour's objects,
+        # is taken to be what it needs (contact and proximity excepted).
+        before = self.obs[end - 1].state
+        pre = tuple(
+            Literal(a)
+            for a in sorted(before.atoms, key=str)
+            if a.predicate not in INTERACTION
+            and any(str(x.value) in involved for x in a.args if isinstance(x, Const))
+        )
+        name = f"novel_{k}({','.join(involved)})"
+        return Step(
+            StepKind.NOVEL,
+            name,
+            self.obs[start].t,
+            self.obs[end].t,
+            effects,
+            tuple(involved),
+            tool,
+            pre,
+        )
+
+    def _tool(self, start: int, end: int) -> str | None:
+        """The object held during the window, or else the one touched most."""
+        held: Counter[str] = Counter()
+        touched: Counter[str] = Counter()
+        for obs in self.obs[start : end + 1]:
+            for atom in obs.state.atoms:
+                names = [str(x.value) for x in atom.args if isinstance(x, Const)]
+                if atom.predicate == "holding" and len(names) == 2:
+                    held[names[1]] += 1
+                elif atom.predicate == "touching" and "robot" in names:
+                    other = [n for n in names if n != "robot"]
+                    if other and other[0] not in self.constants:
+                        touched[other[0]] += 1
+        for counts in (held, touched):
+            if counts:
+                return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))[0][0]
+        return None
+
+    def _check_complete(self, prev: int, pre_lits: frozenset[tuple[bool, Atom]]) -> None:
+        """Refuse an explanation that leaves relevant changes unaccounted for."""
+        last = self.obs[-1].state
+        atoms = self.relevant_atoms | {a for _, a in pre_lits}
+        relevant = {lit for lit in _diff(self.obs[prev].state, last) if lit[1] in atoms}
+        if not relevant:
+            return
+        for i in range(prev + 1, len(self.obs)):
+            changed = {
+                lit for lit in _diff(self.obs[prev].state, self.obs[i].state) if lit in relevant
+            }
+            if changed:
+                shown = ", ".join(sorted(("" if p else "not ") + str(a) for p, a in changed))
+                raise ExplanationFailure(
+                    f"the trace stops making sense at state {i} (t = {self.obs[i].t:g} s): "
+                    f"{shown} changed, and no action explains it or enables anything",
+                    state=i,
+                    t_s=self.obs[i].t,
+                )
+
+
+def _terminates(action: GroundAction, state: AbstractState, before: AbstractState) -> bool:
+    """An action terminates in ``state`` when its effects, not all true before, all hold."""
+
+    def done(s: AbstractState) -> bool:
+        return action.add <= s.atoms and not (action.delete & s.atoms)
+
+    return done(state) and not done(before)
+
+
+def _diff(before: AbstractState, after: AbstractState) -> frozenset[tuple[bool, Atom]]:
+    return frozenset(
+        {(True, a) for a in after.atoms - before.atoms}
+        | {(False, a) for a in before.atoms - after.atoms}
+    )
+
+
+def _supported(steps: list[Step]) -> bool:
+    """Every step but the last supports a precondition of a later step."""
+    for i, step in enumerate(steps[:-1]):
+        later = {(p.positive, p.atom) for s in steps[i + 1 :] for p in s.preconditions}
+        if not any((e.positive, e.atom) in later for e in step.effects):
+            return False
+    return True
+
+
+def explanation_json(explanation: Explanation) -> dict[str, object]:
+    """Return the explanation in the public JSON form of ``toolwise explain``."""
+    return {
+        "explanation": [s.to_json() for s in explanation.steps],
+        "supported": explanation.supported,
+    }
