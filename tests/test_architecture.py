@@ -115,3 +115,33 @@ def test_modules_stay_readable_in_one_sitting():
     for path in PACKAGE.rglob("*.py"):
         lines = len(path.read_text().splitlines())
         assert lines <= 500, f"{path.relative_to(PACKAGE)} has {lines} lines"
+
+
+LEARNING_PATH = (
+    "observer",
+    "manipulation",
+    "generaliser",
+    "agent",
+    "strips",
+    "planning",
+    "perception",
+    "motion",
+    "executor",
+    "world",
+    "core",
+)
+
+
+def test_nothing_on_the_learning_path_imports_a_rival():
+    for package in LEARNING_PATH:
+        folder = PACKAGE / package
+        if not folder.exists():
+            continue
+        for path in folder.rglob("*.py"):
+            for module in imports_of(path):
+                assert "rival" not in module.split("."), (
+                    f"{path.relative_to(PACKAGE)} imports {module}"
+                )
+                assert not module.startswith("toolwise.problems"), (
+                    f"{path.relative_to(PACKAGE)} imports {module}: problems know the answers"
+                )

@@ -21,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "demo": ("demo", "show what toolwise can do on the stick-and-tube problem"),
     "plan": ("plan", "plan with a PDDL domain and problem"),
     "execute": ("execute", "plan with the a-priori actions and carry the plan out"),
+    "demonstrate": ("demonstrate", "watch the rival solve an instance and record the trace"),
     "explain": ("explain", "explain a demonstration trace with the robot's own actions"),
     "problems": ("problems", "list the built-in problems and their scenes"),
     "render": ("render", "render a scene to a picture or a short video"),

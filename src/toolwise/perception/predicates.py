@@ -108,19 +108,29 @@ def empty(view: View, gripper: str) -> bool:
 # -- containment and support -------------------------------------------------
 
 IN_TUBE_HEIGHT_MARGIN = 0.01  # m below the floor an object may read, through noise
+IN_TUBE_TOLERANCE = 0.02  # m a footprint may read outside the passage: twice 1 cm of noise
 
 
 @predicate("in", {Kind.BOX.value, Kind.STICK.value}, {Kind.TUBE.value})
 def inside(view: View, obj: str, tube: str) -> bool:
-    """The centre of ``obj``'s base lies in the tube's passage."""
+    """All of ``obj``'s footprint lies in the tube's passage, below its roof.
+
+    The whole footprint, not just the centre: a stick poked into a tube is
+    not in it, and one longer than the tube never can be.
+    """
     spec = view.spec(tube)
     body = view.body(obj)
-    lx, ly = to_local(view.body(tube), body.x, body.y)
-    return (
-        abs(lx) < spec.length / 2
-        and abs(ly) < spec.width / 2
-        and -IN_TUBE_HEIGHT_MARGIN <= body.z - view.body(tube).z < spec.height
-    )
+    frame = view.body(tube)
+    if not -IN_TUBE_HEIGHT_MARGIN <= body.z - frame.z < spec.height:
+        return False
+    for x, y in view.footprint(obj):
+        lx, ly = to_local(frame, x, y)
+        if (
+            abs(lx) > spec.length / 2 + IN_TUBE_TOLERANCE
+            or abs(ly) > spec.width / 2 + IN_TUBE_TOLERANCE
+        ):
+            return False
+    return True
 
 
 ON_HEIGHT_TOLERANCE = 0.03  # m between an object's base and the surface under it
