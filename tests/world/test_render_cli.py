@@ -105,3 +105,24 @@ def test_problems_lists_every_scene_with_its_attributes():
 def test_unknown_problem_is_bad_input(tmp_path):
     result = toolwise("render", "teapot", "--out", str(tmp_path / "x.png"))
     assert result.returncode == 2 and "unknown problem" in result.stderr
+
+
+@needs_gl
+def test_rendering_does_not_change_the_run():
+    from toolwise.problems import make_scene
+    from toolwise.world.render import FrameRenderer
+    from toolwise.world.sim import Simulator
+
+    def drive(render):
+        sim = Simulator(make_scene("stick-tube", 1))
+        renderer = FrameRenderer(sim, width=64, height=48) if render else None
+        states = []
+        for v, omega in ((0.3, 0.0), (0.0, 0.8), (0.2, -0.3)):
+            sim.drive(v, omega)
+            for _ in range(10):
+                states.append(sim.advance(0.05))
+                if renderer is not None:
+                    renderer.frame()
+        return states
+
+    assert drive(render=True) == drive(render=False)

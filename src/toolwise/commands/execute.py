@@ -50,11 +50,9 @@ def run(args: argparse.Namespace) -> int:
     with ExitStack() as stack:
         on_frame = None
         if args.video:
-            from toolwise.world.render import FrameRenderer, VideoWriter
+            from toolwise.world.render import record_video
 
-            renderer = stack.enter_context(FrameRenderer(sim))
-            video = stack.enter_context(VideoWriter(args.video, fps=10))
-            on_frame = lambda: video.add(renderer.frame())  # noqa: E731
+            on_frame = record_video(stack, sim, args.video)
         executor = Executor(
             sim,
             scene,

@@ -10,6 +10,8 @@ library is affected: simulation never needs rendering.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from contextlib import ExitStack
 from enum import Enum
 from pathlib import Path
 from types import TracebackType
@@ -66,8 +68,14 @@ class FrameRenderer:
         self._free.azimuth = 215.0
 
     def frame(self) -> np.ndarray:
-        """Return the current view as an (height, width, 3) uint8 array."""
+        """Return the current view as an (height, width, 3) uint8 array.
+
+        Rendering must not change the run: ``mj_forward`` would overwrite the
+        solver's warm start, so it is saved and put back.
+        """
+        warm = self.sim.data.qacc_warmstart.copy()
         mujoco.mj_forward(self.sim.model, self.sim.data)
+        self.sim.data.qacc_warmstart[:] = warm
         if self.camera is Camera.TOP:
             self._renderer.update_scene(self.sim.data, camera="top")
         else:
@@ -118,3 +126,20 @@ class VideoWriter:
         self, kind: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+def record_video(
+    stack: ExitStack, sim: Simulator, path: str | Path, fps: float = 10.0
+) -> Callable[[], None]:
+    """Open a renderer and an MP4 on ``stack``; return a callback that adds a frame.
+
+    Commands that record a run (``execute``, ``demonstrate``) hand the
+    callback to the recording robot, which calls it as simulated time passes.
+    """
+    renderer = stack.enter_context(FrameRenderer(sim))
+    video = stack.enter_context(VideoWriter(path, fps=fps))
+
+    def add_frame() -> None:
+        video.add(renderer.frame())
+
+    return add_frame
