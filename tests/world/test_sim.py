@@ -62,3 +62,14 @@ def test_a_diverging_simulation_names_the_time_and_the_body():
     with pytest.raises(SimulationError, match="reward") as info:
         sim.advance(0.05)
     assert info.value.info["body"] == "reward" and info.value.info["time_s"] > 0.2
+
+
+def test_the_learner_can_be_parked_at_the_watch_place_and_stays_there():
+    scene = make_scene("stick-tube", 1)
+    sim = Simulator(scene, SimConfig(watcher=True))
+    start = sim.observe().body("learner")
+    assert (round(start.x, 3), round(start.y, 3)) == (scene.watch.x, scene.watch.y)
+    sim.run(0.3, 0.3, 3.0)
+    end = sim.observe().body("learner")
+    assert abs(end.x - start.x) < 0.005 and abs(end.y - start.y) < 0.005
+    assert "learner" not in Simulator(scene).observe().names()

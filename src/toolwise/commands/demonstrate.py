@@ -30,6 +30,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="S",
         help="seconds between recorded states (default %(default)s)",
     )
+    parser.add_argument(
+        "--watcher",
+        action="store_true",
+        help="park the learner, a second robot, at the scene's watch place",
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
@@ -57,7 +62,8 @@ def run(args: argparse.Namespace) -> int:
     scene = make_scene(args.problem, args.seed)
     domain = apriori_domain(args.problem)
     predicates = [sig.name for sig in domain.predicates]
-    sim = Simulator(scene, SimConfig(gps_sigma=args.noise, seed=args.seed))
+    config = SimConfig(gps_sigma=args.noise, seed=args.seed, watcher=args.watcher)
+    sim = Simulator(scene, config)
     with ExitStack() as stack:
         on_frame = None
         if args.video:

@@ -169,7 +169,11 @@ LOW_OBJECT_M = 0.05  # m; the robot can drive off objects this low (a stick lyin
 
 
 def _is_low(scene: SceneSpec, part: str) -> bool:
-    return scene.object(part.split("#")[0]).height <= LOW_OBJECT_M
+    """Return whether an obstacle is a low object (robots, parked ones included, are not)."""
+    name = part.split("#")[0]
+    if all(o.name != name for o in scene.objects):
+        return False
+    return scene.object(name).height <= LOW_OBJECT_M
 
 
 def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:

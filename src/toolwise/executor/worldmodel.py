@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from toolwise.core.primitive import PrimitiveState
 from toolwise.motion.geometry import ROBOT_FOOTPRINT, Footprint, Rect, Workspace
 from toolwise.world.objects import Kind
-from toolwise.world.robot import GRIPPER_X
+from toolwise.world.robot import GRIPPER_X, footprint_half
 from toolwise.world.scene import SceneSpec
 
 CLEAR_HEIGHT = 0.3  # m; parts wholly above this do not block the robot
@@ -50,6 +50,13 @@ def workspace(
                     part.half[1],
                 )
             )
+    watcher = scene.watch.name if scene.watch is not None else None
+    if watcher is not None and watcher in state.names():
+        # A parked robot (the learner watching a demonstration) is in the way too.
+        body = state.body(watcher)
+        cx, half_l, half_w = footprint_half()
+        c, s = math.cos(body.yaw), math.sin(body.yaw)
+        rects.append(Rect(watcher, body.x + c * cx, body.y + s * cx, body.yaw, half_l, half_w))
     a = scene.arena - MARGIN
     return Workspace(rects, (-a, a, -a, a), footprint)
 

@@ -40,8 +40,14 @@ def grasp_weld(robot: RobotSpec, obj: str) -> str:
     return f"grasp_{robot.name}_{obj}"
 
 
-def scene_xml(scene: SceneSpec) -> str:
-    """Return the complete MJCF document of ``scene``."""
+def scene_xml(scene: SceneSpec, watcher: bool = False) -> str:
+    """Return the complete MJCF document of ``scene``.
+
+    With ``watcher``, a second, identical robot stands at the scene's watch
+    place (``scene.watch``): the learner, parked while the rival demonstrates.
+    """
+    watching = watcher and scene.watch is not None
+    learner_actuators = robot_actuators(scene.watch) if watching and scene.watch else ""
     meshes = "".join(_mesh(o) for o in scene.objects if o.kind is Kind.RAMP)
     bodies = "".join(_body(o) for o in scene.objects)
     welds = "".join(
@@ -77,8 +83,9 @@ def scene_xml(scene: SceneSpec) -> str:
     <camera name="top" pos="{cx} {cy} {top_height}" xyaxes="1 0 0 0 1 0" fovy="{TOP_FOVY}"/>
     {bodies}
     {robot_body(scene.robot)}
+    {robot_body(scene.watch) if watching and scene.watch else ""}
   </worldbody>
-  <actuator>{robot_actuators(scene.robot)}
+  <actuator>{robot_actuators(scene.robot)}{learner_actuators}
   </actuator>
   <equality>{welds}</equality>
 </mujoco>

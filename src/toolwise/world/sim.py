@@ -47,6 +47,7 @@ class SimConfig:
     yaw_sigma: float = 0.0
     seed: int | None = 0
     slipping_grasps: int = 0  # a fault to inject: the first N grasps do not take hold
+    watcher: bool = False  # park a second robot (the learner) at the scene's watch place
 
 
 class Simulator:
@@ -55,7 +56,7 @@ class Simulator:
     def __init__(self, scene: SceneSpec, config: SimConfig = SimConfig()) -> None:
         self.scene = scene
         self.config = config
-        self.model = mujoco.MjModel.from_xml_string(scene_xml(scene))
+        self.model = mujoco.MjModel.from_xml_string(scene_xml(scene, config.watcher))
         self.data = mujoco.MjData(self.model)
         self.rng = np.random.default_rng(config.seed)
         robot = scene.robot.name
@@ -74,6 +75,8 @@ class Simulator:
         )
         self._lift_body = self.model.body(f"{robot}_lift").id
         self._tracked = [robot] + [o.name for o in scene.objects]
+        if config.watcher and scene.watch is not None:
+            self._tracked.append(scene.watch.name)
         self._body_ids = [self.model.body(n).id for n in self._tracked]
         self._ids = np.array(self._body_ids)
         free_rows, free_dofs, free_qpos = [], [], []
