@@ -88,6 +88,14 @@ def yaw_of(q: Quat) -> float:
     return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
+def with_yaw(q: Quat, yaw: float) -> Quat:
+    """Return ``q`` turned about the vertical so that its heading is ``yaw``; tilt is kept."""
+    turn = yaw - yaw_of(q)
+    c, s = math.cos(turn / 2), math.sin(turn / 2)
+    w, x, y, z = q
+    return (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
+
+
 def quat_from_yaw(yaw: float) -> Quat:
     """Return the quaternion of a rotation by ``yaw`` about the vertical axis."""
     return (math.cos(yaw / 2.0), 0.0, 0.0, math.sin(yaw / 2.0))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from toolwise.core.primitive import BodyState, PrimitiveState
+from toolwise.core.primitive import BodyState, PrimitiveState, with_yaw
 from toolwise.motion.primitives import STOP_S, Pose, Primitive, wrap
 from toolwise.world.interface import RobotInterface
 
@@ -39,10 +39,7 @@ def averaged(robot: RobotInterface, readings: int = READINGS) -> PrimitiveState:
             sum(math.sin(s.bodies[i].yaw) for s in states),
             sum(math.cos(s.bodies[i].yaw) for s in states),
         )
-        turn = wrap(yaw - body.yaw)
-        c, s_ = math.cos(turn / 2), math.sin(turn / 2)
-        w, x, y, z = body.quaternion
-        quat = (c * w - s_ * z, c * x - s_ * y, c * y + s_ * x, c * z + s_ * w)
+        quat = with_yaw(body.quaternion, yaw)
         bodies.append(
             BodyState(
                 body.name,

@@ -23,13 +23,19 @@ seeded by ``seed``; ``true_state`` has none.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from toolwise.core.errors import SimulationError
-from toolwise.core.primitive import BodyState, GripperState, PrimitiveState, quat_from_yaw, yaw_of
+from toolwise.core.primitive import (
+    BodyState,
+    GripperState,
+    PrimitiveState,
+    quat_from_yaw,
+    with_yaw,
+    yaw_of,
+)
 from toolwise.world._mujoco import mujoco
 from toolwise.world.mjcf import grasp_weld, scene_xml
 from toolwise.world.robot import FINGER_HALF_GAP, FINGER_TRAVEL, LIFT_RANGE, wheel_speeds
@@ -311,7 +317,7 @@ def _with_noise(
     for b in state.bodies:
         dx, dy = rng.normal(0.0, sigma, 2) if sigma > 0 else (0.0, 0.0)
         yaw = yaw_of(b.quaternion) + (rng.normal(0.0, yaw_sigma) if yaw_sigma > 0 else 0.0)
-        quat = b.quaternion if yaw_sigma <= 0 else _replace_yaw(b.quaternion, yaw)
+        quat = b.quaternion if yaw_sigma <= 0 else with_yaw(b.quaternion, yaw)
         bodies.append(
             BodyState(
                 b.name,
@@ -322,13 +328,3 @@ def _with_noise(
             )
         )
     return PrimitiveState(state.time, tuple(bodies), state.gripper, state.contacts)
-
-
-def _replace_yaw(
-    q: tuple[float, float, float, float], yaw: float
-) -> tuple[float, float, float, float]:
-    """Return ``q`` turned about the vertical so that its heading is ``yaw``."""
-    turn = yaw - yaw_of(q)
-    c, s = math.cos(turn / 2), math.sin(turn / 2)
-    w, x, y, z = q
-    return (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
