@@ -351,6 +351,13 @@ def comparison_holds(comp: Comparison, state: AbstractState) -> bool:
     return comp.op.holds(left, right)
 
 
+def condition_holds(cond: Condition, state: AbstractState) -> bool:
+    """Return whether a ground literal or comparison holds in ``state``."""
+    if isinstance(cond, Comparison):
+        return comparison_holds(cond, state)
+    return (cond.atom in state) == cond.positive
+
+
 def match(
     conditions: Iterable[Condition],
     state: AbstractState,

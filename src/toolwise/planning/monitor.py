@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import Enum
 
-from toolwise.core.logic import Comparison, Condition, comparison_holds
+from toolwise.core.logic import condition_holds
 from toolwise.core.state import AbstractState
 from toolwise.planning.base import Budget, Plan, Planner
 from toolwise.strips.domain import Problem
@@ -84,15 +84,9 @@ def assess(problem: Problem, plan: Plan, reached: int, observed: AbstractState) 
             return Assessment(verdict, index, tuple(wrong))
         state = step.apply(state)
     if not problem.goal_reached(state):
-        unmet = tuple(str(c) for c in problem.goal if not _holds(c, state))
+        unmet = tuple(str(c) for c in problem.goal if not condition_holds(c, state))
         return Assessment(Verdict.PLAN_INVALID, len(plan.steps), unmet)
     return Assessment(Verdict.PROCEED, reached)
-
-
-def _holds(cond: Condition, state: AbstractState) -> bool:
-    if isinstance(cond, Comparison):
-        return comparison_holds(cond, state)
-    return (cond.atom in state) == cond.positive
 
 
 def repair(

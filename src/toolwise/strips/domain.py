@@ -17,14 +17,13 @@ from dataclasses import dataclass
 from toolwise.core.errors import DomainError
 from toolwise.core.logic import (
     Atom,
-    Comparison,
     Condition,
     Const,
     Func,
     Literal,
     Term,
     Var,
-    comparison_holds,
+    condition_holds,
 )
 from toolwise.core.state import AbstractState
 from toolwise.strips.model import OBJECT, ActionModel
@@ -164,13 +163,7 @@ class Problem:
 
     def goal_reached(self, state: AbstractState) -> bool:
         """Return whether every goal condition holds in ``state``."""
-        for cond in self.goal:
-            if isinstance(cond, Comparison):
-                if not comparison_holds(cond, state):
-                    return False
-            elif (cond.atom in state) != cond.positive:
-                return False
-        return True
+        return all(condition_holds(cond, state) for cond in self.goal)
 
 
 class Checker:
