@@ -30,8 +30,6 @@ class _BitTask:
     pre: tuple[int, ...]
     add: tuple[int, ...]
     delete: tuple[int, ...]
-    # operators whose precondition is empty fire in the first relaxed layer
-    n_facts: int
 
 
 def _to_bits(task: PositiveTask) -> _BitTask:
@@ -47,7 +45,6 @@ def _to_bits(task: PositiveTask) -> _BitTask:
         pre=tuple(mask(o.pre) for o in task.operators),
         add=tuple(mask(o.add) for o in task.operators),
         delete=tuple(mask(o.delete) for o in task.operators),
-        n_facts=len(task.facts),
     )
 
 

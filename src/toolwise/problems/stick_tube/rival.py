@@ -12,11 +12,13 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+from toolwise.core.primitive import BodyState, PrimitiveState
 from toolwise.executor.behaviours import Context, Outcome, drop, goto, pickup
 from toolwise.executor.drive import averaged, pose_of, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.primitives import Displacement, Pose, relative, wrap
 from toolwise.motion.rrt import PoseGoal, RRTConfig
+from toolwise.perception.geometry import to_local
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -99,7 +101,7 @@ def push_out(ctx: Context, stick: ObjectSpec, tube: ObjectSpec, obj: str) -> Out
 
 
 def _push_start(
-    tube: ObjectSpec, body: object, stick: ObjectSpec, held: object, side: float
+    tube: ObjectSpec, body: BodyState, stick: ObjectSpec, held: Displacement, side: float
 ) -> tuple[Pose, float, float]:
     """Return the robot's pose before pushing in at one end, the push heading, and
     the distance from the robot's origin to the tube's mouth.
@@ -107,10 +109,6 @@ def _push_start(
     It lines up the stick, not the robot: a grip is never quite centred or
     straight, so the robot is offset by where the stick sits in its gripper.
     """
-    from toolwise.core.primitive import BodyState
-    from toolwise.motion.primitives import Displacement
-
-    assert isinstance(body, BodyState) and isinstance(held, Displacement)
     axis = (math.cos(body.yaw), math.sin(body.yaw))
     mouth = (body.x + side * axis[0] * tube.length / 2, body.y + side * axis[1] * tube.length / 2)
     heading = math.atan2(-side * axis[1], -side * axis[0])
@@ -126,11 +124,7 @@ def _push_start(
     return start, heading, held.dx + gap
 
 
-def _outside(state: object, obj: str, tube: ObjectSpec) -> bool:
-    from toolwise.core.primitive import PrimitiveState
-    from toolwise.perception.geometry import to_local
-
-    assert isinstance(state, PrimitiveState)
+def _outside(state: PrimitiveState, obj: str, tube: ObjectSpec) -> bool:
     body = state.body(obj)
     lx, ly = to_local(state.body(tube.name), body.x, body.y)
     return abs(lx) > tube.length / 2 + CLEAR_OF_END or abs(ly) > tube.width / 2 + 0.03
