@@ -114,17 +114,23 @@ def _body(obj: ObjectSpec) -> str:
             f'friction="1.2 0.01 0.001" rgba="{rgba}"/>'
         )
     else:
-        geoms = "".join(_part_geom(obj, i, part, rgba) for i, part in enumerate(obj.parts()))
+        parts = obj.parts()
+        volume = sum(_volume(p) for p in parts)
+        geoms = "".join(
+            _part_geom(obj, i, part, rgba, obj.mass * _volume(part) / volume)
+            for i, part in enumerate(parts)
+        )
     return f'\n    <body name="{obj.name}" {pose}>{joint}{geoms}</body>'
 
 
-def _part_geom(obj: ObjectSpec, index: int, part: Part, rgba: str) -> str:
+def _volume(part: Part) -> float:
+    return part.half[0] * part.half[1] * part.half[2]
+
+
+def _part_geom(obj: ObjectSpec, index: int, part: Part, rgba: str, mass_kg: float) -> str:
+    """Return one part's box geom; a movable object's mass is shared by volume."""
     name = obj.name if index == 0 else f"{obj.name}_{index}"
-    mass = ""
-    if obj.movable:
-        volume = [p.half[0] * p.half[1] * p.half[2] for p in obj.parts()]
-        share = (part.half[0] * part.half[1] * part.half[2]) / sum(volume)
-        mass = f' mass="{obj.mass * share:.6g}"'
+    mass = f' mass="{mass_kg:.6g}"' if obj.movable else ""
     friction = ' friction="1.0 0.01 0.001"'
     if obj.kind is Kind.TRAY and part.half[2] == TRAY_PLATE / 2:
         friction = ' friction="1.2 0.01 0.001"'
