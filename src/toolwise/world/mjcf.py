@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from toolwise.world.objects import TRAY_PLATE, Kind, ObjectSpec, Part
+from toolwise.world.objects import RAMP_LUGS, TRAY_PLATE, Kind, ObjectSpec, Part
 from toolwise.world.robot import RobotSpec, robot_actuators, robot_body
 from toolwise.world.scene import SceneSpec
 
@@ -112,7 +112,7 @@ def _body(obj: ObjectSpec) -> str:
         geoms = (
             f'<geom name="{obj.name}" type="mesh" mesh="{obj.name}_wedge" mass="{obj.mass}" '
             f'friction="1.2 0.01 0.001" rgba="{rgba}"/>'
-        )
+        ) + _lugs(obj, rgba)
     else:
         parts = obj.parts()
         volume = sum(_volume(p) for p in parts)
@@ -121,6 +121,22 @@ def _body(obj: ObjectSpec) -> str:
             for i, part in enumerate(parts)
         )
     return f'\n    <body name="{obj.name}" {pose}>{joint}{geoms}</body>'
+
+
+def _lugs(ramp: ObjectSpec, rgba: str) -> str:
+    """The two push lugs at the ramp's toe (``RAMP_LUGS``); light, so the mass is the wedge's."""
+    length, inner, outer, height = RAMP_LUGS
+    half_w = min(outer, ramp.width / 2 - 0.01)
+    if half_w <= inner:
+        return ""
+    x = -ramp.length / 2 + length / 2
+    y = (inner + half_w) / 2
+    size = f"{length / 2:g} {(half_w - inner) / 2:g} {height / 2:g}"
+    return "".join(
+        f'<geom name="{ramp.name}_lug{i}" type="box" size="{size}" '
+        f'pos="{x:g} {side * y:g} {height / 2:g}" mass="0.05" rgba="{rgba}"/>'
+        for i, side in enumerate((1, -1))
+    )
 
 
 def _volume(part: Part) -> float:

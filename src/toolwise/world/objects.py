@@ -10,9 +10,11 @@ the width of the opening and the clearance under the roof.
 * ``box`` (a reward or any small load) and ``stick``: movable boxes.
 * ``tube``: two side walls and a roof, open at both ends, fixed to the floor.
 * ``platform``: a fixed block to climb onto.
-* ``ramp``: a movable wedge rising along +x from 0 to ``height``.
+* ``ramp``: a movable wedge rising along +x to ``height``, from a low
+  pair of low lugs at its toe (``RAMP_LUGS``) that a robot's fingers push it by.
 * ``tray``: a movable plate with a rim of height ``rim`` (0 for none); with
-  ``upside_down`` the rim points down and the plate is on top.
+  ``upside_down`` the rim points down and the plate is on top. A short
+  handle (``TRAY_HANDLE``) sticks out of its +x end, outside ``length``.
 * ``wall``: a fixed wall along its x axis, with an optional doorway of width
   ``doorway`` centred at ``door_offset`` along it.
 
@@ -52,6 +54,11 @@ _NAME = re.compile(r"[a-z][a-z0-9_]*")
 TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
 TRAY_PLATE = 0.01  # m, thickness of a tray's plate
 TRAY_RIM = 0.008  # m, thickness of a tray's rim
+TRAY_HANDLE = (0.08, 0.03, 0.03)  # m: length, width, height of a tray's handle
+# m: a ramp's two push lugs at its toe, either side of its axis: length along
+# the ramp, inner and outer distance from the axis, and height. They sit where
+# the open fingers are, clear of the caster (on the axis) and the wheels.
+RAMP_LUGS = (0.03, 0.045, 0.13, 0.025)
 WALL_THICKNESS = 0.1  # m
 
 COLOURS: dict[str, tuple[float, float, float]] = {
@@ -231,9 +238,12 @@ class ObjectSpec:
 
 
 def _tray_parts(tray: ObjectSpec) -> tuple[Part, ...]:
+    """The plate, the rim, and a handle at the +x end, low enough for the gripper."""
     half_l, half_w = tray.length / 2, tray.width / 2
+    h_l, h_w, h_h = (d / 2 for d in TRAY_HANDLE)
+    handle = Part(half_l + h_l, 0, h_h, (h_l, h_w, h_h))
     if tray.rim == 0:
-        return (Part(0, 0, TRAY_PLATE / 2, (half_l, half_w, TRAY_PLATE / 2)),)
+        return (Part(0, 0, TRAY_PLATE / 2, (half_l, half_w, TRAY_PLATE / 2)), handle)
     rim_z = TRAY_PLATE + tray.rim / 2
     plate_z = TRAY_PLATE / 2
     if tray.upside_down:
@@ -245,6 +255,7 @@ def _tray_parts(tray: ObjectSpec) -> tuple[Part, ...]:
         Part(-half_l + r, 0, rim_z, (r, half_w, tray.rim / 2)),
         Part(0, half_w - r, rim_z, (half_l - 2 * r, r, tray.rim / 2)),
         Part(0, -half_w + r, rim_z, (half_l - 2 * r, r, tray.rim / 2)),
+        handle,
     )
 
 

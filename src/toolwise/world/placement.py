@@ -28,6 +28,7 @@ def place_all(
     fixed: tuple[ObjectSpec, ...],
     loose: list[ObjectSpec],
     region: tuple[float, float, float, float],
+    yaw_range: tuple[float, float] = (-math.pi, math.pi),
 ) -> SceneSpec:
     """Place each of ``loose`` at a random free pose within ``region``.
 
@@ -37,13 +38,14 @@ def place_all(
         fixed: objects already placed.
         loose: objects to place; their x, y and yaw are drawn here.
         region: (x_min, x_max, y_min, y_max) of floor to place them on.
+        yaw_range: (min, max) of the headings drawn, radians.
     """
     placed = list(fixed)
     for obj in loose:
         for _ in range(MAX_TRIES):
             x = float(rng.uniform(region[0], region[1]))
             y = float(rng.uniform(region[2], region[3]))
-            yaw = float(rng.uniform(-np.pi, np.pi))
+            yaw = float(rng.uniform(*yaw_range))
             candidate = replace(obj, x=x, y=y, yaw=yaw)
             if _too_close_to_start(candidate, make(tuple(placed))):
                 continue

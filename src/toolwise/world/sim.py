@@ -56,6 +56,17 @@ class SimConfig:
     watcher: bool = False  # park a second robot (the learner) at the scene's watch place
 
 
+@dataclass(frozen=True)
+class Snapshot:
+    """A saved simulation state (see :meth:`Simulator.snapshot`)."""
+
+    physics: np.ndarray
+    welds: np.ndarray
+    held: str | None
+    closed: bool
+    clock: float
+
+
 class Simulator:
     """A scene simulated in MuJoCo; implements :class:`RobotInterface`."""
 
@@ -288,6 +299,25 @@ class Simulator:
             time_s=when,
             body=body,
         )
+
+    def snapshot(self) -> Snapshot:
+        """Return the whole simulation state, to :meth:`restore` later (experiments)."""
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        size = mujoco.mj_stateSize(self.model, spec)
+        physics = np.empty(size)
+        mujoco.mj_getState(self.model, self.data, physics, spec)
+        welds = self.model.eq_data.copy()
+        return Snapshot(physics, welds, self.held, self._closed, self._clock)
+
+    def restore(self, snap: Snapshot) -> None:
+        """Go back to a :meth:`snapshot`: bodies, controls, welds, grip and clock."""
+        mujoco.mj_setState(self.model, self.data, snap.physics, mujoco.mjtState.mjSTATE_INTEGRATION)
+        self.model.eq_data[:] = snap.welds
+        self.held, self._closed, self._clock = snap.held, snap.closed, snap.clock
+        # The warning counter is not part of the state: count from where it is.
+        self._bad_qacc = int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
+        self._slipping = False
+        mujoco.mj_forward(self.model, self.data)
 
     def place(
         self, name: str, x: float, y: float, yaw: float = 0.0, z: float | None = None
