@@ -142,6 +142,8 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
             if not (_escape(ctx, space, pose) or _escape(ctx, space.without(low), pose)):
                 return Outcome(False, "boxed in: no primitive leads to a free pose", replans)
             replans += 1
+            if replans > cfg.max_replans:
+                return Outcome(False, f"still boxed in after {cfg.max_replans} escapes", replans)
             continue
         sample = uniform_sampler(space.bounds)
         try:
@@ -271,9 +273,15 @@ def grasp_poses(ctx: Context, obj: str) -> list[Pose]:
     return sorted(poses, key=lambda p: math.hypot(p[0] - robot[0], p[1] - robot[1]))
 
 
-def pickup(ctx: Context, obj: str) -> Outcome:
-    """Grasp ``obj`` and lift it; retry a grasp that does not hold."""
+def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
+    """Grasp ``obj`` and lift it; retry a grasp that does not hold.
+
+    ``support`` is the platform ``obj`` lies on, for the two-argument pickup
+    of the ramp domain; the robot must then be standing on it too.
+    """
     spec = ctx.scene.object(obj)
+    if support is not None and _standing_on(ctx) != support:
+        return Outcome(False, f"the robot is not on {support}")
     if spec.kind not in GRASPABLE:
         return Outcome(False, f"cannot grasp {obj}: a {spec.kind.value} does not fit the gripper")
     if ctx.robot.observe().gripper.held is not None:
@@ -296,7 +304,8 @@ def pickup(ctx: Context, obj: str) -> Outcome:
             ctx.robot.advance(0.6)
             return Outcome(True, replans=replans, retries=attempt)
         ctx.robot.set_gripper(closed=False)
-        _back_off(ctx)
+        if _standing_on(ctx) is None:  # up on a platform, backing blindly may go over the edge
+            _back_off(ctx)
     return Outcome(
         False,
         f"the grasp of {obj} did not hold after {ctx.config.max_grasp_tries} tries",
@@ -312,6 +321,8 @@ def _approach(ctx: Context, obj: str) -> Outcome:
     further when that is blocked; as a last resort one that only low objects
     (sticks lying flat, which the robot can push or drive over) are in the way of.
     """
+    if _standing_on(ctx) is not None:
+        return _approach_on_top(ctx, obj)
     reasons = []
     state = ctx.robot.observe()
     full = workspace(ctx.scene, state)
@@ -349,6 +360,43 @@ def _approach(ctx: Context, obj: str) -> Outcome:
     if not tried:
         reasons.append("no free approach")
     return Outcome(False, f"cannot reach {obj}: " + "; ".join(reasons))
+
+
+def _standing_on(ctx: Context) -> str | None:
+    """Return the platform the robot stands on, if any."""
+    robot = ctx.robot.observe().body(ctx.scene.robot.name)
+    for platform in ctx.scene.of_kind(Kind.PLATFORM):
+        c, s = math.cos(platform.yaw), math.sin(platform.yaw)
+        dx, dy = robot.x - platform.x, robot.y - platform.y
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        inside = abs(lx) < platform.length / 2 and abs(ly) < platform.width / 2
+        if inside and robot.z > platform.height / 2:
+            return platform.name
+    return None
+
+
+def _approach_on_top(ctx: Context, obj: str) -> Outcome:
+    """Reach a grasp pose of ``obj`` on the platform the robot stands on.
+
+    Up there the free-floor planner does not apply; the grasp pose that needs
+    the least turning is reached with the feedback controller alone, slowly,
+    so that the robot does not drive off the edge.
+    """
+    robot = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+
+    def turning(g: Pose) -> float:  # from facing the object to facing it from this side
+        return abs(wrap(g[2] - math.atan2(g[1] - robot[1], g[0] - robot[0])))
+
+    grasp = min(grasp_poses(ctx, obj), key=turning)
+    back = (
+        grasp[0] - 0.15 * math.cos(grasp[2]),
+        grasp[1] - 0.15 * math.sin(grasp[2]),
+        grasp[2],
+    )
+    far = math.dist(robot[:2], back[:2]) / 0.1 + 8.0
+    steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=far)
+    arrived, _ = steer_to(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
+    return Outcome(arrived, "" if arrived else f"cannot reach {obj} on the platform")
 
 
 def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> bool:

@@ -19,6 +19,7 @@ from toolwise.world.scene import SceneSpec
 
 CLEAR_HEIGHT = 0.3  # m; parts wholly above this do not block the robot
 MARGIN = 0.1  # m kept clear of the arena's edge
+RESTING_M = 0.005  # m above its holder's base that an object resting on it stands
 
 
 def workspace(
@@ -31,6 +32,7 @@ def workspace(
     skip = set(ignore)
     if state.gripper.held is not None:
         skip.add(state.gripper.held)
+        skip |= carried(scene, state, state.gripper.held)
     rects = []
     for obj in scene.objects:
         if obj.name in skip or obj.kind is Kind.TRAY and obj.rim == 0:
@@ -59,6 +61,24 @@ def workspace(
         rects.append(Rect(watcher, body.x + c * cx, body.y + s * cx, body.yaw, half_l, half_w))
     a = scene.arena - MARGIN
     return Workspace(rects, (-a, a, -a, a), footprint)
+
+
+def carried(scene: SceneSpec, state: PrimitiveState, holder: str) -> set[str]:
+    """Return the objects resting on ``holder`` (the loads on a held tray): they move with it."""
+    base = state.body(holder)
+    spec = scene.object(holder)
+    c, s = math.cos(base.yaw), math.sin(base.yaw)
+    out = set()
+    for obj in scene.objects:
+        if not obj.movable or obj.name == holder:
+            continue
+        body = state.body(obj.name)
+        dx, dy = body.x - base.x, body.y - base.y
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        raised = body.z > base.z + RESTING_M
+        if raised and abs(lx) < spec.length / 2 and abs(ly) < spec.width / 2:
+            out.add(obj.name)
+    return out
 
 
 def holding_footprint(scene: SceneSpec, state: PrimitiveState) -> Footprint:

@@ -142,8 +142,11 @@ ON_HEIGHT_TOLERANCE = 0.03  # m between an object's base and the surface under i
     {Kind.TRAY.value, Kind.PLATFORM.value, Kind.BOX.value},
 )
 def on(view: View, obj: str, base: str) -> bool:
-    """``obj`` rests on ``base``: above its footprint, at the height of its surface."""
-    if obj == base:
+    """``obj`` rests on ``base``: above its footprint, at the height of its surface.
+
+    An object in the gripper rests on nothing, however low it is held.
+    """
+    if obj == base or view.state.gripper.held == obj:
         return False
     spec = view.spec(base)
     under = view.body(base)
