@@ -12,7 +12,8 @@
         else:
             unexplained <- (S - S_prev) intersected with pre_lits
             if unexplained is not empty (it makes some action's precondition
-                    literal true: it "activates" that precondition):
+                    literal true: it "activates" that precondition), and is not
+                    part of the effects of an action in currently_applicable:
                 append a novel behaviour whose effects are unexplained
                 currently_applicable <- actions applicable in S; S_prev <- S
 
@@ -22,6 +23,8 @@ and adds what the paper says was needed in practice, and what the issue asks:
 * when several actions terminate at once, every choice is followed, and the
   explanation kept is one where every step supports a precondition of a later
   step (the support constraint), the shortest such;
+* a novel behaviour lasts while the rival keeps hold of, or touching, its
+  tool: the changes in that time are all its effects;
 * several novel behaviours: a novel behaviour's own preconditions are taken to
   be what held at its start about its objects, and the scan is repeated with
   those added to ``pre_lits``, so that a change which enables a later novel
@@ -212,7 +215,9 @@ class _Scanner:
     ) -> Iterator[tuple[list[Step], int]]:
         steps = list(steps)
         novel_count = sum(1 for s in steps if s.kind is StepKind.NOVEL)
-        for i in range(max(start, 1), len(self.obs)):
+        i = max(start, 1) - 1
+        while i + 1 < len(self.obs):
+            i += 1
             state, before = self.obs[i].state, self.obs[prev].state
             terminated = [a for a in applicable if _terminates(a, state, before)]
             if len(terminated) > 1:
@@ -233,11 +238,50 @@ class _Scanner:
             # some action's precondition literal true (the intersection above); the
             # action itself may still wait on other literals (pickup(reward) waits
             # for the stick to be dropped).
-            if unexplained:
+            # A change that is part of what an applicable action achieves is that
+            # action under way (a grasp holds before the lift takes the object
+            # off its support): it is not a novel behaviour.
+            if unexplained and not any(unexplained <= _effects(a) for a in applicable):
+                end = self._gather(prev, i, applicable, pre_lits)
+                unexplained = frozenset(
+                    lit
+                    for lit in _diff(before, self.obs[end].state) & pre_lits
+                    if lit[1].predicate not in INTERACTION
+                )
                 novel_count += 1
-                steps.append(self._novel_step(novel_count, unexplained, prev, i))
-                applicable, prev = self._applicable(i), i
+                steps.append(self._novel_step(novel_count, unexplained, prev, i, end))
+                applicable, prev, i = self._applicable(end), end, end
         yield steps, prev
+
+    def _gather(
+        self,
+        prev: int,
+        first: int,
+        applicable: list[GroundAction],
+        pre_lits: frozenset[tuple[bool, Atom]],
+    ) -> int:
+        """Return the state where the novel behaviour whose first change is at ``first`` ends.
+
+        One behaviour lasts while the rival keeps hold of, or touching, the
+        tool it started with, and no action of its own finishes: every change
+        in that time is one of its effects (the five loads of a tray reach the
+        other room one after another). It ends at the last such change.
+        """
+        tool = self._tool(prev, first)
+        end = first
+        # Actions the behaviour's changes so far have made applicable may finish too.
+        waiting = applicable + self._applicable(first)
+        for j in range(first + 1, len(self.obs)):
+            state = self.obs[j].state
+            if tool is None or not _interacts(state, tool):
+                break
+            if any(_terminates(a, state, self.obs[end].state) for a in waiting):
+                break
+            changed = _diff(self.obs[end].state, state) & pre_lits
+            if any(lit[1].predicate not in INTERACTION for lit in changed):
+                end = j
+                waiting = applicable + self._applicable(j)
+        return end
 
     def _action_step(self, action: GroundAction, start: int, end: int) -> Step:
         effects = tuple(Literal(a) for a in sorted(action.add, key=str)) + tuple(
@@ -258,7 +302,7 @@ class _Scanner:
         )
 
     def _novel_step(
-        self, k: int, unexplained: frozenset[tuple[bool, Atom]], start: int, end: int
+        self, k: int, unexplained: frozenset[tuple[bool, Atom]], start: int, first: int, end: int
     ) -> Step:
         effects = tuple(
             Literal(a, positive)
@@ -271,14 +315,20 @@ class _Scanner:
                 name = str(arg.value) if isinstance(arg, Const) else str(arg)
                 if name not in self.constants and name not in involved:
                     involved.append(name)
-        # What held just before the effects appeared, about the behaviour's objects,
-        # is taken to be what it needs (contact and proximity excepted).
-        before = self.obs[end - 1].state
+        # What held just before the effects appeared, about the behaviour's objects
+        # or the robot itself (an empty gripper), is taken to be what it needs;
+        # contact and proximity are excepted.
+        before = self.obs[first - 1].state
+
+        def needed(atom: Atom) -> bool:
+            names = [str(x.value) for x in atom.args if isinstance(x, Const)]
+            own = all(n in self.constants for n in names)
+            return own or any(n in involved for n in names)
+
         pre = tuple(
             Literal(a)
             for a in sorted(before.atoms, key=str)
-            if a.predicate not in INTERACTION
-            and any(str(x.value) in involved for x in a.args if isinstance(x, Const))
+            if a.predicate not in INTERACTION and needed(a)
         )
         name = f"novel_{k}({','.join(involved)})"
         return Step(
@@ -338,6 +388,20 @@ def _terminates(action: GroundAction, state: AbstractState, before: AbstractStat
         return action.add <= s.atoms and not (action.delete & s.atoms)
 
     return done(state) and not done(before)
+
+
+def _interacts(state: AbstractState, tool: str) -> bool:
+    """Whether the robot holds or touches ``tool`` in ``state``."""
+    for atom in state.atoms:
+        if atom.predicate in ("holding", "touching"):
+            names = {str(x.value) for x in atom.args if isinstance(x, Const)}
+            if tool in names and names & {"robot"}:
+                return True
+    return False
+
+
+def _effects(action: GroundAction) -> frozenset[tuple[bool, Atom]]:
+    return frozenset({(True, a) for a in action.add} | {(False, a) for a in action.delete})
 
 
 def _diff(before: AbstractState, after: AbstractState) -> frozenset[tuple[bool, Atom]]:
