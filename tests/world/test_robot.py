@@ -101,3 +101,17 @@ def test_a_ramp_can_be_pushed(side):
     moved = state.body("ramp1")
     assert moved.x - start.x > 0.3
     assert abs(math.remainder(moved.yaw - start.yaw, 2 * math.pi)) < 0.3
+
+
+def test_it_pushes_a_ramp_by_the_lugs_at_its_toe():
+    from toolwise.world.objects import Kind, ObjectSpec
+    from toolwise.world.robot import FINGER_REACH, GRIPPER_X
+
+    toe = GRIPPER_X + FINGER_REACH + 0.02
+    ramp = ObjectSpec("ramp1", Kind.RAMP, toe + 0.25, 0.0, 0.5, 0.5, 0.15)
+    sim = Simulator(empty_scene(ramp))
+    sim.set_lift(0.0)
+    sim.advance(0.5)
+    state = sim.run(0.15, 0.0, 5.0)
+    assert state.body("ramp1").x > toe + 0.25 + 0.3, "the ramp is pushed along"
+    assert state.body("robot").z < 0.01, "the fingers do not ride up the slope"

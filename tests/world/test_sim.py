@@ -73,3 +73,21 @@ def test_the_learner_can_be_parked_at_the_watch_place_and_stays_there():
     end = sim.observe().body("learner")
     assert abs(end.x - start.x) < 0.005 and abs(end.y - start.y) < 0.005
     assert "learner" not in Simulator(scene).observe().names()
+
+
+def test_a_snapshot_restores_bodies_grip_and_clock():
+    from tests.world.helpers import stick_in_gripper
+
+    sim = Simulator(stick_in_gripper())
+    sim.set_gripper(closed=True)
+    sim.advance(0.5)
+    snap = sim.snapshot()
+    first = sim.run(0.3, 0.5, 1.0)
+    sim.set_gripper(closed=False)
+    sim.advance(0.5)
+    sim.restore(snap)
+    assert sim.observe().gripper.held == "stick1"
+    again = sim.run(0.3, 0.5, 1.0)
+    assert again.time == first.time
+    for name in ("robot", "stick1"):
+        assert again.body(name).position == first.body(name).position
