@@ -31,7 +31,9 @@ FORBIDDEN = {
     "planning": {"world", "executor", "problems", "mujoco", "agent"},
     "observer": {"world", "executor", "problems", "mujoco"},
     "generaliser": {"world", "executor", "problems", "mujoco"},
+    "manipulation": {"problems", "observer", "generaliser", "agent", "planning"},
     "motion": {
+        "manipulation",
         "mujoco",
         "world",
         "perception",

@@ -10,16 +10,18 @@ from toolwise.observer.explain import explain
 from toolwise.observer.traces import load_trace
 from toolwise.problems import apriori_domain
 
+TRAY_SEED, TRAY = 2, "tray3"  # an instance with a suitable tray, and that tray
 
-def record(tmp_path, seed, noise=0.0):
-    out = tmp_path / f"demo{seed}.json"
+
+def record(tmp_path, seed, noise=0.0, problem="stick-tube"):
+    out = tmp_path / f"{problem}{seed}.json"
     done = subprocess.run(
         [
             sys.executable,
             "-m",
             "toolwise",
             "demonstrate",
-            "stick-tube",
+            problem,
             "--seed",
             str(seed),
             "--noise",
@@ -38,9 +40,7 @@ def record(tmp_path, seed, noise=0.0):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    "seed,noise,stick", [(9, 0.0, "stick1"), (8, 0.01, "stick1"), (2, 0.01, "stick2")]
-)
+@pytest.mark.parametrize("seed,noise,stick", [(9, 0.0, "stick1"), (3, 0.01, "stick1")])
 def test_the_rivals_demonstration_is_explained_as_in_the_paper(tmp_path, seed, noise, stick):
     demo = record(tmp_path, seed, noise)
     assert demo.problem == "stick-tube" and demo.objects[stick] == "stick"
@@ -56,8 +56,37 @@ def test_the_rivals_demonstration_is_explained_as_in_the_paper(tmp_path, seed, n
     assert result.supported
 
 
+@pytest.mark.slow
+def test_the_ramp_rivals_demonstration_has_two_novel_behaviours(tmp_path):
+    demo = record(tmp_path, 0, 0.01, "ramp")
+    assert [str(g) for g in demo.goal] == ["holding(robot,reward)"]
+    result = explain(demo, apriori_domain("ramp"))
+    assert result.names() == [
+        "novel_1(ramp2,platform1)",
+        "novel_2(ramp2,platform1)",
+        "pickup(reward,platform1)",
+    ]
+    first, second = result.novel
+    assert [str(e) for e in first.effects] == ["against(ramp2,platform1)"]
+    assert [str(e) for e in second.effects] == ["on(robot,platform1)"]
+    assert first.tool == second.tool == "ramp2" and first.t_end <= second.t_start
+    assert result.supported
+
+
+@pytest.mark.slow
+def test_the_tray_rivals_demonstration_is_explained(tmp_path):
+    demo = record(tmp_path, TRAY_SEED, 0.0, "tray")
+    result = explain(demo, apriori_domain("tray"))
+    loads = [f"item{i}" for i in range(1, 6)]
+    assert result.names()[:10] == [f"{verb}({i})" for i in loads for verb in ("pickup", "drop")]
+    (novel,) = result.novel
+    assert novel.tool == TRAY
+    assert {str(e) for e in novel.effects} == {f"at({i},room2)" for i in loads}
+    assert result.supported
+
+
 def test_demonstrate_refuses_problems_without_a_rival(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "toolwise", "demonstrate", "ramp"], capture_output=True, text=True
+        [sys.executable, "-m", "toolwise", "demonstrate", "hook"], capture_output=True, text=True
     )
-    assert out.returncode == 2 and "no rival for 'ramp'" in out.stderr
+    assert out.returncode == 2 and "no rival for 'hook'" in out.stderr

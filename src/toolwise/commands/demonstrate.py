@@ -8,7 +8,11 @@ import sys
 from contextlib import ExitStack
 from pathlib import Path
 
-RIVALS = {"stick-tube": "toolwise.problems.stick_tube.rival"}
+RIVALS = {
+    "stick-tube": "toolwise.problems.stick_tube.rival",
+    "ramp": "toolwise.problems.ramp.rival",
+    "tray": "toolwise.problems.tray.rival",
+}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,8 +36,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--watcher",
-        action="store_true",
-        help="park the learner, a second robot, at the scene's watch place",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="park the learner, a second robot, at the scene's watch place (default: on)",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
@@ -48,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.executor.calibration import default_primitives
     from toolwise.executor.recorder import RecordingRobot
     from toolwise.perception.abstract import abstract_state
-    from toolwise.problems import apriori_domain, make_scene
+    from toolwise.problems import apriori_domain, get_problem, make_scene
     from toolwise.world.sim import SimConfig, Simulator
 
     if args.problem not in RIVALS:
@@ -87,6 +92,7 @@ def run(args: argparse.Namespace) -> int:
     trace = {
         "problem": args.problem,
         "objects": {o.name: o.kind.value for o in scene.objects},
+        "goal": get_problem(args.problem).goal(scene),
         "states": states,
     }
     if args.out:

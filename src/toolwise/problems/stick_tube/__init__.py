@@ -7,6 +7,11 @@ out of one. Getting the reward needs a tool action the robot must learn.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from toolwise.world.scene import SceneSpec
+
 from importlib.resources import files
 
 from toolwise.strips.domain import Domain, Problem
@@ -36,3 +41,8 @@ def default_problem(domain: Domain | None = None) -> Problem:
     return read_problem(
         default_problem_text(), domain or apriori_domain(), source="stick_tube/default.pddl"
     )
+
+
+def goal(scene: SceneSpec) -> list[str]:
+    """Return what the rival achieves in ``scene``: holding the reward."""
+    return ["holding(robot,reward)"]

@@ -28,6 +28,7 @@ PUSH_SPEED = 0.12  # m/s
 START_GAP = 0.12  # m between the stick's tip and the tube's mouth before the push
 PALM_X = 0.17  # m, the palm's front: it must stay out of the tube
 CLEAR_OF_END = 0.14  # m past the tube's end, so that the reward can be grasped
+NOISE_MARGIN = 0.03  # m either side of that, against positioning noise
 
 
 def suitable_stick(scene: SceneSpec, tube: ObjectSpec) -> ObjectSpec | None:
@@ -96,7 +97,7 @@ def push_out(ctx: Context, stick: ObjectSpec, tube: ObjectSpec, obj: str) -> Out
     limit = back - PALM_X - 0.02
     travelled = _follow_line(ctx, start, limit, obj, tube, stick=stick, axis_heading=heading)
     _follow_line(ctx, start, 0.0, None, tube, reverse=True, from_distance=travelled)
-    out = _outside(averaged(ctx.robot), obj, tube)
+    out = _outside(averaged(ctx.robot), obj, tube, CLEAR_OF_END - NOISE_MARGIN)
     return Outcome(out, "" if out else f"{obj} did not leave the tube: the stick is too short")
 
 
@@ -124,10 +125,12 @@ def _push_start(
     return start, heading, held.dx + gap
 
 
-def _outside(state: PrimitiveState, obj: str, tube: ObjectSpec) -> bool:
+def _outside(
+    state: PrimitiveState, obj: str, tube: ObjectSpec, clear: float = CLEAR_OF_END
+) -> bool:
     body = state.body(obj)
     lx, ly = to_local(state.body(tube.name), body.x, body.y)
-    return abs(lx) > tube.length / 2 + CLEAR_OF_END or abs(ly) > tube.width / 2 + 0.03
+    return abs(lx) > tube.length / 2 + clear or abs(ly) > tube.width / 2 + 0.03
 
 
 def _follow_line(
@@ -156,7 +159,10 @@ def _follow_line(
         state = averaged(ctx.robot)
         x, y, th = pose_of(state, ctx.scene.robot.name)
         along = (x - start[0]) * c + (y - start[1]) * s
-        if not reverse and (along >= distance or (obj and _outside(state, obj, tube))):
+        # Push on a little past the clearance that counts as out, so that a
+        # noisy reading at the threshold does not stop the push short.
+        pushed_out = obj and _outside(state, obj, tube, CLEAR_OF_END + NOISE_MARGIN)
+        if not reverse and (along >= distance or pushed_out):
             break
         if reverse and along <= distance:
             break

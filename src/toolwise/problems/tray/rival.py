@@ -1,0 +1,163 @@
+"""The tray rival: a robot that already knows how to use a tray.
+
+It is the only code that knows the trick, which is its role: it picks an
+upright tray with a rim, big enough for the five loads, puts each load on
+it, takes the tray by its handle, drags it with its load through the doorway
+in one trip, and leaves it in the other room. Nothing on the learning path
+imports this module (``tests/test_architecture.py`` checks it).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+from toolwise.executor.behaviours import STICK_END_X, Context, Outcome, goto, pickup
+from toolwise.executor.drive import averaged, pose_of, steer_to
+from toolwise.motion.primitives import Pose
+from toolwise.motion.rrt import PoseGoal, RRTConfig
+from toolwise.world.objects import TRAY_HANDLE, Kind, ObjectSpec
+from toolwise.world.scene import SceneSpec
+
+MIN_LENGTH = 0.4  # m: three loads side by side along it
+MIN_WIDTH = 0.25  # m: a row of loads along each side
+MIN_RIM = 0.01  # m: the loads stay on while it is dragged
+HELD_X = 0.21  # m ahead of the robot's origin, a load's centre in the grip
+SLOT_IN = 0.07  # m in from the tray's side, where a load is put down
+DOOR_CLEAR = 0.9  # m from the wall, where the robot lines up with the doorway
+CARRY_SPEED = 0.12  # m/s
+
+
+def suitable_tray(scene: SceneSpec) -> ObjectSpec | None:
+    """Return the tray the rival would use: upright, rimmed, big enough; the biggest."""
+    fits = [
+        t
+        for t in scene.of_kind(Kind.TRAY)
+        if not t.upside_down
+        and t.rim >= MIN_RIM
+        and t.length >= MIN_LENGTH
+        and t.width >= MIN_WIDTH
+    ]
+    return max(fits, key=lambda t: (t.length * t.width, t.name), default=None)
+
+
+def demonstrate(ctx: Context) -> Outcome:
+    """Load a tray with every box, take it to the other room, and leave it there."""
+    tray = suitable_tray(ctx.scene)
+    if tray is None:
+        return Outcome(False, "no tray in this instance is upright, rimmed and big enough")
+    loads = [o.name for o in ctx.scene.of_kind(Kind.BOX)]
+    for load, slot in zip(loads, _slots(tray), strict=False):
+        got = pickup(ctx, load)
+        if not got.success:
+            return Outcome(False, f"could not pick up {load}: {got.reason}")
+        placed = place_on(ctx, load, tray, slot)
+        if not placed.success:
+            return placed
+    return take_through(ctx, tray)
+
+
+def _slots(tray: ObjectSpec) -> list[tuple[float, float, float]]:
+    """Return (x, y, approach heading) of five load places, in the tray's frame.
+
+    Three along the -y side and two along the +y side, each reached straight
+    across the side, so the wheels stop short of the tray.
+    """
+    side = tray.width / 2 - SLOT_IN
+    return [
+        (-tray.length / 3, -side, math.pi / 2),
+        (0.0, -side, math.pi / 2),
+        (tray.length / 3, -side, math.pi / 2),
+        (-tray.length / 4, side, -math.pi / 2),
+        (tray.length / 4, side, -math.pi / 2),
+    ]
+
+
+def place_on(
+    ctx: Context, load: str, tray: ObjectSpec, slot: tuple[float, float, float]
+) -> Outcome:
+    """Put the held ``load`` down on ``tray`` at ``slot``."""
+    body = averaged(ctx.robot).body(tray.name)
+    c, s = math.cos(body.yaw), math.sin(body.yaw)
+    sx, sy = body.x + c * slot[0] - s * slot[1], body.y + s * slot[0] + c * slot[1]
+    heading = body.yaw + slot[2]
+    over = _back(sx, sy, heading, HELD_X)
+    behind = _back(sx, sy, heading, HELD_X + 0.3)
+    moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
+    if not moved.success:
+        return Outcome(False, f"cannot get to {tray.name}: {moved.reason}")
+    steer_to(ctx.robot, behind, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=8.0)
+    if not steer_to(ctx.robot, over, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
+        return Outcome(False, f"cannot reach over {tray.name} with {load}")
+    ctx.robot.set_lift(tray.top + 0.005)
+    ctx.robot.advance(0.6)
+    ctx.robot.set_gripper(closed=False)
+    ctx.robot.advance(0.5)
+    _reverse(ctx, 0.3)
+    return Outcome(True)
+
+
+def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
+    """Take ``tray`` by its handle, drag it through the doorway, and let go of it.
+
+    The robot stops with the tray and its load in the other room while it
+    is still in the doorway, lets go, and backs out.
+    """
+    ctx.robot.set_lift(0.0)
+    body = averaged(ctx.robot).body(tray.name)
+    end = tray.length / 2 + TRAY_HANDLE[0]
+    tip = (body.x + end * math.cos(body.yaw), body.y + end * math.sin(body.yaw))
+    grip = _back(tip[0], tip[1], body.yaw + math.pi, STICK_END_X)
+    grip = (grip[0], grip[1], body.yaw + math.pi)
+    behind = _back(grip[0], grip[1], grip[2], 0.3)
+    moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
+    if not moved.success:
+        return Outcome(False, f"cannot get to {tray.name}'s handle: {moved.reason}")
+    steer_to(ctx.robot, behind, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=8.0)
+    if not steer_to(ctx.robot, grip, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
+        return Outcome(False, f"cannot line up with {tray.name}'s handle")
+    ctx.robot.set_gripper(closed=True)
+    ctx.robot.advance(0.5)
+    if ctx.robot.observe().gripper.held != tray.name:
+        return Outcome(False, f"the grip on {tray.name}'s handle did not hold")
+    door = _doorway(ctx.scene)
+    front = tray.length + TRAY_HANDLE[0] + STICK_END_X
+    start = (door[0] - front - DOOR_CLEAR * 0.5, door[1], 0.0)
+    roomy = Context(
+        ctx.robot,
+        ctx.scene,
+        ctx.primitives,
+        ctx.rng,
+        replace(ctx.config, rrt=RRTConfig(time_s=4.0)),
+    )  # a loaded tray is unwieldy
+    moved = goto(roomy, PoseGoal(start[0], start[1], None, 0.15))
+    if not moved.success:
+        return Outcome(False, f"cannot bring {tray.name} to the doorway: {moved.reason}")
+    # Dragging its load, the robot turns sluggishly: near enough is enough here.
+    steer_to(ctx.robot, start, tolerance_m=0.04, tolerance_rad=0.05, timeout_s=20.0)
+    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    if abs(y - door[1]) > 0.15 or abs(th) > 0.2:
+        return Outcome(False, "cannot line up with the doorway")
+    # Far enough that the whole tray is through; the robot's origin stays short of the wall.
+    through = (door[0] - 0.1, door[1], 0.0)
+    steer_to(ctx.robot, through, tolerance_m=0.02, tolerance_rad=0.1, timeout_s=30.0)
+    ctx.robot.set_gripper(closed=False)
+    ctx.robot.advance(0.5)
+    _reverse(ctx, 0.4)
+    return Outcome(True)
+
+
+def _doorway(scene: SceneSpec) -> tuple[float, float]:
+    wall = scene.of_kind(Kind.WALL)[0]
+    c, s = math.cos(wall.yaw), math.sin(wall.yaw)
+    return (wall.x + c * wall.door_offset, wall.y + s * wall.door_offset)
+
+
+def _back(x: float, y: float, heading: float, distance: float) -> Pose:
+    return (x - distance * math.cos(heading), y - distance * math.sin(heading), heading)
+
+
+def _reverse(ctx: Context, distance: float) -> None:
+    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    target = (x - distance * math.cos(th), y - distance * math.sin(th), th)
+    steer_to(ctx.robot, target, tolerance_m=0.03, tolerance_rad=0.2, timeout_s=5.0, reverse=True)
