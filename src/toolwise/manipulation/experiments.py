@@ -1,0 +1,146 @@
+"""Contact experiments: put the held tool against the object, run a primitive, measure.
+
+The experiments run in a free-space copy of the scene: the robot, the tool
+in its gripper, and the object, nothing else, so that a tube or a wall does
+not get in the way. One simulator is built per (tool, object); every trial
+starts from the same snapshot, with the object placed at the contact (with a
+few millimetres of seeded jitter, which is where the spread comes from).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from toolwise.executor.drive import pose_of, run_primitive
+from toolwise.motion.primitives import ROBOT_PRIMITIVES, Displacement, Pose, Primitive, relative
+from toolwise.motion.tools import Contact
+from toolwise.world.objects import ObjectSpec
+from toolwise.world.robot import GRIPPER_X, RobotSpec
+from toolwise.world.scene import SceneSpec
+from toolwise.world.sim import Simulator
+
+TOOL_LIFT = 0.01  # m: the tool is held low, as for pushing along the floor
+GRIP_DEPTH = 0.05  # m of the tool's rear end between the fingers
+GAP = 0.004  # m between the tool's tip and the face at the start
+JITTER_M = 0.003  # m of seeded jitter of the object's start, along and across the face
+JITTER_RAD = 0.02
+FAR = 3.0  # m ahead where the object waits while the tool is grasped
+
+
+class ExperimentError(RuntimeError):
+    """The experiment could not be set up (the tool would not stay in the gripper)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Trial:
+    """One robot primitive run at one contact, and what the tool and object did."""
+
+    contact: Contact
+    primitive: str
+    tool: Displacement  # of the tip, in the contact frame at the start
+    object: Displacement  # of the object's centre, in the contact frame at the start
+    contact_in_robot: Pose  # the contact frame at the start, in the robot's frame
+
+
+def tool_scene(tool: ObjectSpec, obj: ObjectSpec, name: str = "robot") -> SceneSpec:
+    """Return the free-space scene: the robot with ``tool`` ahead in its gripper, and ``obj``."""
+    rear = GRIPPER_X + GRIP_DEPTH
+    held = replace(tool, x=rear + tool.length / 2, y=0.0, yaw=0.0, on=None, z=0.0)
+    away = replace(obj, x=FAR + tool.length, y=0.0, yaw=0.0, on=None, z=0.0)
+    return SceneSpec("experiment", (held, away), RobotSpec(name), arena=FAR + tool.length + 2.0)
+
+
+def tip_pose(state_pose: Pose, robot: Pose, length: float) -> Pose:
+    """Return the tool's far end and the heading from its near end to it."""
+    x, y, yaw = state_pose
+    ends = [
+        (x + sign * math.cos(yaw) * length / 2, y + sign * math.sin(yaw) * length / 2)
+        for sign in (1.0, -1.0)
+    ]
+    far = max(ends, key=lambda e: math.hypot(e[0] - robot[0], e[1] - robot[1]))
+    return (far[0], far[1], math.atan2(far[1] - y, far[0] - x))
+
+
+def run_experiments(
+    tool: ObjectSpec,
+    obj: ObjectSpec,
+    to_try: Iterable[Contact],
+    primitives: tuple[Primitive, ...] = ROBOT_PRIMITIVES,
+    repeats: int = 3,
+    seed: int = 0,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[Trial]:
+    """Run every primitive ``repeats`` times at every contact; return the trials."""
+    rng = np.random.default_rng(seed)
+    scene = tool_scene(tool, obj)
+    sim = Simulator(scene)
+    sim.set_lift(0.0)
+    sim.set_gripper(closed=True)
+    sim.advance(0.5)
+    if sim.observe().gripper.held != tool.name:
+        raise ExperimentError(f"{tool.name} does not stay in the gripper")
+    sim.set_lift(TOOL_LIFT)
+    sim.advance(0.5)
+    base = sim.snapshot()
+    contacts = list(to_try)
+    total, done = len(contacts) * len(primitives) * repeats, 0
+    trials = []
+    for contact in contacts:
+        for primitive in primitives:
+            for _ in range(repeats):
+                sim.restore(base)
+                trials.append(_trial(sim, scene, tool, obj, contact, primitive, rng))
+                done += 1
+                if progress is not None:
+                    progress(done, total)
+    return trials
+
+
+def _trial(
+    sim: Simulator,
+    scene: SceneSpec,
+    tool: ObjectSpec,
+    obj: ObjectSpec,
+    contact: Contact,
+    primitive: Primitive,
+    rng: np.random.Generator,
+) -> Trial:
+    state = sim.observe()
+    robot = pose_of(state, scene.robot.name)
+    tip = tip_pose(pose_of(state, tool.name), robot, tool.length)
+    heading = tip[2] - contact.angle
+    jitter_along, jitter_across = rng.uniform(-JITTER_M, JITTER_M, 2)
+    ahead = GAP + jitter_across
+    frame = (
+        tip[0] + ahead * math.cos(tip[2]) - jitter_along * math.sin(heading),
+        tip[1] + ahead * math.sin(tip[2]) + jitter_along * math.cos(heading),
+        heading + float(rng.uniform(-JITTER_RAD, JITTER_RAD)),
+    )
+    start = contact.object_pose(frame, obj.length / 2, obj.width / 2)
+    sim.place(obj.name, *start, z=0.0)
+    begin = sim.observe()
+    obj_start = pose_of(begin, obj.name)
+    tip_start = tip_pose(pose_of(begin, tool.name), robot, tool.length)
+    end = run_primitive(sim, primitive)
+    robot_end = pose_of(end, scene.robot.name)
+    tip_end = tip_pose(pose_of(end, tool.name), robot_end, tool.length)
+    return Trial(
+        contact,
+        primitive.name,
+        _change(frame, tip_start, tip_end),
+        _change(frame, obj_start, pose_of(end, obj.name)),
+        _as_pose(relative(robot, frame)),
+    )
+
+
+def _change(frame: Pose, start: Pose, end: Pose) -> Displacement:
+    a, b = relative(frame, start), relative(frame, end)
+    return Displacement(b.dx - a.dx, b.dy - a.dy, math.remainder(b.dtheta - a.dtheta, 2 * math.pi))
+
+
+def _as_pose(d: Displacement) -> Pose:
+    return (d.dx, d.dy, d.dtheta)

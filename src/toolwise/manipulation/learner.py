@@ -1,0 +1,107 @@
+"""From contact trials to at most eight tool primitives (the paper's section 6.2).
+
+Trials are grouped by (contact, robot primitive); each group becomes one
+candidate :class:`~toolwise.motion.tools.ToolPrimitive`, the mean of its
+tool and object displacements with the spread of the object's.
+
+* **Culling.** A candidate that moves the object's centre less than
+  ``cull_m`` and turns it less than ``cull_rad`` barely moves it, and goes.
+* **Similarity.** Two candidates are similar when they run the same robot
+  primitive and move the object the same way *as seen from the robot*: their
+  object displacements, rotated into the robot's frame, differ by less than
+  ``similar_m`` in position and ``similar_rad`` in heading. Candidates are
+  taken in order of how far they move the object (to the centimetre; then
+  the one that turns it least), and one similar to a kept primitive is
+  dropped, until ``max_kept`` are kept.
+
+Ties are broken by name, so the same trials always give the same primitives.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from collections import defaultdict
+
+from toolwise.manipulation.experiments import Trial
+from toolwise.motion.primitives import Displacement, Pose
+from toolwise.motion.tools import Contact, ToolPrimitive
+
+MAX_KEPT = 8
+CULL_M = 0.01
+CULL_RAD = 0.05
+SIMILAR_M = 0.03
+SIMILAR_RAD = 0.5
+
+
+def learn_tool_primitives(
+    trials: list[Trial],
+    max_kept: int = MAX_KEPT,
+    cull_m: float = CULL_M,
+    cull_rad: float = CULL_RAD,
+    similar_m: float = SIMILAR_M,
+    similar_rad: float = SIMILAR_RAD,
+) -> tuple[ToolPrimitive, ...]:
+    """Return the kept tool primitives, the one that moves the object most first."""
+    groups: dict[tuple[Contact, str], list[Trial]] = defaultdict(list)
+    for trial in trials:
+        groups[(trial.contact, trial.primitive)].append(trial)
+    candidates = []
+    for (contact, primitive), group in groups.items():
+        tool = _mean([t.tool for t in group])
+        obj = _mean([t.object for t in group])
+        spread = _std([t.object for t in group])
+        frame = group[0].contact_in_robot
+        if math.hypot(obj.dx, obj.dy) < cull_m and abs(obj.dtheta) < cull_rad:
+            continue
+        name = f"{primitive}@f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
+        candidates.append(
+            (ToolPrimitive(name, primitive, contact, tool, obj, spread, len(group)), frame)
+        )
+    # Furthest first (to the centimetre), then the one that turns the object least.
+    candidates.sort(
+        key=lambda c: (-round(c[0].moves_object_m, 2), abs(c[0].object.dtheta), c[0].name)
+    )
+    kept: list[tuple[ToolPrimitive, Pose]] = []
+    for candidate, frame in candidates:
+        if len(kept) >= max_kept:
+            break
+        seen = _in_robot(candidate.object, frame)
+        if any(
+            other.primitive == candidate.primitive
+            and _close(seen, _in_robot(other.object, other_frame), similar_m, similar_rad)
+            for other, other_frame in kept
+        ):
+            continue
+        kept.append((candidate, frame))
+    return tuple(
+        ToolPrimitive(f"T{i + 1}", p.primitive, p.contact, p.tool, p.object, p.spread, p.trials)
+        for i, (p, _) in enumerate(kept)
+    )
+
+
+def _in_robot(d: Displacement, frame: Pose) -> Displacement:
+    c, s = math.cos(frame[2]), math.sin(frame[2])
+    return Displacement(c * d.dx - s * d.dy, s * d.dx + c * d.dy, d.dtheta)
+
+
+def _close(a: Displacement, b: Displacement, metres: float, radians: float) -> bool:
+    return math.hypot(a.dx - b.dx, a.dy - b.dy) < metres and abs(a.dtheta - b.dtheta) < radians
+
+
+def _mean(ds: list[Displacement]) -> Displacement:
+    return Displacement(
+        statistics.fmean(d.dx for d in ds),
+        statistics.fmean(d.dy for d in ds),
+        statistics.fmean(d.dtheta for d in ds),
+    )
+
+
+def _std(ds: list[Displacement]) -> Displacement:
+    if len(ds) < 2:
+        return Displacement(0.0, 0.0, 0.0)
+    return Displacement(
+        statistics.stdev(d.dx for d in ds),
+        statistics.stdev(d.dy for d in ds),
+        statistics.stdev(d.dtheta for d in ds),
+    )
