@@ -23,6 +23,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "execute": ("execute", "plan with the a-priori actions and carry the plan out"),
     "demonstrate": ("demonstrate", "watch the rival solve an instance and record the trace"),
     "explain": ("explain", "explain a demonstration trace with the robot's own actions"),
+    "attempt": ("attempt", "try the demonstrated novel behaviour with a given tool"),
     "problems": ("problems", "list the built-in problems and their scenes"),
     "render": ("render", "render a scene to a picture or a short video"),
     "bench": ("bench", "run a benchmark and print ratios against its peers"),

@@ -49,6 +49,7 @@ class BehaviourConfig:
     rrt: RRTConfig = RRTConfig(time_s=1.0)
     replan_drift_m: float = 0.12
     max_replans: int = 8
+    max_escapes: int = 40  # primitives run to back away from something too close
     max_grasp_tries: int = 3
     carry_lift: float = 0.1
     # The RRT only has to get near; the feedback controller does the rest.
@@ -130,7 +131,7 @@ def uniform_sampler(
 def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcome:
     """Drive into ``goal`` along RRT paths, replanning when the robot drifts."""
     cfg = ctx.config
-    replans = 0
+    replans = escapes = 0
     while True:
         state = ctx.robot.observe()
         pose = pose_of(state, ctx.scene.robot.name)
@@ -141,9 +142,9 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
             low = [r.name for r in space.obstacles if _is_low(ctx.scene, r.name)]
             if not (_escape(ctx, space, pose) or _escape(ctx, space.without(low), pose)):
                 return Outcome(False, "boxed in: no primitive leads to a free pose", replans)
-            replans += 1
-            if replans > cfg.max_replans:
-                return Outcome(False, f"still boxed in after {cfg.max_replans} escapes", replans)
+            escapes += 1
+            if escapes > cfg.max_escapes:
+                return Outcome(False, f"still boxed in after {cfg.max_escapes} escapes", replans)
             continue
         sample = uniform_sampler(space.bounds)
         try:

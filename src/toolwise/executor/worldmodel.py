@@ -27,8 +27,15 @@ def workspace(
     state: PrimitiveState,
     ignore: Iterable[str] = (),
     footprint: Footprint = ROBOT_FOOTPRINT,
+    below: float = CLEAR_HEIGHT,
+    above: float = 0.0,
 ) -> Workspace:
-    """Return the obstacles of ``scene`` as observed in ``state``, minus ``ignore``."""
+    """Return the obstacles of ``scene`` as observed in ``state``, minus ``ignore``.
+
+    Parts wholly above ``below`` (m) are left out: what passes under them
+    (a tool held low, under a tube's roof) is not blocked by them. So are
+    parts wholly below ``above``: a tool carried high passes over them.
+    """
     skip = set(ignore)
     if state.gripper.held is not None:
         skip.add(state.gripper.held)
@@ -40,7 +47,9 @@ def workspace(
         body = state.body(obj.name)
         c, s = math.cos(body.yaw), math.sin(body.yaw)
         for i, part in enumerate(obj.parts()):
-            if body.z + part.z - part.half[2] > CLEAR_HEIGHT:
+            if body.z + part.z - part.half[2] > below:
+                continue
+            if above > 0.0 and body.z + part.z + part.half[2] < above:
                 continue
             rects.append(
                 Rect(

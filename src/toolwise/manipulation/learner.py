@@ -7,12 +7,14 @@ tool and object displacements with the spread of the object's.
 * **Culling.** A candidate that moves the object's centre less than
   ``cull_m`` and turns it less than ``cull_rad`` barely moves it, and goes.
 * **Similarity.** Two candidates are similar when they run the same robot
-  primitive and move the object the same way *as seen from the robot*: their
-  object displacements, rotated into the robot's frame, differ by less than
-  ``similar_m`` in position and ``similar_rad`` in heading. Candidates are
-  taken in order of how far they move the object (to the centimetre; then
-  the one that turns it least), and one similar to a kept primitive is
-  dropped, until ``max_kept`` are kept.
+  primitive at the same face of the object and move the object the same way:
+  their object displacements (both in that face's contact frame) differ by
+  less than ``similar_m`` in position and ``similar_rad`` in heading.
+  Candidates are taken in order of how far they move the object (to the
+  centimetre), then the simplest contact first (the tool square to the face,
+  then at its middle), and one similar to a kept primitive is dropped, until
+  ``max_kept`` are kept. Keeping faces apart lets the Motion Generator push
+  from whichever side is free.
 
 Ties are broken by name, so the same trials always give the same primitives.
 """
@@ -24,7 +26,7 @@ import statistics
 from collections import defaultdict
 
 from toolwise.manipulation.experiments import Trial
-from toolwise.motion.primitives import Displacement, Pose
+from toolwise.motion.primitives import Displacement
 from toolwise.motion.tools import Contact, ToolPrimitive
 
 MAX_KEPT = 8
@@ -51,38 +53,35 @@ def learn_tool_primitives(
         tool = _mean([t.tool for t in group])
         obj = _mean([t.object for t in group])
         spread = _std([t.object for t in group])
-        frame = group[0].contact_in_robot
         if math.hypot(obj.dx, obj.dy) < cull_m and abs(obj.dtheta) < cull_rad:
             continue
         name = f"{primitive}@f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
-        candidates.append(
-            (ToolPrimitive(name, primitive, contact, tool, obj, spread, len(group)), frame)
-        )
-    # Furthest first (to the centimetre), then the one that turns the object least.
+        candidates.append(ToolPrimitive(name, primitive, contact, tool, obj, spread, len(group)))
     candidates.sort(
-        key=lambda c: (-round(c[0].moves_object_m, 2), abs(c[0].object.dtheta), c[0].name)
+        key=lambda c: (
+            -round(c.moves_object_m, 2),
+            abs(c.contact.angle),
+            abs(c.contact.offset),
+            abs(c.object.dtheta),
+            c.name,
+        )
     )
-    kept: list[tuple[ToolPrimitive, Pose]] = []
-    for candidate, frame in candidates:
+    kept: list[ToolPrimitive] = []
+    for candidate in candidates:
         if len(kept) >= max_kept:
             break
-        seen = _in_robot(candidate.object, frame)
         if any(
             other.primitive == candidate.primitive
-            and _close(seen, _in_robot(other.object, other_frame), similar_m, similar_rad)
-            for other, other_frame in kept
+            and other.contact.face == candidate.contact.face
+            and _close(candidate.object, other.object, similar_m, similar_rad)
+            for other in kept
         ):
             continue
-        kept.append((candidate, frame))
+        kept.append(candidate)
     return tuple(
         ToolPrimitive(f"T{i + 1}", p.primitive, p.contact, p.tool, p.object, p.spread, p.trials)
-        for i, (p, _) in enumerate(kept)
+        for i, p in enumerate(kept)
     )
-
-
-def _in_robot(d: Displacement, frame: Pose) -> Displacement:
-    c, s = math.cos(frame[2]), math.sin(frame[2])
-    return Displacement(c * d.dx - s * d.dy, s * d.dx + c * d.dy, d.dtheta)
 
 
 def _close(a: Displacement, b: Displacement, metres: float, radians: float) -> bool:

@@ -10,12 +10,20 @@ imports this module (``tests/test_architecture.py`` checks it).
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
-from toolwise.executor.behaviours import STICK_END_X, Context, Outcome, goto, pickup
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.executor.behaviours import (
+    STICK_END_X,
+    Context,
+    Outcome,
+    goto,
+    pickup,
+    uniform_sampler,
+)
 from toolwise.executor.drive import averaged, pose_of, steer_to
+from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.primitives import Pose
-from toolwise.motion.rrt import PoseGoal, RRTConfig
+from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
 from toolwise.world.objects import TRAY_HANDLE, Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -25,7 +33,8 @@ MIN_RIM = 0.01  # m: the loads stay on while it is dragged
 HELD_X = 0.21  # m ahead of the robot's origin, a load's centre in the grip
 SLOT_IN = 0.07  # m in from the tray's side, where a load is put down
 DOOR_CLEAR = 0.9  # m from the wall, where the robot lines up with the doorway
-CARRY_SPEED = 0.12  # m/s
+GRIP_TRIES = 3
+DRAG_TRIES = 4
 
 
 def suitable_tray(scene: SceneSpec) -> ObjectSpec | None:
@@ -104,6 +113,36 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
     is still in the doorway, lets go, and backs out.
     """
     ctx.robot.set_lift(0.0)
+    for _ in range(GRIP_TRIES):
+        gripped = _grip_handle(ctx, tray)
+        if gripped.success or "cannot get" in gripped.reason:
+            break
+        ctx.robot.set_gripper(closed=False)
+        _reverse(ctx, 0.3)
+    if not gripped.success:
+        return gripped
+    door = _doorway(ctx.scene)
+    front = tray.length + TRAY_HANDLE[0] + STICK_END_X
+    start = (door[0] - front - DOOR_CLEAR * 0.5, door[1], 0.0)
+    dragged = _drag_to(ctx, start)
+    if not dragged.success:
+        return Outcome(False, f"cannot bring {tray.name} to the doorway: {dragged.reason}")
+    # Dragging its load, the robot turns sluggishly: near enough is enough here.
+    steer_to(ctx.robot, start, tolerance_m=0.04, tolerance_rad=0.05, timeout_s=20.0)
+    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    if abs(y - door[1]) > 0.15 or abs(th) > 0.2:
+        return Outcome(False, "cannot line up with the doorway")
+    # Far enough that the whole tray is through; the robot's origin stays short of the wall.
+    through = (door[0] - 0.1, door[1], 0.0)
+    steer_to(ctx.robot, through, tolerance_m=0.02, tolerance_rad=0.1, timeout_s=30.0)
+    ctx.robot.set_gripper(closed=False)
+    ctx.robot.advance(0.5)
+    _reverse(ctx, 0.4)
+    return Outcome(True)
+
+
+def _grip_handle(ctx: Context, tray: ObjectSpec) -> Outcome:
+    """Come straight at the tray's handle along its axis and close the gripper on it."""
     body = averaged(ctx.robot).body(tray.name)
     end = tray.length / 2 + TRAY_HANDLE[0]
     tip = (body.x + end * math.cos(body.yaw), body.y + end * math.sin(body.yaw))
@@ -120,31 +159,51 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
     ctx.robot.advance(0.5)
     if ctx.robot.observe().gripper.held != tray.name:
         return Outcome(False, f"the grip on {tray.name}'s handle did not hold")
-    door = _doorway(ctx.scene)
-    front = tray.length + TRAY_HANDLE[0] + STICK_END_X
-    start = (door[0] - front - DOOR_CLEAR * 0.5, door[1], 0.0)
-    roomy = Context(
-        ctx.robot,
-        ctx.scene,
-        ctx.primitives,
-        ctx.rng,
-        replace(ctx.config, rrt=RRTConfig(time_s=4.0)),
-    )  # a loaded tray is unwieldy
-    moved = goto(roomy, PoseGoal(start[0], start[1], None, 0.15))
-    if not moved.success:
-        return Outcome(False, f"cannot bring {tray.name} to the doorway: {moved.reason}")
-    # Dragging its load, the robot turns sluggishly: near enough is enough here.
-    steer_to(ctx.robot, start, tolerance_m=0.04, tolerance_rad=0.05, timeout_s=20.0)
-    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    if abs(y - door[1]) > 0.15 or abs(th) > 0.2:
-        return Outcome(False, "cannot line up with the doorway")
-    # Far enough that the whole tray is through; the robot's origin stays short of the wall.
-    through = (door[0] - 0.1, door[1], 0.0)
-    steer_to(ctx.robot, through, tolerance_m=0.02, tolerance_rad=0.1, timeout_s=30.0)
-    ctx.robot.set_gripper(closed=False)
-    ctx.robot.advance(0.5)
-    _reverse(ctx, 0.4)
     return Outcome(True)
+
+
+def _drag_to(ctx: Context, target: Pose) -> Outcome:
+    """Drag the held tray to ``target``'s position along an RRT path, by feedback.
+
+    The path is planned with the tray in the footprint; it is followed pose
+    by pose with the feedback controller, not primitive by primitive:
+    dragging a load, the robot strays too far from the primitives' model.
+    """
+    for _ in range(DRAG_TRIES):
+        state = averaged(ctx.robot)
+        pose = pose_of(state, ctx.scene.robot.name)
+        if math.dist(pose[:2], target[:2]) < 0.15:
+            return Outcome(True)
+        space = workspace(ctx.scene, state, footprint=holding_footprint(ctx.scene, state))
+        try:
+            plan = plan_rrt(
+                pose,
+                PoseGoal(target[0], target[1], None, 0.15),
+                ctx.primitives,
+                space.valid,
+                uniform_sampler(space.bounds),
+                ctx.rng,
+                RRTConfig(time_s=4.0),
+            )
+        except (PlanningFailure, PlanningTimeout) as exc:
+            return Outcome(False, f"no path there: {exc}")
+        for waypoint in plan.poses[1:]:
+            here = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+            back = _behind(here, waypoint)
+            steer_to(
+                ctx.robot,
+                waypoint,
+                tolerance_m=0.05,
+                tolerance_rad=math.pi,
+                timeout_s=8.0,
+                reverse=back,
+            )
+    return Outcome(False, f"still short of it after {DRAG_TRIES} paths")
+
+
+def _behind(robot: Pose, target: Pose) -> bool:
+    dx, dy = target[0] - robot[0], target[1] - robot[1]
+    return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < -0.02
 
 
 def _doorway(scene: SceneSpec) -> tuple[float, float]:

@@ -1,0 +1,143 @@
+"""``toolwise attempt PROBLEM --tool NAME``: try the demonstrated novel behaviour with a tool.
+
+The novel behaviour comes from the rival's demonstration, explained with the
+a-priori actions: its effects (``not in(reward,tube1)``) and the object they
+are about. The robot picks up the tool, learns its primitives on the object
+(or loads them from ``--knowledge``), plans a tool motion into the region
+where the effects hold, and runs it closed loop.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("problem", help="a built-in problem with a rival")
+    parser.add_argument("--seed", type=int, default=0, help="instance and randomness")
+    parser.add_argument("--tool", required=True, help="the object to try as the tool")
+    parser.add_argument(
+        "--demo",
+        metavar="TRACE.json",
+        help="a recorded demonstration to explain (default: the rival shows it on --demo-seed)",
+    )
+    parser.add_argument(
+        "--demo-seed", type=int, help="instance the rival demonstrates on (default: --seed)"
+    )
+    parser.add_argument(
+        "--knowledge",
+        metavar="FILE.json",
+        help="load the tool's primitives from here if it has them; save them there if not",
+    )
+    parser.add_argument("--video", metavar="FILE.mp4", help="record the attempt")
+    parser.add_argument("--json", action="store_true", help="print a JSON summary")
+    parser.add_argument("--quiet", action="store_true", help="no progress messages")
+
+
+def run(args: argparse.Namespace) -> int:
+    import statistics
+    from contextlib import ExitStack
+
+    import numpy as np
+
+    from toolwise.core.errors import InputError
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.executor.recorder import RecordingRobot
+    from toolwise.manipulation.attempt import attempt
+    from toolwise.manipulation.knowledge import load_primitives, save_primitives
+    from toolwise.problems import make_scene
+    from toolwise.world.objects import Kind
+    from toolwise.world.sim import SimConfig, Simulator
+
+    def say(text: str) -> None:
+        if not (args.quiet or args.json):
+            print(text, file=sys.stderr)
+
+    scene = make_scene(args.problem, args.seed)
+    names = {o.name for o in scene.objects}
+    if args.tool not in names:
+        raise InputError(f"--tool {args.tool}: no such object in instance {args.seed}")
+    if scene.object(args.tool).kind is not Kind.STICK:
+        raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
+    say("explaining the rival's demonstration ...")
+    novel = _novel_behaviour(args)
+    tool_spec = scene.object(args.tool)
+    movable = [a for a in novel["objects"] if a in names and a != args.tool]
+    targets = [a for a in movable if scene.object(a).kind.movable]
+    if not targets:
+        raise InputError("the novel behaviour moves no object this tool could push")
+    obj = targets[0]
+    primitives = None
+    if args.knowledge:
+        primitives = load_primitives(args.knowledge, tool_spec, scene.object(obj))
+    sim = Simulator(scene, SimConfig(seed=args.seed))
+    with ExitStack() as stack:
+        on_frame = None
+        if args.video:
+            from toolwise.world.render import record_video
+
+            on_frame = record_video(stack, sim, args.video)
+        robot = RecordingRobot(sim, 0.1, on_frame)
+        ctx = Context(robot, scene, default_primitives(), np.random.default_rng(args.seed))
+        say(f"trying {args.tool} on {obj} for {', '.join(novel['effects'])} ...")
+        result = attempt(ctx, args.tool, obj, novel["literals"], primitives, seed=args.seed)
+    if args.knowledge and primitives is None and result.primitives:
+        save_primitives(args.knowledge, tool_spec, scene.object(obj), result.primitives)
+    summary = {
+        "success": result.success,
+        "tool": args.tool,
+        "object": obj,
+        "effects": novel["effects"],
+        "reason": result.reason,
+        "primitives": [p.to_json() for p in result.primitives],
+        "replans": result.replans,
+        "planning_s": result.planning_s,
+        "median_planning_s": statistics.median(result.planning_s) if result.planning_s else None,
+        "sim_time_s": sim.time,
+        "wall_time_s": result.wall_time_s,
+    }
+    if args.json:
+        print(json.dumps(summary))
+    elif result.success:
+        print(
+            f"{args.tool} did it: {', '.join(novel['effects'])} in {sim.time:.1f} s simulated, "
+            f"{result.replans} replans, {len(result.primitives)} tool primitives"
+        )
+    if not result.success:
+        print(f"toolwise attempt: {args.tool} did not do it: {result.reason}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _novel_behaviour(args: argparse.Namespace) -> dict:  # type: ignore[type-arg]
+    """The first novel behaviour of the explained demonstration: effects and objects."""
+    from toolwise.core.errors import InputError
+    from toolwise.observer.explain import explain
+    from toolwise.observer.traces import load_trace, parse_trace
+    from toolwise.problems import apriori_domain
+
+    if args.demo:
+        demo = load_trace(args.demo)
+    else:
+        from toolwise.problems.demonstration import demonstrate
+
+        seed = args.seed if args.demo_seed is None else args.demo_seed
+        shown = demonstrate(args.problem, seed)
+        if not shown.outcome.success:
+            raise InputError(
+                f"the rival could not demonstrate on instance {seed} ({shown.outcome.reason}); "
+                "give --demo-seed or --demo"
+            )
+        demo = parse_trace(shown.trace, f"demonstration of instance {seed}")
+    explanation = explain(demo, apriori_domain(args.problem))
+    if not explanation.novel:
+        raise InputError("the demonstration has no novel behaviour to attempt")
+    step = explanation.novel[0]
+    return {
+        "effects": [str(e) for e in step.effects],
+        "literals": step.effects,
+        "objects": list(step.objects),
+    }

@@ -1,0 +1,82 @@
+"""Learned tool primitives on disk: versioned JSON, one entry per (tool, object) pair.
+
+::
+
+    {"format": "toolwise-knowledge", "version": 1,
+     "tool_primitives": [{"tool": "stick1", "object": "reward",
+                          "tool_size_m": [0.8, 0.03, 0.03],
+                          "object_size_m": [0.06, 0.06, 0.06],
+                          "primitives": [ToolPrimitive.to_json(), ...]}]}
+
+Primitives depend on the shapes, not the names, so an entry is found by the
+sizes of the tool and the object.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from toolwise.core.errors import InputError
+from toolwise.motion.tools import ToolPrimitive
+from toolwise.world.objects import ObjectSpec
+
+FORMAT = "toolwise-knowledge"
+VERSION = 1
+
+
+def _size(spec: ObjectSpec) -> list[float]:
+    return [round(spec.length, 4), round(spec.width, 4), round(spec.height, 4)]
+
+
+def load_primitives(
+    path: str | Path, tool: ObjectSpec, obj: ObjectSpec
+) -> tuple[ToolPrimitive, ...] | None:
+    """Return the primitives stored for this tool's and object's shapes, if any."""
+    data = _read(path)
+    for entry in data["tool_primitives"]:
+        if entry["tool_size_m"] == _size(tool) and entry["object_size_m"] == _size(obj):
+            return tuple(ToolPrimitive.from_json(p) for p in entry["primitives"])
+    return None
+
+
+def save_primitives(
+    path: str | Path, tool: ObjectSpec, obj: ObjectSpec, primitives: tuple[ToolPrimitive, ...]
+) -> None:
+    """Add (or replace) the entry for this tool and object, keeping the others."""
+    target = Path(path)
+    data: dict[str, Any] = (
+        _read(target) if target.exists() else {"format": FORMAT, "version": VERSION}
+    )
+    entries = [
+        e
+        for e in data.get("tool_primitives", [])
+        if not (e["tool_size_m"] == _size(tool) and e["object_size_m"] == _size(obj))
+    ]
+    entries.append(
+        {
+            "tool": tool.name,
+            "object": obj.name,
+            "tool_size_m": _size(tool),
+            "object_size_m": _size(obj),
+            "primitives": [p.to_json() for p in primitives],
+        }
+    )
+    data["tool_primitives"] = entries
+    target.write_text(json.dumps(data, indent=1))
+
+
+def _read(path: str | Path) -> dict[str, Any]:
+    try:
+        data = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        return {"format": FORMAT, "version": VERSION, "tool_primitives": []}
+    except (OSError, json.JSONDecodeError) as exc:
+        raise InputError(f"{path}: not a knowledge file ({exc})") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise InputError(f"{path}: not a toolwise knowledge file")
+    if data.get("version") != VERSION:
+        raise InputError(f"{path}: knowledge version {data.get('version')!r}, expected {VERSION}")
+    data.setdefault("tool_primitives", [])
+    return data

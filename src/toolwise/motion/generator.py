@@ -1,0 +1,500 @@
+"""The tool-use Motion Generator: plans over (robot with held tool, object).
+
+A plan is a sequence of three kinds of edge over the joint state of the
+robot's pose (the tool moves rigidly with it) and the object's pose:
+
+* **free**: the robot's eight calibrated primitives, planned with the RRT of
+  :mod:`.rrt`; the object stays put, and robot, tool and object must stay
+  clear of each other and of the static scene;
+* **approach**: from a line-up pose, drive straight in until the tool's tip
+  is at a contact of a learned tool primitive (the executor steers the tip
+  along the line); the tool may pass where the robot's body cannot, into a
+  tube, but it must fit;
+* **tool**: a learned :class:`~toolwise.motion.tools.ToolPrimitive`, from a
+  node where the tool is at its contact; the object moves by the primitive's
+  mean displacement, and must itself stay clear of the static scene. A push
+  that would collide is tried at a half and a quarter of its length.
+
+The search goes stage by stage: the free approaches to the object's current
+pose, nearest first; a free RRT path to the line-up pose; the approach; then
+tool edges while one is at its contact and the goal is not reached. When the
+pushes stall short of the goal it goes on from there (the object has moved)
+for up to ``max_stages`` stages. The goal is a region of object poses, given
+as a function (the caller builds it from a novel behaviour's effects through
+the predicate definitions). It is seeded, bounded in time, and says why it
+failed: no approach is free (the tool does not fit), or the object could not
+be brought into the goal region.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.motion.geometry import Footprint, Workspace
+from toolwise.motion.primitives import (
+    CalibratedPrimitive,
+    Displacement,
+    Pose,
+    compose,
+    relative,
+    wrap,
+)
+from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
+from toolwise.motion.tools import ToolPrimitive
+
+GAP = 0.004  # m between the tool's tip and the face at a contact (as in the experiments)
+APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
+NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
+MAX_BACK = 1.5  # m: the longest approach
+LINE_STEP_M = 0.04  # m between the poses checked along an approach
+CONTACT_TOLERANCE_M = 0.02  # m off a contact that still counts as at it
+CONTACT_TOLERANCE_RAD = 0.08
+
+
+@dataclass(frozen=True, slots=True)
+class HeldTool:
+    """The tool in the gripper: where its tip is in the robot's frame, and its size."""
+
+    tip: Displacement  # of the tip, with the heading of the tool's axis
+    length: float
+    width: float
+
+    def tip_pose(self, robot: Pose) -> Pose:
+        return compose(robot, self.tip)
+
+    def robot_for_tip(self, tip: Pose) -> Pose:
+        """Return the robot pose that puts the tip at ``tip`` (heading included)."""
+        heading = wrap(tip[2] - self.tip.dtheta)
+        c, s = math.cos(heading), math.sin(heading)
+        return (
+            tip[0] - (c * self.tip.dx - s * self.tip.dy),
+            tip[1] - (s * self.tip.dx + c * self.tip.dy),
+            heading,
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class GeneratorConfig:
+    time_s: float = 3.0  # for the whole plan
+    rrt_time_s: float = 0.5  # for one free path to a line-up pose
+    max_lineups: int = 4  # tried per stage, nearest first
+    max_stages: int = 3
+    lineup_m: float = 0.1  # m from a line-up pose that the free path must reach
+    lineup_rad: float = 0.2
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One edge of a tool-use plan, with the poses it should end at."""
+
+    kind: str  # "free", "approach" or "tool"
+    name: str  # the robot primitive, or the tool primitive's name
+    robot: Pose
+    object: Pose
+    via: Pose | None = None  # an approach's line-up pose, before it drives straight in
+    primitive: str = ""  # the robot primitive a tool edge runs
+    scale: float = 1.0  # of the primitive's duration: a last push may be cut short
+
+
+@dataclass
+class ToolPlan:
+    steps: list[Step]
+    nodes: int
+    planning_s: float
+    approaches_tried: int = 0
+    approaches_free: int = 0
+
+
+@dataclass
+class _Node:
+    robot: Pose
+    obj: Pose
+    parent: int
+    step: Step | None
+    contact: ToolPrimitive | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class _LineUp:
+    start: Pose  # where the approach starts, tool pointing at the contact
+    contact: Pose  # where it ends, the tip at the face
+    tool: ToolPrimitive
+
+
+@dataclass
+class _Search:
+    nodes: list[_Node] = field(default_factory=list)
+    lineups: list[_LineUp] = field(default_factory=list)
+    approaches_tried: int = 0
+    approaches_free: int = 0
+    tool_moves: int = 0
+    tool_blocked: int = 0  # approaches the tool itself does not fit
+    body_blocked: int = 0  # approaches that run the robot's body into something
+    free_failure: str = ""
+
+
+def plan_tool_motion(
+    robot: Pose,
+    obj: Pose,
+    object_half: tuple[float, float],
+    goal: Callable[[Pose], bool],
+    held: HeldTool,
+    free: Sequence[CalibratedPrimitive],
+    tools: Sequence[ToolPrimitive],
+    scene: Workspace,
+    low: Workspace,
+    raised: Workspace,
+    rng: np.random.Generator,
+    config: GeneratorConfig = GeneratorConfig(),
+) -> ToolPlan:
+    """Plan free, approach and tool edges that bring the object into ``goal``.
+
+    ``scene`` holds the static obstacles (not the tool, not the object) with
+    the robot's footprint; ``low`` holds those low enough to hit the tool held
+    low to push, which passes under a tube's roof where the robot's body
+    cannot; ``raised`` those tall enough to hit it carried high, as it is on
+    free edges (over sticks lying about, and over the object). Raises
+    :class:`PlanningFailure` with the reason when no plan is found.
+    """
+    started = time.perf_counter()
+    deadline = started + config.time_s
+    discs = Footprint(_tool_discs(held))
+    with_tool = _Both(scene, low.with_footprint(discs))
+    carrying = _Both(scene, raised.with_footprint(discs))
+    search = _Search([_Node(robot, obj, -1, None)])
+    if goal(obj):
+        return ToolPlan([], 1, 0.0)
+    straight = frozenset(p.name for p in free if p.primitive.omega == 0.0)
+    frontier = [0]
+    for _ in range(config.max_stages):
+        reached: list[int] = []
+        for index in frontier:
+            node = search.nodes[index]
+            lineups = _lineups(search, node.obj, object_half, held, tools, with_tool)
+            lineups.sort(key=lambda lu: math.dist(lu.start[:2], node.robot[:2]))
+            for lineup in lineups[: config.max_lineups]:
+                if time.perf_counter() > deadline:
+                    raise PlanningTimeout(
+                        f"tool motion: {_reason(search)} (time budget of {config.time_s:g} s)"
+                    )
+                lined = _reach_lineup(search, index, lineup, carrying, free, rng, config)
+                if lined is None:
+                    continue
+                end = _push_on(
+                    search, lined, tools, held, object_half, goal, with_tool, low, straight
+                )
+                if goal(search.nodes[end].obj):
+                    return ToolPlan(
+                        _steps(search, end),
+                        len(search.nodes),
+                        time.perf_counter() - started,
+                        search.approaches_tried,
+                        search.approaches_free,
+                    )
+                if search.nodes[end].obj != node.obj:
+                    reached.append(end)
+        if not reached:
+            break
+        frontier = reached[:2]
+    raise PlanningFailure(f"tool motion: {_reason(search)}")
+
+
+def _reach_lineup(
+    search: _Search,
+    index: int,
+    lineup: _LineUp,
+    carrying: _Both,
+    free: Sequence[CalibratedPrimitive],
+    rng: np.random.Generator,
+    config: GeneratorConfig,
+) -> int | None:
+    """Plan a free path from node ``index`` to the line-up pose and add the approach.
+
+    The tool is carried high on the way (``carrying``). Return the node at
+    the contact, or None when no free path was found in time.
+    """
+    node = search.nodes[index]
+    if _on_line(node.robot, lineup):
+        via = node.robot
+    else:
+        bounds = carrying.bounds
+
+        def sample(r: np.random.Generator) -> Pose:
+            return (
+                float(r.uniform(bounds[0], bounds[1])),
+                float(r.uniform(bounds[2], bounds[3])),
+                float(r.uniform(-math.pi, math.pi)),
+            )
+
+        goal = PoseGoal(*lineup.start, config.lineup_m, config.lineup_rad)
+        budget = RRTConfig(time_s=config.rrt_time_s)
+        try:
+            path = plan_rrt(node.robot, goal, free, carrying.valid, sample, rng, budget)
+        except (PlanningFailure, PlanningTimeout) as exc:
+            search.free_failure = str(exc)
+            return None
+        parent = index
+        for name, pose in zip(path.primitives, path.poses[1:], strict=True):
+            search.nodes.append(_Node(pose, node.obj, parent, Step("free", name, pose, node.obj)))
+            parent = len(search.nodes) - 1
+        index, via = parent, lineup.start
+    step = Step("approach", lineup.tool.name, lineup.contact, node.obj, via)
+    search.nodes.append(_Node(lineup.contact, node.obj, index, step, lineup.tool))
+    return len(search.nodes) - 1
+
+
+def _on_line(robot: Pose, lineup: _LineUp) -> bool:
+    """Whether the robot is already on the approach line, heading along it."""
+    c, s = math.cos(lineup.start[2]), math.sin(lineup.start[2])
+    dx, dy = robot[0] - lineup.start[0], robot[1] - lineup.start[1]
+    along, across = c * dx + s * dy, -s * dx + c * dy
+    turn = abs(wrap(robot[2] - lineup.start[2]))
+    return 0.0 <= along <= MAX_BACK and abs(across) < 0.02 and turn < 0.05
+
+
+def _reason(search: _Search) -> str:
+    if search.approaches_tried and not search.approaches_free:
+        if search.tool_blocked and not search.body_blocked:
+            return "no approach to the object is free: the tool does not fit"
+        if search.body_blocked and not search.tool_blocked:
+            return (
+                "no approach to the object is free: the tool is too short to reach it "
+                "without the robot running into something"
+            )
+        return "no approach to the object is free: the tool does not fit, or is too short"
+    if search.tool_moves:
+        return "the object could not be brought into the goal region"
+    if search.free_failure:
+        return f"no free path to line up with the object ({search.free_failure})"
+    return "the tool never reached the object"
+
+
+class _Both:
+    """The robot's body against every obstacle, and the tool against the low ones."""
+
+    def __init__(self, body: Workspace, tool: Workspace) -> None:
+        self.body, self.tool, self.bounds = body, tool, body.bounds
+
+    def clearance_ok(self, x: float, y: float, yaw: float) -> bool:
+        return self.body.clearance_ok(x, y, yaw) and self.tool.clearance_ok(x, y, yaw)
+
+    def valid(self, poses: np.ndarray) -> np.ndarray:
+        both: np.ndarray = self.body.valid(poses) & self.tool.valid(poses)
+        return both
+
+
+def _tool_discs(held: HeldTool) -> tuple[tuple[float, float, float], ...]:
+    """Discs along the tool, in the robot's frame, ending at its tip."""
+    radius = max(held.width / 2, 0.01)
+    count = max(2, int(math.ceil(held.length / (1.5 * radius))))
+    c, s = math.cos(held.tip.dtheta), math.sin(held.tip.dtheta)
+    out = []
+    for k in range(count):
+        back = radius + (held.length - 2 * radius) * k / (count - 1)
+        out.append((held.tip.dx - c * back, held.tip.dy - s * back, radius))
+    return tuple(out)
+
+
+def _object_discs(half: tuple[float, float]) -> Footprint:
+    """Discs covering an object's footprint, in its own frame."""
+    radius = min(half)
+    long_axis = 0 if half[0] >= half[1] else 1
+    extent = max(half) - radius
+    count = max(1, int(math.ceil(2 * extent / radius)) + 1)
+    discs = []
+    for k in range(count):
+        t = -extent + 2 * extent * k / max(1, count - 1) if count > 1 else 0.0
+        discs.append((t, 0.0, radius) if long_axis == 0 else (0.0, t, radius))
+    return Footprint(tuple(discs))
+
+
+def _clear_of_object_many(
+    poses: np.ndarray, obj: Pose, half: tuple[float, float], held: HeldTool
+) -> np.ndarray:
+    """For poses of shape (..., 3): whether the tool's discs stay out of the object."""
+    flat = poses.reshape(-1, 3)
+    discs = np.array(_tool_discs(held))
+    c, s = np.cos(flat[:, 2:3]), np.sin(flat[:, 2:3])
+    wx = flat[:, 0:1] + c * discs[:, 0] - s * discs[:, 1]
+    wy = flat[:, 1:2] + s * discs[:, 0] + c * discs[:, 1]
+    oc, os_ = math.cos(obj[2]), math.sin(obj[2])
+    lx = np.abs(oc * (wx - obj[0]) + os_ * (wy - obj[1]))
+    ly = np.abs(-os_ * (wx - obj[0]) + oc * (wy - obj[1]))
+    ox, oy = np.maximum(lx - half[0], 0.0), np.maximum(ly - half[1], 0.0)
+    clear: np.ndarray = (ox * ox + oy * oy >= (discs[:, 2] - GAP / 2) ** 2).all(axis=1)
+    return clear.reshape(poses.shape[:-1])
+
+
+def _clear_of_object(robot: Pose, obj: Pose, half: tuple[float, float], held: HeldTool) -> bool:
+    """Whether the tool's discs stay out of the object's rectangle (with the contact gap)."""
+    c, s = math.cos(obj[2]), math.sin(obj[2])
+    rc, rs = math.cos(robot[2]), math.sin(robot[2])
+    for dx, dy, r in _tool_discs(held):
+        wx, wy = robot[0] + rc * dx - rs * dy, robot[1] + rs * dx + rc * dy
+        lx = abs(c * (wx - obj[0]) + s * (wy - obj[1]))
+        ly = abs(-s * (wx - obj[0]) + c * (wy - obj[1]))
+        ox, oy = max(lx - half[0], 0.0), max(ly - half[1], 0.0)
+        if ox * ox + oy * oy < (r - GAP / 2) ** 2:
+            return False
+    return True
+
+
+def _lineups(
+    search: _Search,
+    obj: Pose,
+    half: tuple[float, float],
+    held: HeldTool,
+    tools: Sequence[ToolPrimitive],
+    with_tool: _Both,
+) -> list[_LineUp]:
+    """Return the approaches to the tool primitives' contacts that are free of collision.
+
+    An approach drives straight in along the tool's axis until the tip is at
+    the face: the tool may pass where the robot's body cannot (into a tube),
+    but it must fit. It starts ``APPROACH_BACK`` beyond the last point where
+    the tip is within ``NARROW_M`` of a low obstacle, so that the executor
+    has room to steer the tip onto the line before it matters.
+    """
+    out = []
+    narrow = with_tool.tool.with_footprint(Footprint(((held.tip.dx, held.tip.dy, NARROW_M),)))
+    backs = np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M)
+    for tool in tools:
+        frame = tool.contact.frame(obj, *half)
+        heading = tool.contact.tool_heading(frame)
+        tip = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
+        contact = held.robot_for_tip(tip)
+        c, s = math.cos(contact[2]), math.sin(contact[2])
+        line = np.stack(
+            [contact[0] - backs * c, contact[1] - backs * s, np.full(backs.shape, contact[2])],
+            axis=1,
+        )
+        search.approaches_tried += 1
+        tight = np.nonzero(~narrow.valid(line))[0]
+        back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
+        if back > MAX_BACK:
+            continue
+        used = line[: int(round(back / LINE_STEP_M)) + 1]
+        if not bool(with_tool.tool.valid(used).all()):
+            search.tool_blocked += 1
+        elif not bool(with_tool.body.valid(used).all()):
+            search.body_blocked += 1
+        elif bool(_clear_of_object_many(used[1:], obj, half, held).all()):
+            search.approaches_free += 1
+            start = (float(used[-1][0]), float(used[-1][1]), contact[2])
+            out.append(_LineUp(start, contact, tool))
+    return out
+
+
+def _push_on(
+    search: _Search,
+    index: int,
+    tools: Sequence[ToolPrimitive],
+    held: HeldTool,
+    half: tuple[float, float],
+    goal: Callable[[Pose], bool],
+    with_tool: _Both,
+    low: Workspace,
+    straight: frozenset[str],
+    depth: int = 40,
+) -> int:
+    """From a node at a contact, apply tool primitives greedily; return the last node.
+
+    A straight push is executed with the tool's tip steered along its line,
+    so the robot is modelled as going straight along its heading, by as far
+    as the tip went in the experiments; other primitives move it by their
+    measured mean.
+    """
+    obj_space = low.with_footprint(_object_discs(half))
+    current = index
+    for _ in range(depth):
+        node = search.nodes[current]
+        moved = None
+        for tool in tools:
+            if not _at_contact(node.robot, node.obj, tool, held, half):
+                continue
+            for scale in SCALES:
+                move = (
+                    Displacement(tool.tool.dx, 0.0, 0.0)
+                    if tool.primitive in straight
+                    else _robot_move(tool, node.robot, node.obj, held, half)
+                )
+                robot = compose(node.robot, _scaled(move, scale))
+                obj = _scaled_apply(tool, node.obj, half, scale)
+                search.tool_moves += 1
+                if with_tool.clearance_ok(*robot) and obj_space.clearance_ok(*obj):
+                    moved = (tool, robot, obj, scale)
+                    break
+            if moved is not None:
+                break
+        if moved is None:
+            return current
+        tool, robot, obj, scale = moved
+        step = Step("tool", tool.name, robot, obj, primitive=tool.primitive, scale=scale)
+        search.nodes.append(_Node(robot, obj, current, step, tool))
+        current = len(search.nodes) - 1
+        if goal(obj):
+            return current
+    return current
+
+
+SCALES = (1.0, 0.5, 0.25)  # of a tool primitive, tried in turn when the whole one collides
+
+
+def _scaled(d: Displacement, scale: float) -> Displacement:
+    return Displacement(d.dx * scale, d.dy * scale, d.dtheta * scale)
+
+
+def _scaled_apply(tool: ToolPrimitive, obj: Pose, half: tuple[float, float], scale: float) -> Pose:
+    frame = tool.contact.frame(obj, *half)
+    start = relative(frame, obj)
+    d = _scaled(tool.object, scale)
+    return compose(frame, Displacement(start.dx + d.dx, start.dy + d.dy, start.dtheta + d.dtheta))
+
+
+def _robot_move(
+    tool: ToolPrimitive, robot: Pose, obj: Pose, held: HeldTool, half: tuple[float, float]
+) -> Displacement:
+    """The robot's displacement in its own frame, from the tip's in the contact frame."""
+    frame = tool.contact.frame(obj, *half)
+    turn = wrap(frame[2] - robot[2])
+    c, s = math.cos(turn), math.sin(turn)
+    return Displacement(
+        c * tool.tool.dx - s * tool.tool.dy, s * tool.tool.dx + c * tool.tool.dy, tool.tool.dtheta
+    )
+
+
+def _at_contact(
+    robot: Pose, obj: Pose, tool: ToolPrimitive, held: HeldTool, half: tuple[float, float]
+) -> bool:
+    """Whether the tip is at ``tool``'s contact with the object (within tolerance).
+
+    After a push the tip may have drifted a little off the face; what matters
+    is that it is still against the same face, at about the same offset and angle.
+    """
+    frame = tool.contact.frame(obj, *half)
+    tip = held.tip_pose(robot)
+    c, s = math.cos(frame[2]), math.sin(frame[2])
+    dx, dy = tip[0] - frame[0], tip[1] - frame[1]
+    along, across = c * dx + s * dy, -s * dx + c * dy
+    angle = wrap(tip[2] - frame[2] - tool.contact.angle)
+    return (
+        -0.06 < along < CONTACT_TOLERANCE_M
+        and abs(across) < CONTACT_TOLERANCE_M
+        and abs(angle) < CONTACT_TOLERANCE_RAD
+    )
+
+
+def _steps(search: _Search, index: int) -> list[Step]:
+    out = []
+    while index > 0:
+        node = search.nodes[index]
+        assert node.step is not None
+        out.append(node.step)
+        index = node.parent
+    return out[::-1]
