@@ -65,8 +65,9 @@ def run(args: argparse.Namespace) -> int:
     say("explaining the rival's demonstration ...")
     novel = _novel_behaviour(args)
     tool_spec = scene.object(args.tool)
-    movable = [a for a in novel["objects"] if a in names and a != args.tool]
-    targets = [a for a in movable if scene.object(a).kind.movable]
+    # The object is what the effects are about (the demonstration's tool is not).
+    about = [a for a in novel["arguments"] if a in names and a not in (args.tool, novel["tool"])]
+    targets = [a for a in about if scene.object(a).kind.movable]
     if not targets:
         raise InputError("the novel behaviour moves no object this tool could push")
     obj = targets[0]
@@ -136,8 +137,15 @@ def _novel_behaviour(args: argparse.Namespace) -> dict:  # type: ignore[type-arg
     if not explanation.novel:
         raise InputError("the demonstration has no novel behaviour to attempt")
     step = explanation.novel[0]
+    arguments = []
+    for lit in step.effects:
+        for arg in lit.atom.args:
+            name = str(getattr(arg, "value", arg))
+            if name not in arguments:
+                arguments.append(name)
     return {
         "effects": [str(e) for e in step.effects],
         "literals": step.effects,
-        "objects": list(step.objects),
+        "arguments": arguments,
+        "tool": step.tool,
     }

@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Literal
 from toolwise.core.primitive import PrimitiveState
-from toolwise.executor.behaviours import Context, pickup
+from toolwise.executor.behaviours import Context, goto, pickup
 from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
@@ -24,10 +24,10 @@ from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.motion.generator import GeneratorConfig, HeldTool, Step, plan_tool_motion
 from toolwise.motion.geometry import ROBOT_FOOTPRINT
 from toolwise.motion.primitives import Displacement, Pose, Primitive, relative, wrap
+from toolwise.motion.rrt import PoseGoal, RRTConfig
 from toolwise.motion.tools import ToolPrimitive, contacts
 from toolwise.perception.regions import object_region
 
-FREE_DRIFT_M = 0.12  # m off the planned robot position, moving freely, that makes it replan
 ROBOT_DRIFT_M = 0.06  # m off the planned tip position, the tool at work
 OBJECT_DRIFT_M = 0.04  # m off the planned object pose
 SETTLE_M = 0.05  # m past the edge of the goal region that a plan aims for
@@ -152,7 +152,27 @@ def _execute(
     robot is sent where the real tool's tip goes where the ideal one would.
     """
     line: Pose | None = None
-    for step in steps:
+    for index, step in enumerate(steps):
+        if step.kind == "free":
+            # A run of free steps is left to the goto behaviour, which replans
+            # its own way to where the run ends (the tool carried high).
+            if index + 1 < len(steps) and steps[index + 1].kind == "free":
+                continue
+            ctx.robot.set_lift(CARRY_LIFT)
+            roomy = Context(
+                ctx.robot,
+                ctx.scene,
+                ctx.primitives,
+                ctx.rng,
+                replace(ctx.config, rrt=RRTConfig(time_s=2.0)),
+            )
+            target = real.robot_for_tip(ideal.tip_pose(step.robot))
+            # To the position; the approach turns the robot onto its line.
+            moved = goto(roomy, PoseGoal(target[0], target[1], None, 0.1))
+            if not moved.success:
+                return False
+            line = None
+            continue
         if step.kind == "approach":
             assert step.via is not None
             line = ideal.tip_pose(step.via)
@@ -166,21 +186,15 @@ def _execute(
             travel = prim.v * prim.duration * step.scale
             _tip_along(ctx, tool, real.length, line, travel, speed=abs(prim.v) / 2)
         else:
-            if line is None or step.kind == "free":
-                ctx.robot.set_lift(CARRY_LIFT)
             run_primitive(ctx.robot, by_name[step.primitive or step.name])
             line = None
         state = averaged(ctx.robot)
-        robot, moved = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
+        robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
         tip = tip_pose(pose_of(state, tool), robot, real.length)
-        if step.kind == "free":  # the robot, as planned with the ideal tool
-            at = ideal.robot_for_tip((tip[0], tip[1], wrap(robot[2] + real.tip.dtheta)))
-            if math.dist(at[:2], step.robot[:2]) > FREE_DRIFT_M:
-                return False
         # With the tool at work, where its tip is matters, not where the robot is.
-        elif math.dist(tip[:2], ideal.tip_pose(step.robot)[:2]) > ROBOT_DRIFT_M:
+        if math.dist(tip[:2], ideal.tip_pose(step.robot)[:2]) > ROBOT_DRIFT_M:
             return False
-        if math.dist(moved[:2], step.object[:2]) > OBJECT_DRIFT_M:
+        if math.dist(now[:2], step.object[:2]) > OBJECT_DRIFT_M:
             return False
     return True
 

@@ -10,9 +10,10 @@ tool and object displacements with the spread of the object's.
   primitive at the same face of the object and move the object the same way:
   their object displacements (both in that face's contact frame) differ by
   less than ``similar_m`` in position and ``similar_rad`` in heading.
-  Candidates are taken in order of how far they move the object (to the
-  centimetre), then the simplest contact first (the tool square to the face,
-  then at its middle), and one similar to a kept primitive is dropped, until
+  Candidates are taken strong pushes first (those that move the object at
+  least ``STRONG`` of the furthest any does), and among them the simplest
+  contact first (the tool square to the face, then at its middle), then the
+  furthest; one similar to a kept primitive is dropped, until
   ``max_kept`` are kept. Keeping faces apart lets the Motion Generator push
   from whichever side is free.
 
@@ -34,6 +35,7 @@ CULL_M = 0.01
 CULL_RAD = 0.05
 SIMILAR_M = 0.03
 SIMILAR_RAD = 0.5
+STRONG = 2 / 3  # of the furthest any candidate moves the object: a strong push
 
 
 def learn_tool_primitives(
@@ -57,11 +59,13 @@ def learn_tool_primitives(
             continue
         name = f"{primitive}@f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
         candidates.append(ToolPrimitive(name, primitive, contact, tool, obj, spread, len(group)))
+    best = max((c.moves_object_m for c in candidates), default=0.0)
     candidates.sort(
         key=lambda c: (
-            -round(c.moves_object_m, 2),
+            c.moves_object_m < STRONG * best,
             abs(c.contact.angle),
             abs(c.contact.offset),
+            -c.moves_object_m,
             abs(c.object.dtheta),
             c.name,
         )

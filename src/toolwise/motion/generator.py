@@ -52,9 +52,10 @@ GAP = 0.004  # m between the tool's tip and the face at a contact (as in the exp
 APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
 NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
 MAX_BACK = 1.5  # m: the longest approach
+OBJECT_SLACK_M = 0.01
 LINE_STEP_M = 0.04  # m between the poses checked along an approach
-CONTACT_TOLERANCE_M = 0.02  # m off a contact that still counts as at it
-CONTACT_TOLERANCE_RAD = 0.08
+CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
+CONTACT_TOLERANCE_RAD = 0.3  # a pushed box turns a little; the tip is still on its face
 
 
 @dataclass(frozen=True, slots=True)
@@ -81,8 +82,8 @@ class HeldTool:
 
 @dataclass(frozen=True, slots=True)
 class GeneratorConfig:
-    time_s: float = 3.0  # for the whole plan
-    rrt_time_s: float = 0.5  # for one free path to a line-up pose
+    time_s: float = 5.0  # for the whole plan
+    rrt_time_s: float = 1.0  # for one free path to a line-up pose
     max_lineups: int = 4  # tried per stage, nearest first
     max_stages: int = 3
     lineup_m: float = 0.1  # m from a line-up pose that the free path must reach
@@ -171,13 +172,25 @@ def plan_tool_motion(
     if goal(obj):
         return ToolPlan([], 1, 0.0)
     straight = frozenset(p.name for p in free if p.primitive.omega == 0.0)
+    # Replanning part-way through a push, the tool may be at the object already.
+    if any(_at_contact(robot, obj, t, held, object_half) for t in tools):
+        end = _push_on(search, 0, tools, held, object_half, goal, with_tool, low, straight)
+        if goal(search.nodes[end].obj):
+            return ToolPlan(_steps(search, end), len(search.nodes), time.perf_counter() - started)
     frontier = [0]
     for _ in range(config.max_stages):
         reached: list[int] = []
         for index in frontier:
             node = search.nodes[index]
             lineups = _lineups(search, node.obj, object_half, held, tools, with_tool)
-            lineups.sort(key=lambda lu: math.dist(lu.start[:2], node.robot[:2]))
+            # Nearest first (to 0.3 m); among those, the simplest tool primitive.
+            rank = {t.name: i for i, t in enumerate(tools)}
+            lineups.sort(
+                key=lambda lu: (
+                    round(math.dist(lu.start[:2], node.robot[:2]) / 0.3),
+                    rank[lu.tool.name],
+                )
+            )
             for lineup in lineups[: config.max_lineups]:
                 if time.perf_counter() > deadline:
                     raise PlanningTimeout(
@@ -234,6 +247,11 @@ def _reach_lineup(
 
         goal = PoseGoal(*lineup.start, config.lineup_m, config.lineup_rad)
         budget = RRTConfig(time_s=config.rrt_time_s)
+        start = _escape(search, index, free, carrying)
+        if start is None:
+            search.free_failure = "boxed in: no primitive leads to a free pose"
+            return None
+        index, node = start, search.nodes[start]
         try:
             path = plan_rrt(node.robot, goal, free, carrying.valid, sample, rng, budget)
         except (PlanningFailure, PlanningTimeout) as exc:
@@ -249,13 +267,30 @@ def _reach_lineup(
     return len(search.nodes) - 1
 
 
+def _escape(
+    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: _Both
+) -> int | None:
+    """Return ``index``, or, if its pose is too close to something, a node one free
+    primitive away that is not (reversing first: what is close is usually ahead)."""
+    node = search.nodes[index]
+    if space.clearance_ok(*node.robot):
+        return index
+    order = sorted(free, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
+    for prim in order:
+        end = compose(node.robot, prim.mean)
+        if space.clearance_ok(*end):
+            search.nodes.append(_Node(end, node.obj, index, Step("free", prim.name, end, node.obj)))
+            return len(search.nodes) - 1
+    return None
+
+
 def _on_line(robot: Pose, lineup: _LineUp) -> bool:
     """Whether the robot is already on the approach line, heading along it."""
     c, s = math.cos(lineup.start[2]), math.sin(lineup.start[2])
     dx, dy = robot[0] - lineup.start[0], robot[1] - lineup.start[1]
     along, across = c * dx + s * dy, -s * dx + c * dy
     turn = abs(wrap(robot[2] - lineup.start[2]))
-    return 0.0 <= along <= MAX_BACK and abs(across) < 0.02 and turn < 0.05
+    return 0.0 <= along <= MAX_BACK and abs(across) < 0.04 and turn < 0.1
 
 
 def _reason(search: _Search) -> str:
@@ -302,8 +337,10 @@ def _tool_discs(held: HeldTool) -> tuple[tuple[float, float, float], ...]:
 
 
 def _object_discs(half: tuple[float, float]) -> Footprint:
-    """Discs covering an object's footprint, in its own frame."""
-    radius = min(half)
+    """Discs covering an object's footprint, in its own frame, less ``OBJECT_SLACK_M``:
+    a pushed object slides along a wall it touches (the model's small sideways
+    drift per push would otherwise wedge it into a tube's walls)."""
+    radius = max(min(half) - OBJECT_SLACK_M, 0.005)
     long_axis = 0 if half[0] >= half[1] else 1
     extent = max(half) - radius
     count = max(1, int(math.ceil(2 * extent / radius)) + 1)
