@@ -3,6 +3,8 @@
 import subprocess
 import sys
 
+import pytest
+
 from toolwise.bench.plan import BenchConfig, render_table, run_benchmark
 
 
@@ -61,3 +63,17 @@ def test_executor_benchmark_reports_success_rates():
     assert {r["kind"] for r in report["kinds"]} == {"stick", "box"}
     for row in report["kinds"]:
         assert 0.0 <= row["success_rate"] <= 1.0 and row["real_time_factor"] > 1.0
+
+
+@pytest.mark.slow
+def test_attempt_benchmark_reports_rates_and_planning_times():
+    from toolwise.bench.attempt import run_benchmark as run_attempt
+
+    report = run_attempt(instances=2)
+    assert report["suitable"]["attempts"] + report["unsuitable"]["attempts"] >= 2
+    assert (
+        report["median_planning_s"] >= 0.0
+        or report["median_planning_s"] != report["median_planning_s"]
+    )
+    assert 0.0 <= report["peer"]["success_rate"] <= 1.0
+    assert set(report["target"]) >= {"min_success_rate", "min_correct_failure_rate", "met"}

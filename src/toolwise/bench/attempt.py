@@ -1,0 +1,167 @@
+"""``toolwise bench attempt``: the tool-use attempt over random stick-tube instances.
+
+The novel behaviour comes from the rival's first successful demonstration
+among the instances, explained with the a-priori actions. Then, on every
+instance, the robot attempts it with a suitable stick (one long and narrow
+enough, the one the rival would take) and with a clearly unsuitable one
+(shorter than the tube, or wider than its opening). Reported: the success
+rate with suitable sticks (target at least 0.9), the rate of correct
+failures with unsuitable ones (target at least 0.95), the median planning
+time of the tool motion (target at most 0.2 s), and the wall time per
+attempt. The peer is the rival itself on the same instances: its success
+rate and wall time, which the learner's are divided by.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
+
+TARGET_SUCCESS = 0.9
+TARGET_CORRECT_FAILURE = 0.95
+TARGET_PLANNING_S = 0.2
+FIRST_SEED = 3000
+
+
+def run_benchmark(
+    instances: int = 30, progress: Callable[[str], None] = lambda _: None
+) -> dict[str, Any]:
+    """Return the attempt's success and failure rates, planning times and wall times."""
+    import numpy as np
+
+    from toolwise.core.errors import SimulationError
+    from toolwise.core.syntax import parse_literal
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.manipulation.attempt import AttemptResult, attempt
+    from toolwise.observer.explain import explain
+    from toolwise.observer.traces import parse_trace
+    from toolwise.problems import apriori_domain, make_scene
+    from toolwise.problems.demonstration import demonstrate
+    from toolwise.problems.stick_tube.rival import suitable_stick
+    from toolwise.world.objects import Kind
+    from toolwise.world.sim import SimConfig, Simulator
+
+    seeds = range(FIRST_SEED, FIRST_SEED + instances)
+    effects, rival_rows = None, []
+    for seed in seeds:
+        progress(f"rival {seed - FIRST_SEED + 1}/{instances}")
+        began = time.perf_counter()
+        try:
+            shown = demonstrate("stick-tube", seed)
+        except SimulationError:
+            rival_rows.append((False, time.perf_counter() - began))
+            continue
+        rival_rows.append((shown.outcome.success, time.perf_counter() - began))
+        if shown.outcome.success and effects is None:
+            explained = explain(parse_trace(shown.trace), apriori_domain("stick-tube"))
+            effects = explained.novel[0].effects
+    if effects is None:
+        effects = (parse_literal("not in(reward,tube1)"),)  # reported below: no demonstration
+        demonstrated = False
+    else:
+        demonstrated = True
+    primitives = default_primitives()
+    suitable: list[dict[str, Any]] = []
+    unsuitable: list[dict[str, Any]] = []
+    for k, seed in enumerate(seeds):
+        scene = make_scene("stick-tube", seed)
+        tube = scene.of_kind(Kind.TUBE)[0]
+        good = suitable_stick(scene, tube)
+        bad = [
+            s for s in scene.of_kind(Kind.STICK) if s.length < tube.length or s.width > tube.width
+        ]
+        for stick, rows in ((good, suitable), (bad[0] if bad else None, unsuitable)):
+            if stick is None:
+                continue
+            progress(f"attempt {k + 1}/{instances} {stick.name}")
+            sim = Simulator(scene, SimConfig(seed=seed))
+            ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
+            try:
+                result = attempt(ctx, stick.name, "reward", tuple(effects), seed=seed)
+            except SimulationError as exc:
+                result = AttemptResult(False, stick.name, f"the simulation diverged: {exc}")
+            rows.append(
+                {
+                    "seed": seed,
+                    "tool": stick.name,
+                    "success": result.success,
+                    "reason": result.reason,
+                    "replans": result.replans,
+                    "planning_s": result.planning_s,
+                    "wall_time_s": result.wall_time_s,
+                    "sim_time_s": sim.time,
+                }
+            )
+    success_rate = _rate([r["success"] for r in suitable])
+    correct_failures = _rate([not r["success"] for r in unsuitable])
+    plans = [t for r in suitable + unsuitable for t in r["planning_s"]]
+    median_planning = statistics.median(plans) if plans else float("nan")
+    rival_rate = _rate([ok for ok, _ in rival_rows])
+    rival_wall = statistics.fmean(w for _, w in rival_rows)
+    attempt_wall = statistics.fmean(r["wall_time_s"] for r in suitable + unsuitable)
+    return {
+        "benchmark": "attempt",
+        "instances": instances,
+        "first_seed": FIRST_SEED,
+        "demonstrated": demonstrated,
+        "effects": [str(e) for e in effects],
+        "suitable": {"attempts": len(suitable), "success_rate": success_rate},
+        "unsuitable": {"attempts": len(unsuitable), "correct_failure_rate": correct_failures},
+        "median_planning_s": median_planning,
+        "mean_wall_time_per_attempt_s": attempt_wall,
+        "peer": {
+            "name": "rival (scripted, knows the trick)",
+            "success_rate": rival_rate,
+            "mean_wall_time_s": rival_wall,
+            "success_ratio": success_rate / rival_rate if rival_rate else float("nan"),
+            "wall_time_ratio": attempt_wall / rival_wall,
+        },
+        "failures": [
+            f"{r['seed']} {r['tool']}: {r['reason']}" for r in suitable if not r["success"]
+        ]
+        + [
+            f"{r['seed']} {r['tool']}: succeeded, but it is unsuitable"
+            for r in unsuitable
+            if r["success"]
+        ],
+        "target": {
+            "min_success_rate": TARGET_SUCCESS,
+            "min_correct_failure_rate": TARGET_CORRECT_FAILURE,
+            "max_median_planning_s": TARGET_PLANNING_S,
+            "met": success_rate >= TARGET_SUCCESS
+            and correct_failures >= TARGET_CORRECT_FAILURE
+            and median_planning <= TARGET_PLANNING_S,
+        },
+    }
+
+
+def _rate(flags: list[bool]) -> float:
+    return sum(flags) / len(flags) if flags else float("nan")
+
+
+def render_table(report: dict[str, Any]) -> str:
+    s, u, p, t = report["suitable"], report["unsuitable"], report["peer"], report["target"]
+    last = report["first_seed"] + report["instances"] - 1
+    lines = [
+        f"stick-tube instances {report['first_seed']}..{last}"
+        f"; novel behaviour: {', '.join(report['effects'])}"
+        + ("" if report["demonstrated"] else " (no demonstration succeeded: given)"),
+        f"{'':<28}{'attempts':>9}{'rate':>8}",
+        f"{'success, suitable stick':<28}{s['attempts']:>9}{s['success_rate']:>8.2f}",
+        f"{'correct failure, unsuitable':<28}{u['attempts']:>9}{u['correct_failure_rate']:>8.2f}",
+        f"median tool-motion planning: {report['median_planning_s'] * 1000:.0f} ms; "
+        f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
+        f"peer, the rival: success {p['success_rate']:.2f} "
+        f"(learner/rival {p['success_ratio']:.2f}), "
+        f"wall time {p['mean_wall_time_s']:.1f} s (learner/rival {p['wall_time_ratio']:.2f})",
+    ]
+    lines.extend(f"    failed: {f}" for f in report["failures"][:8])
+    lines.append(
+        f"\ntarget: success at least {t['min_success_rate']:.2f}, correct failures at least "
+        f"{t['min_correct_failure_rate']:.2f}, median planning at most "
+        f"{t['max_median_planning_s'] * 1000:.0f} ms: {'met' if t['met'] else 'NOT met'}"
+    )
+    return "\n".join(lines)
