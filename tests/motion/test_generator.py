@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from toolwise.core.errors import PlanningFailure
-from toolwise.motion.generator import GeneratorConfig, HeldTool, plan_tool_motion
+from toolwise.motion.generator import GeneratorConfig, plan_tool_motion
 from toolwise.motion.geometry import Rect, Workspace
+from toolwise.motion.holding import HeldTool
 from toolwise.motion.primitives import Displacement, uncalibrated
 from toolwise.motion.tools import Contact, ToolPrimitive
 

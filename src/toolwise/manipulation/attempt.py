@@ -21,8 +21,9 @@ from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
 from toolwise.manipulation.learner import learn_tool_primitives
-from toolwise.motion.generator import GeneratorConfig, HeldTool, Step, plan_tool_motion
+from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
 from toolwise.motion.geometry import ROBOT_FOOTPRINT
+from toolwise.motion.holding import HeldTool
 from toolwise.motion.primitives import Displacement, Pose, Primitive, relative, wrap
 from toolwise.motion.rrt import PoseGoal, RRTConfig
 from toolwise.motion.tools import ToolPrimitive, contacts
@@ -95,7 +96,10 @@ def attempt(
         )
         robot = held.robot_for_tip(real.tip_pose(robot))
         space = workspace(ctx.scene, state, ignore=(obj,), footprint=ROBOT_FOOTPRINT)
-        low = workspace(ctx.scene, state, ignore=(obj,), below=TOOL_LIFT + tool_spec.height)
+        # Held low, the tool shoves light things lying about aside: only fixed
+        # obstacles stop it.
+        movable = tuple(o.name for o in ctx.scene.objects if o.kind.movable)
+        low = workspace(ctx.scene, state, ignore=movable, below=TOOL_LIFT + tool_spec.height)
         raised = workspace(ctx.scene, state, ignore=(obj,), above=CARRY_LIFT)
         try:
             plan = plan_tool_motion(

@@ -23,7 +23,7 @@ from toolwise.world.robot import GRIPPER_X, RobotSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import Simulator
 
-TOOL_LIFT = 0.01  # m: the tool is held low, as for pushing along the floor
+TOOL_LIFT = 0.01  # m: the tool is held low, as for pushing along the floor, its tip clear of it
 GRIP_DEPTH = 0.05  # m of the tool's rear end between the fingers
 GAP = 0.004  # m between the tool's tip and the face at the start
 JITTER_M = 0.003  # m of seeded jitter of the object's start, along and across the face

@@ -37,6 +37,7 @@ import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.motion.geometry import Footprint, Workspace
+from toolwise.motion.holding import GAP, Both, HeldTool, clear_of_object, object_discs, tool_discs
 from toolwise.motion.primitives import (
     CalibratedPrimitive,
     Displacement,
@@ -48,36 +49,12 @@ from toolwise.motion.primitives import (
 from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
 from toolwise.motion.tools import ToolPrimitive
 
-GAP = 0.004  # m between the tool's tip and the face at a contact (as in the experiments)
 APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
 NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
 MAX_BACK = 1.5  # m: the longest approach
-OBJECT_SLACK_M = 0.01
 LINE_STEP_M = 0.04  # m between the poses checked along an approach
 CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
 CONTACT_TOLERANCE_RAD = 0.3  # a pushed box turns a little; the tip is still on its face
-
-
-@dataclass(frozen=True, slots=True)
-class HeldTool:
-    """The tool in the gripper: where its tip is in the robot's frame, and its size."""
-
-    tip: Displacement  # of the tip, with the heading of the tool's axis
-    length: float
-    width: float
-
-    def tip_pose(self, robot: Pose) -> Pose:
-        return compose(robot, self.tip)
-
-    def robot_for_tip(self, tip: Pose) -> Pose:
-        """Return the robot pose that puts the tip at ``tip`` (heading included)."""
-        heading = wrap(tip[2] - self.tip.dtheta)
-        c, s = math.cos(heading), math.sin(heading)
-        return (
-            tip[0] - (c * self.tip.dx - s * self.tip.dy),
-            tip[1] - (s * self.tip.dx + c * self.tip.dy),
-            heading,
-        )
 
 
 @dataclass(frozen=True, slots=True)
@@ -165,9 +142,9 @@ def plan_tool_motion(
     """
     started = time.perf_counter()
     deadline = started + config.time_s
-    discs = Footprint(_tool_discs(held))
-    with_tool = _Both(scene, low.with_footprint(discs))
-    carrying = _Both(scene, raised.with_footprint(discs))
+    discs = Footprint(tool_discs(held))
+    with_tool = Both(scene, low.with_footprint(discs))
+    carrying = Both(scene, raised.with_footprint(discs))
     search = _Search([_Node(robot, obj, -1, None)])
     if goal(obj):
         return ToolPlan([], 1, 0.0)
@@ -222,7 +199,7 @@ def _reach_lineup(
     search: _Search,
     index: int,
     lineup: _LineUp,
-    carrying: _Both,
+    carrying: Both,
     free: Sequence[CalibratedPrimitive],
     rng: np.random.Generator,
     config: GeneratorConfig,
@@ -268,7 +245,7 @@ def _reach_lineup(
 
 
 def _escape(
-    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: _Both
+    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: Both
 ) -> int | None:
     """Return ``index``, or, if its pose is too close to something, a node one free
     primitive away that is not (reversing first: what is close is usually ahead)."""
@@ -310,85 +287,13 @@ def _reason(search: _Search) -> str:
     return "the tool never reached the object"
 
 
-class _Both:
-    """The robot's body against every obstacle, and the tool against the low ones."""
-
-    def __init__(self, body: Workspace, tool: Workspace) -> None:
-        self.body, self.tool, self.bounds = body, tool, body.bounds
-
-    def clearance_ok(self, x: float, y: float, yaw: float) -> bool:
-        return self.body.clearance_ok(x, y, yaw) and self.tool.clearance_ok(x, y, yaw)
-
-    def valid(self, poses: np.ndarray) -> np.ndarray:
-        both: np.ndarray = self.body.valid(poses) & self.tool.valid(poses)
-        return both
-
-
-def _tool_discs(held: HeldTool) -> tuple[tuple[float, float, float], ...]:
-    """Discs along the tool, in the robot's frame, ending at its tip."""
-    radius = max(held.width / 2, 0.01)
-    count = max(2, int(math.ceil(held.length / (1.5 * radius))))
-    c, s = math.cos(held.tip.dtheta), math.sin(held.tip.dtheta)
-    out = []
-    for k in range(count):
-        back = radius + (held.length - 2 * radius) * k / (count - 1)
-        out.append((held.tip.dx - c * back, held.tip.dy - s * back, radius))
-    return tuple(out)
-
-
-def _object_discs(half: tuple[float, float]) -> Footprint:
-    """Discs covering an object's footprint, in its own frame, less ``OBJECT_SLACK_M``:
-    a pushed object slides along a wall it touches (the model's small sideways
-    drift per push would otherwise wedge it into a tube's walls)."""
-    radius = max(min(half) - OBJECT_SLACK_M, 0.005)
-    long_axis = 0 if half[0] >= half[1] else 1
-    extent = max(half) - radius
-    count = max(1, int(math.ceil(2 * extent / radius)) + 1)
-    discs = []
-    for k in range(count):
-        t = -extent + 2 * extent * k / max(1, count - 1) if count > 1 else 0.0
-        discs.append((t, 0.0, radius) if long_axis == 0 else (0.0, t, radius))
-    return Footprint(tuple(discs))
-
-
-def _clear_of_object_many(
-    poses: np.ndarray, obj: Pose, half: tuple[float, float], held: HeldTool
-) -> np.ndarray:
-    """For poses of shape (..., 3): whether the tool's discs stay out of the object."""
-    flat = poses.reshape(-1, 3)
-    discs = np.array(_tool_discs(held))
-    c, s = np.cos(flat[:, 2:3]), np.sin(flat[:, 2:3])
-    wx = flat[:, 0:1] + c * discs[:, 0] - s * discs[:, 1]
-    wy = flat[:, 1:2] + s * discs[:, 0] + c * discs[:, 1]
-    oc, os_ = math.cos(obj[2]), math.sin(obj[2])
-    lx = np.abs(oc * (wx - obj[0]) + os_ * (wy - obj[1]))
-    ly = np.abs(-os_ * (wx - obj[0]) + oc * (wy - obj[1]))
-    ox, oy = np.maximum(lx - half[0], 0.0), np.maximum(ly - half[1], 0.0)
-    clear: np.ndarray = (ox * ox + oy * oy >= (discs[:, 2] - GAP / 2) ** 2).all(axis=1)
-    return clear.reshape(poses.shape[:-1])
-
-
-def _clear_of_object(robot: Pose, obj: Pose, half: tuple[float, float], held: HeldTool) -> bool:
-    """Whether the tool's discs stay out of the object's rectangle (with the contact gap)."""
-    c, s = math.cos(obj[2]), math.sin(obj[2])
-    rc, rs = math.cos(robot[2]), math.sin(robot[2])
-    for dx, dy, r in _tool_discs(held):
-        wx, wy = robot[0] + rc * dx - rs * dy, robot[1] + rs * dx + rc * dy
-        lx = abs(c * (wx - obj[0]) + s * (wy - obj[1]))
-        ly = abs(-s * (wx - obj[0]) + c * (wy - obj[1]))
-        ox, oy = max(lx - half[0], 0.0), max(ly - half[1], 0.0)
-        if ox * ox + oy * oy < (r - GAP / 2) ** 2:
-            return False
-    return True
-
-
 def _lineups(
     search: _Search,
     obj: Pose,
     half: tuple[float, float],
     held: HeldTool,
     tools: Sequence[ToolPrimitive],
-    with_tool: _Both,
+    with_tool: Both,
 ) -> list[_LineUp]:
     """Return the approaches to the tool primitives' contacts that are free of collision.
 
@@ -421,7 +326,7 @@ def _lineups(
             search.tool_blocked += 1
         elif not bool(with_tool.body.valid(used).all()):
             search.body_blocked += 1
-        elif bool(_clear_of_object_many(used[1:], obj, half, held).all()):
+        elif bool(clear_of_object(used[1:], obj, half, held).all()):
             search.approaches_free += 1
             start = (float(used[-1][0]), float(used[-1][1]), contact[2])
             out.append(_LineUp(start, contact, tool))
@@ -435,7 +340,7 @@ def _push_on(
     held: HeldTool,
     half: tuple[float, float],
     goal: Callable[[Pose], bool],
-    with_tool: _Both,
+    with_tool: Both,
     low: Workspace,
     straight: frozenset[str],
     depth: int = 40,
@@ -447,7 +352,7 @@ def _push_on(
     as the tip went in the experiments; other primitives move it by their
     measured mean.
     """
-    obj_space = low.with_footprint(_object_discs(half))
+    obj_space = low.with_footprint(object_discs(half))
     current = index
     for _ in range(depth):
         node = search.nodes[current]

@@ -19,6 +19,7 @@ from toolwise.world.scene import SceneSpec
 # nothing, which doubles the speed of the stick-tube scene (toolwise bench sim).
 TIMESTEP = 0.008  # s
 FLOOR_FRICTION = "1.0 0.01 0.001"
+BOX_FRICTION = 0.6
 TOP_FOVY = 50.0  # degrees
 TUBE_ALPHA = 0.3  # tubes are drawn see-through, so what is inside shows
 
@@ -148,7 +149,11 @@ def _part_geom(obj: ObjectSpec, index: int, part: Part, rgba: str, mass_kg: floa
     name = obj.name if index == 0 else f"{obj.name}_{index}"
     mass = f' mass="{mass_kg:.6g}"' if obj.movable else ""
     friction = ' friction="1.0 0.01 0.001"'
-    if obj.kind is Kind.TRAY and part.half[2] == TRAY_PLATE / 2:
+    if obj.kind is Kind.BOX:
+        # Boxes slide rather than tip over when a tool pushes them a little
+        # above their middle; ``priority`` makes their friction the one used.
+        friction = f' friction="{BOX_FRICTION} 0.01 0.001" priority="1"'
+    elif obj.kind is Kind.TRAY and part.half[2] == TRAY_PLATE / 2:
         friction = ' friction="1.2 0.01 0.001"'
     hx, hy, hz = part.half
     return (
