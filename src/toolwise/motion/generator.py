@@ -54,7 +54,8 @@ NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
 MAX_BACK = 1.5  # m: the longest approach
 LINE_STEP_M = 0.04  # m between the poses checked along an approach
 CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
-CONTACT_TOLERANCE_RAD = 0.3  # a pushed box turns a little; the tip is still on its face
+CONTACT_TOLERANCE_RAD = 0.65  # a pushed box turns; the tip is still on its face
+SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square, tried in turn
 
 
 @dataclass(frozen=True, slots=True)
@@ -308,29 +309,54 @@ def _lineups(
     backs = np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M)
     for tool in tools:
         frame = tool.contact.frame(obj, *half)
-        heading = tool.contact.tool_heading(frame)
-        tip = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
-        contact = held.robot_for_tip(tip)
-        c, s = math.cos(contact[2]), math.sin(contact[2])
-        line = np.stack(
-            [contact[0] - backs * c, contact[1] - backs * s, np.full(backs.shape, contact[2])],
-            axis=1,
-        )
         search.approaches_tried += 1
-        tight = np.nonzero(~narrow.valid(line))[0]
-        back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
-        if back > MAX_BACK:
-            continue
-        used = line[: int(round(back / LINE_STEP_M)) + 1]
-        if not bool(with_tool.tool.valid(used).all()):
-            search.tool_blocked += 1
-        elif not bool(with_tool.body.valid(used).all()):
-            search.body_blocked += 1
-        elif bool(clear_of_object(used[1:], obj, half, held).all()):
-            search.approaches_free += 1
-            start = (float(used[-1][0]), float(used[-1][1]), contact[2])
-            out.append(_LineUp(start, contact, tool))
+        # Square to the face first; a turned object (a box that twisted in a
+        # tube) is met at a slant when square is blocked.
+        for slant in SLANTS:
+            found = _lineup(obj, half, held, tool, frame, slant, narrow, backs, with_tool)
+            if isinstance(found, _LineUp):
+                search.approaches_free += 1
+                out.append(found)
+                break
+            if slant == 0.0 and found == "tool":
+                search.tool_blocked += 1
+            elif slant == 0.0 and found == "body":
+                search.body_blocked += 1
     return out
+
+
+def _lineup(
+    obj: Pose,
+    half: tuple[float, float],
+    held: HeldTool,
+    tool: ToolPrimitive,
+    frame: Pose,
+    slant: float,
+    narrow: Workspace,
+    backs: np.ndarray,
+    with_tool: Both,
+) -> _LineUp | str:
+    """The approach to one contact at one slant, or what blocks it ("tool", "body", ...)."""
+    heading = wrap(tool.contact.tool_heading(frame) + slant)
+    tip = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
+    contact = held.robot_for_tip(tip)
+    c, s = math.cos(contact[2]), math.sin(contact[2])
+    line = np.stack(
+        [contact[0] - backs * c, contact[1] - backs * s, np.full(backs.shape, contact[2])],
+        axis=1,
+    )
+    tight = np.nonzero(~narrow.valid(line))[0]
+    back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
+    if back > MAX_BACK:
+        return "long"
+    used = line[: int(round(back / LINE_STEP_M)) + 1]
+    if not bool(with_tool.tool.valid(used).all()):
+        return "tool"
+    if not bool(with_tool.body.valid(used).all()):
+        return "body"
+    if not bool(clear_of_object(used[1:], obj, half, held).all()):
+        return "object"
+    return _LineUp((float(used[-1][0]), float(used[-1][1]), contact[2]), contact, tool)
 
 
 def _push_on(
