@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Literal
 from toolwise.core.primitive import PrimitiveState
-from toolwise.executor.behaviours import Context, goto, pickup
+from toolwise.executor.behaviours import LOW_OBJECT_M, Context, goto, pickup
 from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
@@ -95,7 +95,13 @@ def attempt(
             tool_spec.width,
         )
         robot = held.robot_for_tip(real.tip_pose(robot))
-        space = workspace(ctx.scene, state, ignore=(obj,), footprint=ROBOT_FOOTPRINT)
+        # The robot's body may drive off things lying flat, as goto's escapes do.
+        flat = tuple(
+            o.name
+            for o in ctx.scene.objects
+            if o.kind.movable and o.height <= LOW_OBJECT_M and o.name != tool
+        )
+        space = workspace(ctx.scene, state, ignore=(obj, *flat), footprint=ROBOT_FOOTPRINT)
         # Held low, the tool shoves light things lying about aside: only fixed
         # obstacles stop it.
         movable = tuple(o.name for o in ctx.scene.objects if o.kind.movable)

@@ -43,7 +43,6 @@ from toolwise.motion.primitives import (
     Displacement,
     Pose,
     compose,
-    relative,
     wrap,
 )
 from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
@@ -393,7 +392,7 @@ def _push_on(
                     else _robot_move(tool, node.robot, node.obj, held, half)
                 )
                 robot = compose(node.robot, _scaled(move, scale))
-                obj = _scaled_apply(tool, node.obj, half, scale)
+                obj = _scaled_apply(tool, node.obj, scale, node.robot[2])
                 search.tool_moves += 1
                 if with_tool.clearance_ok(*robot) and obj_space.clearance_ok(*obj):
                     moved = (tool, robot, obj, scale)
@@ -418,11 +417,15 @@ def _scaled(d: Displacement, scale: float) -> Displacement:
     return Displacement(d.dx * scale, d.dy * scale, d.dtheta * scale)
 
 
-def _scaled_apply(tool: ToolPrimitive, obj: Pose, half: tuple[float, float], scale: float) -> Pose:
-    frame = tool.contact.frame(obj, *half)
-    start = relative(frame, obj)
+def _scaled_apply(tool: ToolPrimitive, obj: Pose, scale: float, heading: float) -> Pose:
+    """Move the object by the tool primitive's displacement, scaled, taken in the
+    direction the tip pushes (``heading``, the tool's axis, less the contact's
+    angle): met at a slant, a turned box goes where it is pushed, not along its
+    own face's normal."""
     d = _scaled(tool.object, scale)
-    return compose(frame, Displacement(start.dx + d.dx, start.dy + d.dy, start.dtheta + d.dtheta))
+    along = heading - tool.contact.angle
+    c, s = math.cos(along), math.sin(along)
+    return (obj[0] + c * d.dx - s * d.dy, obj[1] + s * d.dx + c * d.dy, wrap(obj[2] + d.dtheta))
 
 
 def _robot_move(
