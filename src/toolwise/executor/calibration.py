@@ -10,7 +10,6 @@ only to show how far the real robot is from them.
 from __future__ import annotations
 
 import functools
-import statistics
 
 from toolwise.executor.drive import pose_of, run_primitive
 from toolwise.motion.primitives import (
@@ -18,7 +17,9 @@ from toolwise.motion.primitives import (
     CalibratedPrimitive,
     Displacement,
     Primitive,
+    mean_displacement,
     relative,
+    spread_of,
 )
 from toolwise.world.interface import RobotInterface
 from toolwise.world.scene import SceneSpec
@@ -34,7 +35,9 @@ def calibrate(
         sim = Simulator(SceneSpec("calibration", ()))
         sim.advance(0.3)
         samples = [_one_run(sim, primitive) for _ in range(repeats)]
-        out.append(CalibratedPrimitive(primitive, _mean(samples), _std(samples), repeats))
+        out.append(
+            CalibratedPrimitive(primitive, mean_displacement(samples), spread_of(samples), repeats)
+        )
     return tuple(out)
 
 
@@ -48,21 +51,3 @@ def _one_run(robot: RobotInterface, primitive: Primitive) -> Displacement:
     start = pose_of(robot.observe(), "robot")
     end = pose_of(run_primitive(robot, primitive), "robot")
     return relative(start, end)
-
-
-def _mean(samples: list[Displacement]) -> Displacement:
-    return Displacement(
-        statistics.fmean(s.dx for s in samples),
-        statistics.fmean(s.dy for s in samples),
-        statistics.fmean(s.dtheta for s in samples),
-    )
-
-
-def _std(samples: list[Displacement]) -> Displacement:
-    if len(samples) < 2:
-        return Displacement(0.0, 0.0, 0.0)
-    return Displacement(
-        statistics.stdev(s.dx for s in samples),
-        statistics.stdev(s.dy for s in samples),
-        statistics.stdev(s.dtheta for s in samples),
-    )

@@ -23,11 +23,10 @@ Ties are broken by name, so the same trials always give the same primitives.
 from __future__ import annotations
 
 import math
-import statistics
 from collections import defaultdict
 
 from toolwise.manipulation.experiments import Trial
-from toolwise.motion.primitives import Displacement
+from toolwise.motion.primitives import Displacement, mean_displacement, spread_of
 from toolwise.motion.tools import Contact, ToolPrimitive
 
 MAX_KEPT = 8
@@ -52,9 +51,9 @@ def learn_tool_primitives(
         groups[(trial.contact, trial.primitive)].append(trial)
     candidates = []
     for (contact, primitive), group in groups.items():
-        tool = _mean([t.tool for t in group])
-        obj = _mean([t.object for t in group])
-        spread = _std([t.object for t in group])
+        tool = mean_displacement([t.tool for t in group])
+        obj = mean_displacement([t.object for t in group])
+        spread = spread_of([t.object for t in group])
         if math.hypot(obj.dx, obj.dy) < cull_m and abs(obj.dtheta) < cull_rad:
             continue
         name = f"{primitive}@f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
@@ -90,21 +89,3 @@ def learn_tool_primitives(
 
 def _close(a: Displacement, b: Displacement, metres: float, radians: float) -> bool:
     return math.hypot(a.dx - b.dx, a.dy - b.dy) < metres and abs(a.dtheta - b.dtheta) < radians
-
-
-def _mean(ds: list[Displacement]) -> Displacement:
-    return Displacement(
-        statistics.fmean(d.dx for d in ds),
-        statistics.fmean(d.dy for d in ds),
-        statistics.fmean(d.dtheta for d in ds),
-    )
-
-
-def _std(ds: list[Displacement]) -> Displacement:
-    if len(ds) < 2:
-        return Displacement(0.0, 0.0, 0.0)
-    return Displacement(
-        statistics.stdev(d.dx for d in ds),
-        statistics.stdev(d.dy for d in ds),
-        statistics.stdev(d.dtheta for d in ds),
-    )

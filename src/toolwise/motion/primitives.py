@@ -13,6 +13,8 @@ and the RRT plans with the calibrated means.
 from __future__ import annotations
 
 import math
+import statistics
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -65,6 +67,26 @@ class CalibratedPrimitive:
     @property
     def name(self) -> str:
         return self.primitive.name
+
+
+def mean_displacement(samples: Sequence[Displacement]) -> Displacement:
+    """Return the component-wise mean of measured displacements."""
+    return Displacement(
+        statistics.fmean(s.dx for s in samples),
+        statistics.fmean(s.dy for s in samples),
+        statistics.fmean(s.dtheta for s in samples),
+    )
+
+
+def spread_of(samples: Sequence[Displacement]) -> Displacement:
+    """Return the component-wise sample standard deviation (zero for fewer than two)."""
+    if len(samples) < 2:
+        return Displacement(0.0, 0.0, 0.0)
+    return Displacement(
+        statistics.stdev(s.dx for s in samples),
+        statistics.stdev(s.dy for s in samples),
+        statistics.stdev(s.dtheta for s in samples),
+    )
 
 
 def kinematic(primitive: Primitive) -> Displacement:
