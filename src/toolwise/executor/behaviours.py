@@ -437,12 +437,6 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
     return False
 
 
-def _behind(robot: Pose, target: Pose) -> bool:
-    """Return whether ``target`` lies behind the robot (so it should back up to it)."""
-    dx, dy = target[0] - robot[0], target[1] - robot[1]
-    return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < 0
-
-
 def _pre_grasps(grasp: Pose) -> list[Pose]:
     out = []
     for distance in (APPROACH_M, APPROACH_M * 0.7, APPROACH_M * 1.5):

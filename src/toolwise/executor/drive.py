@@ -115,6 +115,34 @@ def steer_to(
     return False, robot.advance(control_dt)
 
 
+def back_up(
+    robot: RobotInterface,
+    distance: float,
+    *,
+    name: str = "robot",
+    tolerance_rad: float = 0.2,
+    timeout_s: float = 5.0,
+) -> None:
+    """Reverse ``distance`` straight back from where the robot is now."""
+    x, y, th = pose_of(averaged(robot), name)
+    target = (x - distance * math.cos(th), y - distance * math.sin(th), th)
+    steer_to(
+        robot,
+        target,
+        name=name,
+        tolerance_m=0.03,
+        tolerance_rad=tolerance_rad,
+        timeout_s=timeout_s,
+        reverse=True,
+    )
+
+
+def behind(robot: Pose, target: Pose, margin: float = 0.0) -> bool:
+    """Return whether ``target`` lies more than ``margin`` behind the robot (back up to it)."""
+    dx, dy = target[0] - robot[0], target[1] - robot[1]
+    return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < -margin
+
+
 def _fuse(estimate: Pose, v: float, omega: float, dt: float, measured: Pose) -> Pose:
     """Predict the pose from the command, then move it toward the measurement.
 

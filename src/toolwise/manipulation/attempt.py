@@ -17,7 +17,7 @@ from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Literal
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.behaviours import LOW_OBJECT_M, Context, goto, pickup
-from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
+from toolwise.executor.drive import averaged, back_up, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
 from toolwise.manipulation.learner import learn_tool_primitives
@@ -132,7 +132,8 @@ def attempt(
         result.reason = f"the object is not there after {MAX_REPLANS} replans"
     if not result.success and not result.reason:
         result.reason = "the object did not reach the goal region"
-    _back_out(ctx)
+    # Reverse straight back, drawing the tool out of wherever it went.
+    back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
     return _done(result, started)
 
 
@@ -242,13 +243,6 @@ def _tip_along(
         waited += control_dt
     ctx.robot.drive(0.0, 0.0)
     ctx.robot.advance(0.2)
-
-
-def _back_out(ctx: Context, distance: float = 0.6) -> None:
-    """Reverse straight back, drawing the tool out of wherever it went."""
-    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    back = (x - distance * math.cos(th), y - distance * math.sin(th), th)
-    steer_to(ctx.robot, back, tolerance_m=0.03, tolerance_rad=0.3, timeout_s=8.0, reverse=True)
 
 
 def _done(result: AttemptResult, started: float) -> AttemptResult:

@@ -14,8 +14,8 @@ import math
 
 from toolwise.core.primitive import BodyState, PrimitiveState
 from toolwise.executor.behaviours import Context, Outcome, goto, pickup
-from toolwise.executor.drive import averaged, pose_of, steer_to
-from toolwise.motion.primitives import Pose, wrap
+from toolwise.executor.drive import averaged, back_up, pose_of, steer_to
+from toolwise.motion.primitives import Displacement, Pose, compose, wrap
 from toolwise.motion.rrt import PoseGoal
 from toolwise.perception.abstract import abstract_state
 from toolwise.perception.geometry import polygon_distance, rectangle
@@ -105,13 +105,13 @@ def push_against(ctx: Context, ramp: ObjectSpec, platform: ObjectSpec, tries: in
         ctx.robot.advance(0.3)
         if _push(ctx, ramp, platform):
             return Outcome(True)
-        _back(ctx, 0.3)
+        back_up(ctx.robot, 0.3, name=ctx.scene.robot.name)
     return Outcome(False, f"could not push {ramp.name} against {platform.name}")
 
 
 def climb(ctx: Context, ramp: ObjectSpec, platform: ObjectSpec) -> Outcome:
     """Back off the toe, raise the lift, and drive up the ramp's axis onto the platform."""
-    _back(ctx, 0.35)
+    back_up(ctx.robot, 0.35, name=ctx.scene.robot.name)
     ctx.robot.set_lift(CLIMB_LIFT)
     ctx.robot.advance(1.0)
     body = averaged(ctx.robot).body(ramp.name)
@@ -137,11 +137,7 @@ def _contact_pose(body: BodyState, ramp: ObjectSpec) -> Pose:
 
 
 def _along(pose: Pose, distance: float) -> Pose:
-    return (
-        pose[0] + distance * math.cos(pose[2]),
-        pose[1] + distance * math.sin(pose[2]),
-        pose[2],
-    )
+    return compose(pose, Displacement(distance, 0.0, 0.0))
 
 
 def _push(ctx: Context, ramp: ObjectSpec, platform: ObjectSpec, timeout_s: float = 60.0) -> bool:
@@ -181,12 +177,6 @@ def _in_contact(robot: Pose, body: BodyState, ramp: ObjectSpec) -> bool:
 def _against(ctx: Context, state: PrimitiveState, ramp: ObjectSpec, platform: ObjectSpec) -> bool:
     atoms = {str(a) for a in abstract_state(ctx.scene, state).atoms}
     return f"against({ramp.name},{platform.name})" in atoms
-
-
-def _back(ctx: Context, distance: float) -> None:
-    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    target = (x - distance * math.cos(th), y - distance * math.sin(th), th)
-    steer_to(ctx.robot, target, tolerance_m=0.03, tolerance_rad=0.2, timeout_s=5.0, reverse=True)
 
 
 def _follow(ctx: Context, start: Pose, distance: float, speed: float, timeout_s: float) -> None:

@@ -20,9 +20,9 @@ from toolwise.executor.behaviours import (
     pickup,
     uniform_sampler,
 )
-from toolwise.executor.drive import averaged, pose_of, steer_to
+from toolwise.executor.drive import averaged, back_up, behind, pose_of, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
-from toolwise.motion.primitives import Pose
+from toolwise.motion.primitives import Displacement, Pose, compose
 from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
 from toolwise.world.objects import TRAY_HANDLE, Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
@@ -102,7 +102,7 @@ def place_on(
     ctx.robot.advance(0.6)
     ctx.robot.set_gripper(closed=False)
     ctx.robot.advance(0.5)
-    _reverse(ctx, 0.3)
+    back_up(ctx.robot, 0.3, name=ctx.scene.robot.name)
     return Outcome(True)
 
 
@@ -118,7 +118,7 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
         if gripped.success or "cannot get" in gripped.reason:
             break
         ctx.robot.set_gripper(closed=False)
-        _reverse(ctx, 0.3)
+        back_up(ctx.robot, 0.3, name=ctx.scene.robot.name)
     if not gripped.success:
         return gripped
     door = _doorway(ctx.scene)
@@ -137,7 +137,7 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
     steer_to(ctx.robot, through, tolerance_m=0.02, tolerance_rad=0.1, timeout_s=30.0)
     ctx.robot.set_gripper(closed=False)
     ctx.robot.advance(0.5)
-    _reverse(ctx, 0.4)
+    back_up(ctx.robot, 0.4, name=ctx.scene.robot.name)
     return Outcome(True)
 
 
@@ -189,7 +189,7 @@ def _drag_to(ctx: Context, target: Pose) -> Outcome:
             return Outcome(False, f"no path there: {exc}")
         for waypoint in plan.poses[1:]:
             here = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-            back = _behind(here, waypoint)
+            back = behind(here, waypoint, margin=0.02)
             steer_to(
                 ctx.robot,
                 waypoint,
@@ -201,11 +201,6 @@ def _drag_to(ctx: Context, target: Pose) -> Outcome:
     return Outcome(False, f"still short of it after {DRAG_TRIES} paths")
 
 
-def _behind(robot: Pose, target: Pose) -> bool:
-    dx, dy = target[0] - robot[0], target[1] - robot[1]
-    return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < -0.02
-
-
 def _doorway(scene: SceneSpec) -> tuple[float, float]:
     wall = scene.of_kind(Kind.WALL)[0]
     c, s = math.cos(wall.yaw), math.sin(wall.yaw)
@@ -213,10 +208,4 @@ def _doorway(scene: SceneSpec) -> tuple[float, float]:
 
 
 def _back(x: float, y: float, heading: float, distance: float) -> Pose:
-    return (x - distance * math.cos(heading), y - distance * math.sin(heading), heading)
-
-
-def _reverse(ctx: Context, distance: float) -> None:
-    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    target = (x - distance * math.cos(th), y - distance * math.sin(th), th)
-    steer_to(ctx.robot, target, tolerance_m=0.03, tolerance_rad=0.2, timeout_s=5.0, reverse=True)
+    return compose((x, y, heading), Displacement(-distance, 0.0, 0.0))
