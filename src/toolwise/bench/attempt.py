@@ -58,11 +58,9 @@ def run_benchmark(
         if shown.outcome.success and effects is None:
             explained = explain(parse_trace(shown.trace), apriori_domain("stick-tube"))
             effects = explained.novel[0].effects
+    demonstrated = effects is not None
     if effects is None:
         effects = (parse_literal("not in(reward,tube1)"),)  # reported below: no demonstration
-        demonstrated = False
-    else:
-        demonstrated = True
     primitives = default_primitives()
     suitable: list[dict[str, Any]] = []
     unsuitable: list[dict[str, Any]] = []

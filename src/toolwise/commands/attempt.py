@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from typing import Any
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -113,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _novel_behaviour(args: argparse.Namespace) -> dict:  # type: ignore[type-arg]
+def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
     """The first novel behaviour of the explained demonstration: effects and objects."""
     from toolwise.core.errors import InputError
     from toolwise.observer.explain import explain

@@ -95,7 +95,6 @@ class _Node:
     obj: Pose
     parent: int
     step: Step | None
-    contact: ToolPrimitive | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -108,7 +107,6 @@ class _LineUp:
 @dataclass
 class _Search:
     nodes: list[_Node] = field(default_factory=list)
-    lineups: list[_LineUp] = field(default_factory=list)
     approaches_tried: int = 0
     approaches_free: int = 0
     tool_moves: int = 0
@@ -240,7 +238,7 @@ def _reach_lineup(
             parent = len(search.nodes) - 1
         index, via = parent, lineup.start
     step = Step("approach", lineup.tool.name, lineup.contact, node.obj, via)
-    search.nodes.append(_Node(lineup.contact, node.obj, index, step, lineup.tool))
+    search.nodes.append(_Node(lineup.contact, node.obj, index, step))
     return len(search.nodes) - 1
 
 
@@ -403,7 +401,7 @@ def _push_on(
             return current
         tool, robot, obj, scale = moved
         step = Step("tool", tool.name, robot, obj, primitive=tool.primitive, scale=scale)
-        search.nodes.append(_Node(robot, obj, current, step, tool))
+        search.nodes.append(_Node(robot, obj, current, step))
         current = len(search.nodes) - 1
         if goal(obj):
             return current
