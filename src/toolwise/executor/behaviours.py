@@ -29,6 +29,7 @@ from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.geometry import Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
+from toolwise.perception.predicates import PREDICATES, View
 from toolwise.strips.model import ActionModel, Parameter
 from toolwise.world.interface import RobotInterface
 from toolwise.world.objects import Kind
@@ -364,14 +365,10 @@ def _approach(ctx: Context, obj: str) -> Outcome:
 
 
 def _standing_on(ctx: Context) -> str | None:
-    """Return the platform the robot stands on, if any."""
-    robot = ctx.robot.observe().body(ctx.scene.robot.name)
+    """Return the platform the robot stands on, if any: where ``on(robot, P)`` holds."""
+    view = View(ctx.scene, ctx.robot.observe())
     for platform in ctx.scene.of_kind(Kind.PLATFORM):
-        c, s = math.cos(platform.yaw), math.sin(platform.yaw)
-        dx, dy = robot.x - platform.x, robot.y - platform.y
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        inside = abs(lx) < platform.length / 2 and abs(ly) < platform.width / 2
-        if inside and robot.z > platform.height / 2:
+        if PREDICATES["on"].holds(view, ctx.scene.robot.name, platform.name):
             return platform.name
     return None
 

@@ -17,8 +17,8 @@ from toolwise.executor.behaviours import Context, Outcome, goto, pickup
 from toolwise.executor.drive import averaged, back_up, pose_of, steer_to
 from toolwise.motion.primitives import Displacement, Pose, compose, wrap
 from toolwise.motion.rrt import PoseGoal
-from toolwise.perception.abstract import abstract_state
 from toolwise.perception.geometry import polygon_distance, rectangle
+from toolwise.perception.predicates import PREDICATES, View
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.robot import FINGER_REACH, GRIPPER_X
 from toolwise.world.scene import SceneSpec
@@ -120,9 +120,7 @@ def climb(ctx: Context, ramp: ObjectSpec, platform: ObjectSpec) -> Outcome:
         return Outcome(False, f"cannot line up with {ramp.name}")
     end = ramp.length + FRONT + 0.1 + ONTO_PLATFORM
     _follow(ctx, start, end, CLIMB_SPEED, timeout_s=end / CLIMB_SPEED + 6.0)
-    on = f"on({ctx.scene.robot.name},{platform.name})"
-    state = averaged(ctx.robot)
-    if on not in {str(a) for a in abstract_state(ctx.scene, state).atoms}:
+    if not _holds(ctx, averaged(ctx.robot), "on", ctx.scene.robot.name, platform.name):
         return Outcome(False, f"the robot did not get onto {platform.name} up {ramp.name}")
     ctx.robot.set_lift(0.0)
     ctx.robot.advance(0.5)
@@ -164,7 +162,7 @@ def _push(ctx: Context, ramp: ObjectSpec, platform: ObjectSpec, timeout_s: float
             break
     ctx.robot.drive(0.0, 0.0)
     ctx.robot.advance(0.3)
-    return _against(ctx, averaged(ctx.robot), ramp, platform)
+    return _holds(ctx, averaged(ctx.robot), "against", ramp.name, platform.name)
 
 
 def _in_contact(robot: Pose, body: BodyState, ramp: ObjectSpec) -> bool:
@@ -174,9 +172,9 @@ def _in_contact(robot: Pose, body: BodyState, ramp: ObjectSpec) -> bool:
     return abs(lateral) < ramp.width / 2 - 0.05 and abs(wrap(body.yaw - robot[2])) < 0.35
 
 
-def _against(ctx: Context, state: PrimitiveState, ramp: ObjectSpec, platform: ObjectSpec) -> bool:
-    atoms = {str(a) for a in abstract_state(ctx.scene, state).atoms}
-    return f"against({ramp.name},{platform.name})" in atoms
+def _holds(ctx: Context, state: PrimitiveState, predicate: str, *args: str) -> bool:
+    """Whether an abstract predicate holds in ``state``, as the learner would see it."""
+    return PREDICATES[predicate].holds(View(ctx.scene, state), *args)
 
 
 def _follow(ctx: Context, start: Pose, distance: float, speed: float, timeout_s: float) -> None:
