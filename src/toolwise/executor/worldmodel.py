@@ -13,13 +13,13 @@ from collections.abc import Iterable
 
 from toolwise.core.primitive import PrimitiveState
 from toolwise.motion.geometry import ROBOT_FOOTPRINT, Footprint, Rect, Workspace
+from toolwise.perception.predicates import PREDICATES, View
 from toolwise.world.objects import Kind
 from toolwise.world.robot import GRIPPER_X, footprint_half
 from toolwise.world.scene import SceneSpec
 
 CLEAR_HEIGHT = 0.3  # m; parts wholly above this do not block the robot
 MARGIN = 0.1  # m kept clear of the arena's edge
-RESTING_M = 0.005  # m above its holder's base that an object resting on it stands
 
 
 def workspace(
@@ -73,21 +73,14 @@ def workspace(
 
 
 def carried(scene: SceneSpec, state: PrimitiveState, holder: str) -> set[str]:
-    """Return the objects resting on ``holder`` (the loads on a held tray): they move with it."""
-    base = state.body(holder)
-    spec = scene.object(holder)
-    c, s = math.cos(base.yaw), math.sin(base.yaw)
-    out = set()
-    for obj in scene.objects:
-        if not obj.movable or obj.name == holder:
-            continue
-        body = state.body(obj.name)
-        dx, dy = body.x - base.x, body.y - base.y
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        raised = body.z > base.z + RESTING_M
-        if raised and abs(lx) < spec.length / 2 and abs(ly) < spec.width / 2:
-            out.add(obj.name)
-    return out
+    """Return the objects ``on`` ``holder`` (the loads on a held tray): they move with it."""
+    view = View(scene, state)
+    on = PREDICATES["on"]
+    return {
+        obj.name
+        for obj in scene.objects
+        if obj.movable and obj.name != holder and on.holds(view, obj.name, holder)
+    }
 
 
 def holding_footprint(scene: SceneSpec, state: PrimitiveState) -> Footprint:
