@@ -24,6 +24,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "demonstrate": ("demonstrate", "watch the rival solve an instance and record the trace"),
     "explain": ("explain", "explain a demonstration trace with the robot's own actions"),
     "attempt": ("attempt", "try the demonstrated novel behaviour with a given tool"),
+    "induce": ("induce", "learn clauses from labelled examples (ILP)"),
     "problems": ("problems", "list the built-in problems and their scenes"),
     "render": ("render", "render a scene to a picture or a short video"),
     "bench": ("bench", "run a benchmark and print ratios against its peers"),

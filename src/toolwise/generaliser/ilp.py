@@ -1,0 +1,310 @@
+"""Progol/Aleph-style Inductive Logic Programming over the robot's examples.
+
+The stages follow the algorithm, each in its own place:
+
+1. **Modes** (:mod:`~toolwise.generaliser.modes`): inferred from the facts,
+   or given.
+2. **Seed and bottom clause** (:mod:`~toolwise.generaliser.bottom`): a
+   positive example not yet covered is picked, and its most specific clause
+   is built.
+3. **Search** (here): a beam search over clauses that subsume the bottom
+   clause, each a set of its tests with the generators they need, at most
+   ``max_tests`` tests long. A clause's score is the positives it covers,
+   less the negatives it covers, less its length (a compression measure);
+   thresholds are placed lazily as the clause is refined.
+4. **Noise**: a clause is acceptable when at most ``noise`` of the examples
+   it covers are negative, so a few mislabelled examples do not force a
+   longer, wrong clause.
+5. **Covering**: the positives an accepted clause covers are set aside, and
+   the loop goes on while enough positives are left, so a concept may need
+   several clauses.
+
+The learner sees the examples and nothing else.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from toolwise.core.logic import (
+    Atom,
+    Clause,
+    Comparison,
+    Condition,
+    Const,
+    Literal,
+    Substitution,
+    Var,
+    match,
+)
+from toolwise.core.syntax import parse_clause
+from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
+from toolwise.generaliser.coverage import Bool, Table, build_table, place_threshold
+from toolwise.generaliser.examples import Example, ExampleSet
+from toolwise.generaliser.modes import infer_modes
+
+
+@dataclass(frozen=True, slots=True)
+class ILPConfig:
+    """How the learner searches; the defaults suit a few dozen examples.
+
+    Attributes:
+        max_tests: the clause-length bound, counted in tests (comparisons and
+            checks); the literals that bind their variables come with them.
+        beam: clauses kept at each refinement step.
+        noise: the largest fraction of a clause's covered examples that may be
+            negative for the clause to be accepted.
+        min_pos: the fewest positives an accepted clause must cover.
+        min_share: the smallest share of all positives an accepted clause must
+            cover, so that a later clause does not just fence off a few
+            mislabelled examples.
+        test_cost: the score a test costs (the length term of compression).
+        threshold_cost: the cost of a comparison with a constant. It is more
+            than a relation between two objects costs: a threshold can be
+            placed to fit any sample, so it must earn its place.
+        depth: layers of the bottom clause.
+        max_clauses: clauses in the theory at most.
+        seeds_per_clause: seeds tried for each clause; the best clause wins.
+        seed: picks the order in which positives become seeds.
+    """
+
+    max_tests: int = 4
+    beam: int = 8
+    noise: float = 0.2
+    min_pos: int = 2
+    min_share: float = 0.1
+    test_cost: float = 1.0
+    threshold_cost: float = 2.0
+    depth: int = 3
+    max_clauses: int = 4
+    seeds_per_clause: int = 3
+    seed: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class LearnedClause:
+    """A clause of the theory with its coverage of the training examples."""
+
+    clause: Clause
+    positives: int
+    negatives: int
+    seed: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "clause": str(self.clause),
+            "positives": self.positives,
+            "negatives": self.negatives,
+            "seed": self.seed,
+        }
+
+
+@dataclass(frozen=True)
+class Theory:
+    """The learned definition of the target: a disjunction of clauses."""
+
+    target: str
+    clauses: tuple[LearnedClause, ...]
+    time_s: float = 0.0
+    train_accuracy: float = field(default=0.0, compare=False)
+
+    def covers(self, example: Example) -> bool:
+        """Return whether some clause proves ``target(id)`` from the example's facts."""
+        state = example.state()
+        for learned in self.clauses:
+            head = learned.clause.head.args[0]
+            theta = (
+                Substitution({head: Const(example.id)}) if isinstance(head, Var) else Substitution()
+            )
+            if next(match(learned.clause.body, state, theta), None) is not None:
+                return True
+        return False
+
+    def predict(self, examples: Iterable[Example]) -> dict[str, int]:
+        return {e.id: int(self.covers(e)) for e in examples}
+
+    def accuracy(self, examples: Sequence[Example]) -> float:
+        if not examples:
+            return 0.0
+        return sum(int(self.covers(e)) == e.label for e in examples) / len(examples)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "target": self.target,
+            "clauses": [c.to_json() for c in self.clauses],
+            "train_accuracy": self.train_accuracy,
+            "time_s": self.time_s,
+        }
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> Theory:
+        clauses = tuple(
+            LearnedClause(
+                parse_clause(c["clause"]), int(c["positives"]), int(c["negatives"]), c["seed"]
+            )
+            for c in data["clauses"]
+        )
+        return cls(
+            data["target"],
+            clauses,
+            float(data.get("time_s", 0.0)),
+            float(data.get("train_accuracy", 0.0)),
+        )
+
+    def __str__(self) -> str:
+        if not self.clauses:
+            return f"% no clause for {self.target}"
+        return "\n".join(f"{c.clause}." for c in self.clauses)
+
+
+@dataclass
+class _Candidate:
+    tests: tuple[tuple[int, float | None], ...]
+    rows: Bool
+    covered: Bool
+    p: int
+    n: int
+    cost: float
+
+    @property
+    def score(self) -> float:
+        return self.p - self.n - self.cost
+
+    @property
+    def key(self) -> frozenset[int]:
+        return frozenset(i for i, _ in self.tests)
+
+
+def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
+    """Learn a theory of ``data.target`` from its labelled examples."""
+    started = time.perf_counter()
+    config = config or ILPConfig()
+    data.require_both_labels()
+    examples = data.examples
+    modes = infer_modes(examples, data.modes)
+    labels = np.asarray([e.label for e in examples])
+    active = labels == 1
+    negative = labels == 0
+    need = max(config.min_pos, math.ceil(config.min_share * np.count_nonzero(active)))
+    config = replace(config, min_pos=need)
+    order = [int(i) for i in np.random.default_rng(config.seed).permutation(np.flatnonzero(active))]
+    learned: list[LearnedClause] = []
+    tried: set[int] = set()
+    while len(learned) < config.max_clauses and np.count_nonzero(active) >= config.min_pos:
+        seeds = [i for i in order if active[i] and i not in tried][: config.seeds_per_clause]
+        if not seeds:
+            break
+        tried.update(seeds)
+        best: tuple[_Candidate, Bottom] | None = None
+        for s in seeds:
+            bottom = bottom_clause(examples[s], modes, data.target, config.depth)
+            table = build_table(bottom, examples)
+            found = _search(table, active, negative, s, config)
+            if found is not None and (best is None or found.score > best[0].score):
+                best = (found, bottom)
+        if best is None or best[0].score <= 0:
+            continue
+        found, bottom = best
+        learned.append(LearnedClause(_clause(bottom, found), found.p, found.n, bottom.seed))
+        active &= ~found.covered
+    theory = Theory(data.target, tuple(learned), time.perf_counter() - started)
+    return Theory(theory.target, theory.clauses, theory.time_s, theory.accuracy(examples))
+
+
+def _search(
+    table: Table, active: Bool, negative: Bool, seed: int, config: ILPConfig
+) -> _Candidate | None:
+    rows = np.ones(len(table.example_of_row), dtype=bool)
+    covered = table.covered(rows)
+    root = _Candidate(
+        (),
+        rows,
+        covered,
+        int(np.count_nonzero(covered & active)),
+        int(np.count_nonzero(covered & negative)),
+        0.0,
+    )
+    best = root if _acceptable(root, config) else None
+    beam = [root]
+    seen: set[frozenset[int]] = {root.key}
+    for _ in range(config.max_tests):
+        children: list[_Candidate] = []
+        for parent in beam:
+            if parent.n == 0:
+                continue
+            for test in table.bottom.tests:
+                key = parent.key | {test.index}
+                if key in seen:
+                    continue
+                child = _refine(table, parent, test.index, active, negative, seed, config)
+                if child is None:
+                    continue
+                seen.add(key)
+                children.append(child)
+        if not children:
+            break
+        children.sort(key=lambda c: (-c.score, c.cost, sorted(c.key)))
+        beam = children[: config.beam]
+        for c in children:
+            if _acceptable(c, config) and (best is None or c.score > best.score):
+                best = c
+    return best
+
+
+def _refine(
+    table: Table,
+    parent: _Candidate,
+    index: int,
+    active: Bool,
+    negative: Bool,
+    seed: int,
+    config: ILPConfig,
+) -> _Candidate | None:
+    test = table.bottom.tests[index]
+    base = parent.rows & table.rows_for(test.support)
+    threshold = None
+    cost = config.test_cost
+    if test.kind is TestKind.THRESHOLD:
+        threshold = place_threshold(table, index, base, active, negative, seed)
+        if threshold is None:
+            return None
+        cost = config.threshold_cost
+    rows = base & table.test_rows(index, threshold)
+    covered = table.covered(rows)
+    if not covered[seed] or np.array_equal(covered, parent.covered):
+        return None
+    p = int(np.count_nonzero(covered & active))
+    if p < config.min_pos:
+        return None
+    n = int(np.count_nonzero(covered & negative))
+    return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, parent.cost + cost)
+
+
+def _acceptable(c: _Candidate, config: ILPConfig) -> bool:
+    return c.p >= config.min_pos and c.n <= config.noise * (c.p + c.n)
+
+
+def _clause(bottom: Bottom, found: _Candidate) -> Clause:
+    """The clause's body: each test after the generators it needs, in bottom order."""
+    body: list[Condition] = []
+    emitted: set[int] = set()
+    for index, threshold in sorted(found.tests):
+        test = bottom.tests[index]
+        for g in sorted(test.support - emitted):
+            body.append(Literal(bottom.generators[g].atom))
+        emitted |= test.support
+        if test.kind is TestKind.FACT:
+            assert test.atom is not None
+            body.append(Literal(test.atom))
+        else:
+            assert test.op is not None and test.left is not None
+            right = test.right if test.kind is TestKind.RELATION else Const(threshold or 0.0)
+            assert right is not None
+            body.append(Comparison(test.op, test.left, right))
+    return Clause(Atom(bottom.target, (bottom.head_var,)), tuple(body))

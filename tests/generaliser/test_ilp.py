@@ -1,0 +1,186 @@
+"""The ILP learner on generated examples of the three problems' concepts."""
+
+import pytest
+
+from toolwise.core.errors import InputError
+from toolwise.core.logic import Comparison, Const, Var
+from toolwise.generaliser.bottom import TestKind as Kind
+from toolwise.generaliser.bottom import bottom_clause
+from toolwise.generaliser.examples import Example, ExampleSet, parse_examples
+from toolwise.generaliser.ilp import ILPConfig, learn
+from toolwise.generaliser.modes import infer_modes
+from toolwise.problems.concepts import make_examples
+
+HELD_OUT = {
+    name: make_examples(name, 1000, seed=99, prefix="t", balanced=False).examples
+    for name in ("stick-tube", "ramp", "tray")
+}
+
+
+def comparisons(theory):
+    """Each comparison as (attribute, role, op, attribute-or-constant, role-or-None)."""
+    (learned,) = theory.clauses
+    numbers = {}
+    roles = {}
+    for cond in learned.clause.body:
+        if not isinstance(cond, Comparison):
+            pred, args = cond.atom.predicate, cond.atom.args
+            if len(args) == 2 and args[0] == Var("E"):
+                roles[args[1]] = pred
+            elif len(args) == 2:
+                numbers[args[1]] = (pred, roles[args[0]])
+    out = set()
+    for cond in learned.clause.body:
+        if isinstance(cond, Comparison):
+            right = numbers[cond.right] if isinstance(cond.right, Var) else ("const", None)
+            out.add((*numbers[cond.left], cond.op.value, *right))
+    return out
+
+
+def test_stick_tube_concept_is_exactly_the_two_comparisons():
+    theory = learn(make_examples("stick-tube", 32, seed=1))
+    assert comparisons(theory) == {
+        ("length", "stick", ">", "length", "tube"),
+        ("width", "stick", "<", "width", "tube"),
+    }
+    assert theory.accuracy(HELD_OUT["stick-tube"]) >= 0.98
+    assert str(theory.clauses[0].clause) == (
+        "useful(E) :- stick(E,S), tube(E,T), length(S,Ls), length(T,Lt), Ls > Lt, "
+        "width(S,Ws), width(T,Wt), Ws < Wt"
+    )
+
+
+def test_ramp_concept_is_height_against_platform_and_a_slope_threshold():
+    theory = learn(make_examples("ramp", 32, seed=1))
+    found = comparisons(theory)
+    assert len(found) == 2
+    (relation,) = [c for c in found if c[3] == "height"]
+    assert relation[:2] == ("height", "ramp") and relation[2] in (">", ">=")
+    assert ("slope", "ramp", "<", "const", None) in found
+    assert theory.accuracy(HELD_OUT["ramp"]) >= 0.95
+
+
+def test_tray_concept_is_area_against_load_and_a_rim_threshold():
+    theory = learn(make_examples("tray", 32, seed=1))
+    found = comparisons(theory)
+    assert len(found) == 2
+    (relation,) = [c for c in found if c[3] == "area"]
+    assert relation[:2] == ("area", "tray") and relation[2] in (">", ">=")
+    assert ("rim", "tray", ">", "const", None) in found
+    assert theory.accuracy(HELD_OUT["tray"]) >= 0.98
+
+
+def test_ten_percent_label_noise_still_generalises():
+    noisy = make_examples("stick-tube", 64, seed=3, noise=0.1)
+    clean = make_examples("stick-tube", 64, seed=3)
+    flipped = sum(a.label != b.label for a, b in zip(noisy.examples, clean.examples, strict=True))
+    assert flipped >= 3
+    theory = learn(noisy)
+    assert theory.train_accuracy < 1.0  # it did not fence off the mislabelled ones
+    assert theory.accuracy(HELD_OUT["stick-tube"]) >= 0.95
+
+
+def test_same_seed_same_clause():
+    data = make_examples("tray", 24, seed=5, noise=0.1)
+    assert str(learn(data, ILPConfig(seed=2))) == str(learn(data, ILPConfig(seed=2)))
+
+
+def test_a_disjunctive_concept_needs_and_gets_two_clauses():
+    # useful iff the object is red, or its size is above 0.5: two clauses.
+    examples = []
+    for i in range(40):
+        colour = ["red", "blue", "green", "yellow"][i % 4]
+        size = round((i * 37 % 40) / 40, 3)
+        label = int(colour == "red" or size > 0.5)
+        examples.append(
+            Example(
+                f"x{i}",
+                label,
+                (
+                    ("thing", (f"x{i}", f"o{i}")),
+                    ("colour", (f"o{i}", colour)),
+                    ("size", (f"o{i}", size)),
+                ),
+            )
+        )
+    theory = learn(ExampleSet("useful", tuple(examples)))
+    assert len(theory.clauses) == 2
+    assert theory.train_accuracy == 1.0
+    bodies = [c.clause.body for c in theory.clauses]
+    assert any(str(cond) == "colour(T,red)" for body in bodies for cond in body)
+    cuts = [c.right.value for body in bodies for c in body if isinstance(c, Comparison)]
+    assert len(cuts) == 1 and 0.475 <= cuts[0] < 0.525
+
+
+def test_kinds_keep_a_length_from_being_compared_with_a_mass():
+    seed = make_examples("stick-tube", 2, seed=0).examples[0]
+    modes = infer_modes([seed])
+    bottom = bottom_clause(seed, modes, "useful")
+    for test in bottom.tests:
+        if test.kind is Kind.RELATION:
+            assert bottom.kind_of[test.left] == bottom.kind_of[test.right]
+    assert str(modes["length"]) == "length(+object,-number:length)"
+    assert str(modes["stick"]) == "stick(+id,-object)"
+    assert str(modes["colour"]) == "colour(+object,#symbol)"
+
+
+def test_thresholds_sit_between_the_examples_they_separate():
+    examples = [
+        Example(f"x{i}", int(v > 0.42), (("thing", (f"x{i}", f"o{i}")), ("size", (f"o{i}", v))))
+        for i, v in enumerate([0.1, 0.2, 0.3, 0.4, 0.44, 0.6, 0.7, 0.9])
+    ]
+    theory = learn(ExampleSet("useful", tuple(examples)))
+    (clause,) = [c.clause for c in theory.clauses]
+    (comp,) = [c for c in clause.body if isinstance(c, Comparison)]
+    assert isinstance(comp.right, Const) and 0.4 < comp.right.value < 0.44
+
+
+def test_given_modes_override_the_inferred_ones():
+    data = make_examples("stick-tube", 32, seed=1)
+    # Say width is a plain constant: no comparison of widths can be made.
+    given = ExampleSet(data.target, data.examples, {"width": ["+object", "#symbol"]})
+    theory = learn(given)
+    assert "Ws < Wt" not in str(theory)
+
+
+@pytest.mark.parametrize(
+    "data, message",
+    [
+        ({"examples": [{"id": "a", "facts": []}]}, "no label"),
+        ({"examples": [{"id": "a", "label": 2, "facts": []}]}, "label must be 0 or 1"),
+        ({"examples": "x"}, "non-empty list"),
+        ({"examples": [{"id": "a", "label": 1, "facts": [["p"]]}]}, "no arguments"),
+        (
+            {
+                "examples": [
+                    {"id": "a", "label": 1, "facts": [["p", "a", 1]]},
+                    {"id": "b", "label": 0, "facts": [["p", "b", 1, 2]]},
+                ]
+            },
+            "has 3 arguments, but p has 2",
+        ),
+        ({"examples": [{"id": "a", "label": 1, "facts": [["p", "a", None]]}]}, "not a name"),
+        ({"examples": [{"id": "a", "label": 1, "facts": []}], "modes": {"p": "x"}}, "modes"),
+    ],
+)
+def test_bad_files_are_one_line_errors(data, message):
+    with pytest.raises(InputError, match=message):
+        parse_examples(data)
+
+
+def test_one_label_only_is_a_clear_error():
+    data = parse_examples({"examples": [{"id": "a", "label": 1, "facts": [["p", "a", 1]]}]})
+    with pytest.raises(InputError, match="no negative examples"):
+        learn(data)
+    data = parse_examples({"examples": [{"id": "a", "label": 0, "facts": [["p", "a", 1]]}]})
+    with pytest.raises(InputError, match="no positive examples"):
+        learn(data)
+
+
+def test_unknown_keys_are_ignored_and_ids_may_repeat_only_once():
+    data = parse_examples(
+        {"comment": "x", "examples": [{"id": "a", "label": 1, "facts": [], "note": 3}]}
+    )
+    assert data.examples[0].id == "a"
+    with pytest.raises(InputError, match="used twice"):
+        parse_examples({"examples": [{"id": "a", "label": 1, "facts": []}] * 2})

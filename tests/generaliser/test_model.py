@@ -1,0 +1,76 @@
+"""From a learned clause and the explanation to an action the planner uses."""
+
+import pytest
+
+from tests.conftest import sticks_problem
+from toolwise.core.errors import PlanningFailure
+from toolwise.core.syntax import parse_literal
+from toolwise.generaliser.ilp import learn
+from toolwise.generaliser.model import Behaviour, action_name, incorporate, learned_actions
+from toolwise.planning.base import Budget, get_planner
+from toolwise.problems import apriori_domain
+from toolwise.problems.concepts import make_examples
+from toolwise.strips.pddl_read import read_domain
+from toolwise.strips.pddl_write import domain_to_pddl
+
+STICK_BEHAVIOUR = Behaviour(
+    objects=(("stick1", "stick"), ("reward", "box"), ("tube1", "tube")),
+    preconditions=(parse_literal("holding(robot,stick1)"), parse_literal("in(reward,tube1)")),
+    effects=(parse_literal("not in(reward,tube1)"),),
+    roles={"stick": "stick1", "tube": "tube1", "box": "reward"},
+)
+
+
+@pytest.fixture(scope="module")
+def learned_domain():
+    theory = learn(make_examples("stick-tube", 32, seed=1))
+    types = dict(STICK_BEHAVIOUR.objects)
+    name = action_name("stick", STICK_BEHAVIOUR.effects, types)
+    (action,) = learned_actions(name, STICK_BEHAVIOUR, theory)
+    return incorporate(apriori_domain("stick-tube"), [action])
+
+
+def test_the_learned_action_reads_like_push_from_tube(learned_domain):
+    action = learned_domain.action("stick_out_of_tube")
+    assert action.describe().splitlines() == [
+        "stick_out_of_tube(Stick - stick, Box - box, Tube - tube):",
+        "  PRE: holding(robot,Stick), in(Box,Tube), length(Stick) > length(Tube), "
+        "width(Stick) < width(Tube)",
+        "  ADD: ",
+        "  DEL: in(Box,Tube)",
+    ]
+
+
+def test_it_exports_to_pddl_and_reads_back(learned_domain):
+    text = domain_to_pddl(learned_domain)
+    assert "(> (length ?stick) (length ?tube))" in text
+    assert "(< (width ?stick) (width ?tube))" in text
+    again = read_domain(text)
+    assert again.action("stick_out_of_tube") == learned_domain.action("stick_out_of_tube")
+
+
+@pytest.mark.parametrize("backend", ["pop", "pyperplan"])
+def test_the_planner_picks_a_stick_that_satisfies_the_learned_precondition(backend, learned_domain):
+    sticks = {"s1": (0.3, 0.04), "s2": (0.7, 0.05), "s3": (0.8, 0.15), "s4": (0.4, 0.02)}
+    plan = get_planner(backend).solve(sticks_problem(learned_domain, sticks), Budget(time_s=20))
+    assert "stick_out_of_tube(s2,reward,tube1)" in plan.text()
+    assert plan.text()[-1] == "pickup(reward)"
+
+
+def test_no_plan_when_no_stick_satisfies_it(learned_domain):
+    sticks = {"s1": (0.3, 0.04), "s3": (0.8, 0.15)}
+    with pytest.raises(PlanningFailure):
+        get_planner("pop").solve(sticks_problem(learned_domain, sticks), Budget(time_s=20))
+
+
+def test_symbolic_tests_declare_their_values():
+    from toolwise.core.syntax import parse_clause
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+
+    clause = parse_clause("useful(E) :- stick(E,S), colour(S,red), length(S,Ls), Ls > 0.4")
+    theory = Theory("useful", (LearnedClause(clause, 3, 0, "e0"),))
+    (action,) = learned_actions("red_stick", STICK_BEHAVIOUR, theory)
+    assert [str(c) for c in action.precondition[2:]] == ["colour(Stick,red)", "length(Stick) > 0.4"]
+    domain = incorporate(apriori_domain("stick-tube"), [action])
+    assert ("red", "symbol") in domain.constants
+    assert "(colour ?stick red)" in domain_to_pddl(domain)
