@@ -77,3 +77,26 @@ def test_attempt_benchmark_reports_rates_and_planning_times():
     )
     assert 0.0 <= report["peer"]["success_rate"] <= 1.0
     assert set(report["target"]) >= {"min_success_rate", "min_correct_failure_rate", "met"}
+
+
+def test_ilp_benchmark_reports_accuracy_time_and_the_peer():
+    from toolwise.bench.ilp import render_table
+    from toolwise.bench.ilp import run_benchmark as run_ilp
+
+    report = run_ilp(repeats=1)
+    assert len(report["rows"]) == 3 * 2 * 4
+    row = next(r for r in report["rows"] if r["concept"] == "stick-tube" and r["examples"] == 64)
+    assert row["accuracy"] >= 0.9 and row["accuracy_ratio"] > 1
+    assert report["max_time_64_s"] > 0 and isinstance(report["met"], bool)
+    assert "slowest with 64 examples" in render_table(report)
+
+
+def test_experiments_benchmark_compares_with_random_choice():
+    from toolwise.bench.experiments import render_table
+    from toolwise.bench.experiments import run_benchmark as run_experiments
+
+    report = run_experiments(campaigns=1)
+    strategies = {(r["concept"], r["strategy"]) for r in report["rows"]}
+    assert ("stick-tube", "random") in strategies and ("tray", "informative") in strategies
+    assert set(report["experiments_ratio_to_random"]) == {"stick-tube", "ramp", "tray"}
+    assert "informative needs" in render_table(report)

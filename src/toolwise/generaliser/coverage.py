@@ -141,11 +141,13 @@ def place_threshold(
     positive: Bool,
     negative: Bool,
     seed: int,
+    negative_weight: float = 1.0,
 ) -> float | None:
     """Return the constant for threshold test ``index`` that best separates, or ``None``.
 
     ``rows`` are the rows the clause keeps so far; ``positive`` and
-    ``negative`` mark the examples that count for and against. The seed
+    ``negative`` mark the examples that count for and against (a negative
+    weighs ``negative_weight`` positives). The seed
     example (index ``seed``) must stay covered.
     """
     test = table.bottom.tests[index]
@@ -170,7 +172,7 @@ def place_threshold(
     score = np.asarray(
         [
             np.count_nonzero(positive & finite & (best > lv))
-            - np.count_nonzero(negative & finite & (best > lv))
+            - negative_weight * np.count_nonzero(negative & finite & (best > lv))
             for lv in levels
         ]
     )

@@ -10,7 +10,7 @@ The stages follow the algorithm, each in its own place:
 3. **Search** (here): a beam search over clauses that subsume the bottom
    clause, each a set of its tests with the generators they need, at most
    ``max_tests`` tests long. A clause's score is the positives it covers,
-   less the negatives it covers, less its length (a compression measure);
+   less the negatives it covers (weighted), less its length (compression);
    thresholds are placed lazily as the clause is refined.
 4. **Noise**: a clause is acceptable when at most ``noise`` of the examples
    it covers are negative, so a few mislabelled examples do not force a
@@ -64,6 +64,8 @@ class ILPConfig:
         min_share: the smallest share of all positives an accepted clause must
             cover, so that a later clause does not just fence off a few
             mislabelled examples.
+        negative_weight: what covering one negative costs, against one
+            positive gained: above 1, a clause must be precise to win.
         test_cost: the score a test costs (the length term of compression).
         threshold_cost: the cost of a comparison with a constant. It is more
             than a relation between two objects costs: a threshold can be
@@ -79,6 +81,7 @@ class ILPConfig:
     noise: float = 0.2
     min_pos: int = 2
     min_share: float = 0.1
+    negative_weight: float = 2.0
     test_cost: float = 1.0
     threshold_cost: float = 2.0
     depth: int = 3
@@ -171,10 +174,7 @@ class _Candidate:
     p: int
     n: int
     cost: float
-
-    @property
-    def score(self) -> float:
-        return self.p - self.n - self.cost
+    score: float = 0.0
 
     @property
     def key(self) -> frozenset[int]:
@@ -222,14 +222,8 @@ def _search(
 ) -> _Candidate | None:
     rows = np.ones(len(table.example_of_row), dtype=bool)
     covered = table.covered(rows)
-    root = _Candidate(
-        (),
-        rows,
-        covered,
-        int(np.count_nonzero(covered & active)),
-        int(np.count_nonzero(covered & negative)),
-        0.0,
-    )
+    p, n = int(np.count_nonzero(covered & active)), int(np.count_nonzero(covered & negative))
+    root = _Candidate((), rows, covered, p, n, 0.0, p - config.negative_weight * n)
     best = root if _acceptable(root, config) else None
     beam = [root]
     seen: set[frozenset[int]] = {root.key}
@@ -271,7 +265,9 @@ def _refine(
     threshold = None
     cost = config.test_cost
     if test.kind is TestKind.THRESHOLD:
-        threshold = place_threshold(table, index, base, active, negative, seed)
+        threshold = place_threshold(
+            table, index, base, active, negative, seed, config.negative_weight
+        )
         if threshold is None:
             return None
         cost = config.threshold_cost
@@ -283,7 +279,9 @@ def _refine(
     if p < config.min_pos:
         return None
     n = int(np.count_nonzero(covered & negative))
-    return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, parent.cost + cost)
+    cost += parent.cost
+    score = p - config.negative_weight * n - cost
+    return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, cost, score)
 
 
 def _acceptable(c: _Candidate, config: ILPConfig) -> bool:

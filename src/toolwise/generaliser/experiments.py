@@ -1,0 +1,299 @@
+"""Choosing the robot's experiments: the candidates the hypotheses disagree on most.
+
+The robot has a pool of candidates at hand: a tool with what it would be
+used on (a stick and a tube), each described by facts as an example is. An
+experiment tries one and labels it: positive when the tool achieved the
+behaviour's effects, negative when not. The Generaliser does not know how the
+labels are made; ``run`` takes the experiment as a function.
+
+The choice is made with a committee, in the spirit of a version space:
+
+* the **most specific** hypothesis is the bottom clause of a positive,
+  generalised to cover every positive so far: the checks and relations true
+  of all of them, and each number kept within the range they span;
+* the **most general** hypotheses are what the ILP learner finds from the
+  examples so far, with several seeds (until there is a negative, the most
+  general hypothesis is "everything").
+
+The next experiment is the candidate on which the committee's votes are
+most evenly split; among equals, the one that breaks fewest of the most
+specific hypothesis's tests (a near miss, which tells most about which test
+matters). Experiments stop when the committee agrees on every candidate left,
+or when the budget is spent. ``strategy="random"`` picks uniformly instead,
+as a baseline.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from toolwise.core.errors import InputError
+from toolwise.core.logic import Atom, Clause, Comparison, CompOp, Condition, Const, Literal
+from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
+from toolwise.generaliser.coverage import build_table
+from toolwise.generaliser.examples import Example, ExampleSet, Fact
+from toolwise.generaliser.ilp import ILPConfig, LearnedClause, Theory, learn
+from toolwise.generaliser.modes import infer_modes
+
+STRATEGIES = ("informative", "random")
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
+    """Something the robot could try: an id and the facts that describe it."""
+
+    id: str
+    facts: tuple[Fact, ...]
+    about: dict[str, Any] = field(default_factory=dict, compare=False)  # for reports only
+
+    def example(self, label: int) -> Example:
+        return Example(self.id, label, self.facts)
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """The result of one experiment: its label and what was seen."""
+
+    label: int
+    reason: str = ""
+    details: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class Record:
+    """One experiment, kept for the report."""
+
+    candidate: Candidate
+    outcome: Outcome
+    disagreement: float  # share of the committee outvoted on it when it was chosen
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "candidate": self.candidate.id,
+            "about": self.candidate.about,
+            "label": self.outcome.label,
+            "reason": self.outcome.reason,
+            **self.outcome.details,
+            "disagreement": self.disagreement,
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class ExperimentConfig:
+    """How experiments are chosen, and when they stop."""
+
+    strategy: str = "informative"
+    max_experiments: int = 10
+    max_size: int = 3
+    seed: int = 0
+    ilp: ILPConfig = ILPConfig()
+
+    def __post_init__(self) -> None:
+        if self.strategy not in STRATEGIES:
+            raise InputError(f"unknown experiment strategy {self.strategy!r} (one of {STRATEGIES})")
+        if self.max_experiments < 0 or self.max_size < 1:
+            raise InputError("the experiment budget must not be negative, the hypothesis size >= 1")
+
+
+@dataclass
+class Campaign:
+    """The experiments made, the examples they gave and the theory after each."""
+
+    records: list[Record]
+    examples: list[Example]
+    theories: list[Theory]
+    settled: bool
+
+    @property
+    def theory(self) -> Theory | None:
+        return self.theories[-1] if self.theories else None
+
+
+def experiment(
+    pool: Sequence[Candidate],
+    run: Callable[[Candidate], Outcome],
+    config: ExperimentConfig | None = None,
+    known: Sequence[Example] = (),
+    target: str = "useful",
+    on_record: Callable[[Record], None] | None = None,
+) -> Campaign:
+    """Run experiments on candidates from ``pool`` until the hypotheses settle.
+
+    ``known`` are examples the robot already has, such as the rival's own
+    tool from the demonstration (a positive).
+    """
+    config = config or ExperimentConfig()
+    rng = np.random.default_rng(config.seed)
+    examples = list(known)
+    left = [c for c in pool if c.id not in {e.id for e in examples}]
+    campaign = Campaign([], examples, [], settled=False)
+    while left and len(campaign.records) < config.max_experiments:
+        if config.strategy == "random":
+            index, split = int(rng.integers(len(left))), 0.0
+        else:
+            index, split = _most_informative(left, examples, config, target, rng)
+            if split == 0.0 and _has_both(examples):
+                campaign.settled = True
+                break
+        chosen = left.pop(index)
+        outcome = run(chosen)
+        record = Record(chosen, outcome, split)
+        campaign.records.append(record)
+        examples.append(chosen.example(outcome.label))
+        campaign.theories.append(_learn(examples, config.ilp, target))
+        if on_record is not None:
+            on_record(record)
+    if config.strategy == "informative" and not campaign.settled and left:
+        campaign.settled = _most_informative(left, examples, config, target, rng)[1] == 0.0
+    return campaign
+
+
+def most_specific(positives: Sequence[Example], target: str = "useful") -> Theory:
+    """The most specific clause covering every positive: shared tests, numbers in range."""
+    boundary = _Boundary.of(positives, target)
+    body: list[Condition] = []
+    emitted: set[int] = set()
+    for support, cond in boundary.conditions():
+        body.extend(Literal(boundary.bottom.generators[g].atom) for g in sorted(support - emitted))
+        emitted |= support
+        body.append(cond)
+    clause = Clause(Atom(target, (boundary.bottom.head_var,)), tuple(body))
+    return Theory(target, (LearnedClause(clause, len(positives), 0, boundary.bottom.seed),))
+
+
+@dataclass
+class _Boundary:
+    """The most specific hypothesis, as tests of one bottom clause.
+
+    Each test is ``(index, op, constant)``: a check or relation of the bottom
+    clause as it is (``op`` and ``constant`` ``None``), or a number held to
+    the range the positives span (``>=`` their least, ``<=`` their greatest).
+    """
+
+    bottom: Bottom
+    tests: list[tuple[int, CompOp | None, float | None]]
+
+    @classmethod
+    def of(cls, positives: Sequence[Example], target: str) -> _Boundary:
+        if not positives:
+            raise InputError("the most specific hypothesis needs a positive example")
+        bottom = bottom_clause(positives[0], infer_modes(positives), target)
+        table = build_table(bottom, positives)
+        tests: list[tuple[int, CompOp | None, float | None]] = []
+        for test in bottom.tests:
+            rows = table.rows_for(test.support)
+            if test.kind is TestKind.THRESHOLD:
+                if test.op is not CompOp.GT:
+                    continue  # one range per number
+                assert test.left is not None
+                values = table.numbers[test.left][rows]
+                everywhere = len(np.unique(table.example_of_row[rows])) == len(positives)
+                if everywhere and not np.isnan(values).any():
+                    tests.append((test.index, CompOp.GE, float(values.min())))
+                    tests.append((test.index, CompOp.LE, float(values.max())))
+            elif table.covered(rows & table.test_rows(test.index)).all():
+                tests.append((test.index, None, None))
+        return cls(bottom, tests)
+
+    def conditions(self) -> list[tuple[frozenset[int], Condition]]:
+        out: list[tuple[frozenset[int], Condition]] = []
+        for index, op, constant in self.tests:
+            test = self.bottom.tests[index]
+            if op is not None:
+                assert test.left is not None and constant is not None
+                out.append((test.support, Comparison(op, test.left, Const(constant))))
+            elif test.kind is TestKind.FACT:
+                assert test.atom is not None
+                out.append((test.support, Literal(test.atom)))
+            else:
+                assert test.op is not None and test.left is not None and test.right is not None
+                out.append((test.support, Comparison(test.op, test.left, test.right)))
+        return out
+
+    def holds(self, examples: Sequence[Example]) -> npt.NDArray[np.bool_]:
+        """Tests x examples: whether each test holds of each example."""
+        out = np.zeros((len(self.tests), len(examples)), dtype=bool)
+        if not examples:
+            return out
+        table = build_table(self.bottom, examples)
+        for k, (index, op, constant) in enumerate(self.tests):
+            test = self.bottom.tests[index]
+            rows = table.rows_for(test.support)
+            if op is None:
+                rows = rows & table.test_rows(index)
+            else:
+                assert test.left is not None and constant is not None
+                with np.errstate(invalid="ignore"):
+                    values = table.numbers[test.left]
+                    rows = rows & (values >= constant if op is CompOp.GE else values <= constant)
+            out[k] = table.covered(rows)
+        return out
+
+
+def _most_informative(
+    left: Sequence[Candidate],
+    examples: Sequence[Example],
+    config: ExperimentConfig,
+    target: str,
+    rng: np.random.Generator,
+) -> tuple[int, float]:
+    """Index of the candidate the hypotheses split most on, and how split (0 to 0.5).
+
+    The hypotheses are the shortest conjunctions of the most specific
+    clause's tests that reject every negative so far (those of the least
+    size that has any, and of one more), as the ILP learner's length bias
+    prefers. Before there is a positive, every candidate is as good.
+    """
+    positives = [e for e in examples if e.label == 1]
+    if not positives:
+        return int(rng.integers(len(left))), 0.5
+    boundary = _Boundary.of(positives, target)
+    on_left = boundary.holds([c.example(0) for c in left])
+    on_negatives = boundary.holds([e for e in examples if e.label == 0])
+    accepts = _hypotheses(on_left, on_negatives, config.max_size)
+    if accepts is None:
+        return int(rng.integers(len(left))), 0.0
+    share = accepts.mean(axis=0)
+    split = np.minimum(share, 1 - share)
+    order = np.lexsort((rng.random(len(left)), -split))
+    best = int(order[0])
+    return best, float(split[best])
+
+
+def _hypotheses(
+    on_left: npt.NDArray[np.bool_], on_negatives: npt.NDArray[np.bool_], max_size: int
+) -> npt.NDArray[np.bool_] | None:
+    """Hypotheses x candidates: which consistent short conjunction accepts which candidate."""
+    n_tests = on_left.shape[0]
+    found: list[npt.NDArray[np.bool_]] = []
+    for size in range(1, max_size + 1):
+        level = []
+        for combo in itertools.combinations(range(n_tests), size):
+            rows = list(combo)
+            if on_negatives.shape[1] and np.all(on_negatives[rows], axis=0).any():
+                continue  # it accepts a negative
+            level.append(np.all(on_left[rows], axis=0))
+        if level:
+            found.extend(level)
+            if size > 1 or len(found) > len(level):
+                break  # the least size with hypotheses (and, for single tests, pairs too)
+        elif found:
+            break
+    return np.asarray(found) if found else None
+
+
+def _learn(examples: Sequence[Example], config: ILPConfig, target: str) -> Theory:
+    if not _has_both(examples):
+        return Theory(target, ())
+    return learn(ExampleSet(target, tuple(examples)), config)
+
+
+def _has_both(examples: Sequence[Example]) -> bool:
+    labels = {e.label for e in examples}
+    return labels == {0, 1}

@@ -1,0 +1,89 @@
+"""Choosing experiments: informative ones settle the concept sooner than random ones."""
+
+import json
+import statistics
+
+import pytest
+
+from toolwise.core.errors import InputError
+from toolwise.generaliser.experiments import (
+    Candidate,
+    ExperimentConfig,
+    Outcome,
+    experiment,
+    most_specific,
+)
+from toolwise.problems.concepts import make_examples
+
+TEST = make_examples("stick-tube", 1000, seed=99, prefix="t", balanced=False).examples
+
+
+def campaign(seed, strategy, budget=10):
+    drawn = make_examples("stick-tube", 40, seed=100 + seed, prefix="c", balanced=False)
+    truth = {e.id: e.label for e in drawn.examples}
+    known = [e for e in drawn.examples if e.label == 1][:1]
+    pool = [Candidate(e.id, e.facts, {"n": e.id}) for e in drawn.examples if e not in known]
+    asked = []
+
+    def run(candidate):
+        asked.append(candidate.id)
+        return Outcome(truth[candidate.id], "by the true concept")
+
+    config = ExperimentConfig(strategy=strategy, max_experiments=budget, seed=seed)
+    return experiment(pool, run, config, known), asked
+
+
+def test_informative_experiments_learn_the_stick_concept_within_ten():
+    accuracies = []
+    for seed in range(4):
+        result, asked = campaign(seed, "informative")
+        assert len(asked) == len(result.records) <= 10
+        assert len(set(asked)) == len(asked)  # never the same candidate twice
+        accuracies.append(result.theory.accuracy(TEST))
+    assert min(accuracies) == 1.0
+
+
+def test_they_beat_random_choice_on_the_same_pools():
+    informative = [campaign(s, "informative")[0].theory.accuracy(TEST) for s in range(4)]
+    random = []
+    for s in range(4):
+        theory = campaign(s, "random")[0].theory
+        random.append(theory.accuracy(TEST) if theory and theory.clauses else 0.0)
+    assert statistics.mean(informative) > statistics.mean(random)
+
+
+def test_same_seed_same_experiments():
+    assert campaign(2, "informative")[1] == campaign(2, "informative")[1]
+
+
+def test_records_keep_what_the_report_needs():
+    result, _ = campaign(0, "informative", budget=3)
+    row = result.records[0].to_json()
+    assert set(row) >= {"candidate", "about", "label", "reason", "disagreement"}
+    json.dumps(row)
+    assert len(result.theories) == len(result.records)
+
+
+def test_the_most_specific_clause_covers_every_positive_and_keeps_ranges():
+    positives = [e for e in make_examples("stick-tube", 12, seed=4).examples if e.label == 1]
+    specific = most_specific(positives)
+    assert all(specific.covers(e) for e in positives)
+    text = str(specific)
+    assert "Ls > Lt" in text and "Ws < Wt" in text and "Ls >= " in text
+
+
+def test_stops_when_the_hypotheses_agree_on_the_whole_pool():
+    # A pool of copies of one negative: once it is tried, nothing is left to disagree on.
+    drawn = make_examples("stick-tube", 2, seed=1).examples
+    positive = next(e for e in drawn if e.label == 1)
+    negative = next(e for e in drawn if e.label == 0)
+    pool = [Candidate(negative.id, negative.facts)]
+    result = experiment(pool, lambda c: Outcome(0), ExperimentConfig(), [positive])
+    assert len(result.records) == 1
+
+
+def test_bad_settings_are_input_errors():
+    with pytest.raises(InputError, match="strategy"):
+        ExperimentConfig(strategy="clever")
+    with pytest.raises(InputError):
+        ExperimentConfig(max_experiments=-1)
