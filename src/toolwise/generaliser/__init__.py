@@ -1,0 +1,1 @@
+"""The Generaliser: ILP over the robot's experiments, and the learned STRIPS action."""
