@@ -30,7 +30,9 @@ FORBIDDEN = {
     "strips": {"planning", "world", "executor", "problems", "mujoco", "agent"},
     "planning": {"world", "executor", "problems", "mujoco", "agent"},
     "observer": {"world", "executor", "problems", "mujoco"},
-    "generaliser": {"world", "executor", "problems", "mujoco"},
+    "generaliser": {"world", "executor", "problems", "mujoco", "agent", "viz"},
+    "agent": {"mujoco", "viz", "commands", "bench", "cli"},
+    "viz": {"agent", "executor", "manipulation", "generaliser", "observer", "planning", "mujoco"},
     "manipulation": {"problems", "observer", "generaliser", "agent", "planning"},
     "motion": {
         "manipulation",
@@ -134,16 +136,22 @@ LEARNING_PATH = (
 )
 
 
-def test_nothing_on_the_learning_path_imports_a_rival():
+# What knows the answers: the rivals' controllers, the recording of a demonstration
+# (which runs a rival), and the ground truth that grades the learners.
+ANSWERS = ("toolwise.problems.demonstration", "toolwise.problems.concepts")
+
+
+def test_nothing_on_the_learning_path_imports_a_rival_or_the_ground_truth():
     for package in LEARNING_PATH:
         folder = PACKAGE / package
         if not folder.exists():
             continue
         for path in folder.rglob("*.py"):
             for module in imports_of(path):
-                assert "rival" not in module.split("."), (
-                    f"{path.relative_to(PACKAGE)} imports {module}"
-                )
-                assert not module.startswith("toolwise.problems"), (
-                    f"{path.relative_to(PACKAGE)} imports {module}: problems know the answers"
-                )
+                parts = module.split(".")
+                where = f"{path.relative_to(PACKAGE)} imports {module}"
+                assert "rival" not in parts and "truth" not in parts, where
+                assert not module.startswith(ANSWERS), f"{where}: it knows the answers"
+                if package != "agent":
+                    # Only the agent sets up scenes of the problems, as the world it acts in.
+                    assert not module.startswith("toolwise.problems"), where

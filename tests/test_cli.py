@@ -105,14 +105,6 @@ def test_plan_does_not_load_the_simulator_or_rich(sticks):
     assert out.stdout.strip().splitlines()[-1] == "[]", out.stdout
 
 
-def test_demo_explains_why_there_is_no_plan():
-    out = toolwise("demo")
-    assert out.returncode == 0, out.stderr
-    assert "No plan exists" in out.stdout and "in(reward,tube1)" in out.stdout
-    report = json.loads(toolwise("demo", "--json").stdout)
-    assert report["outcome"] == "no-plan" and "pickup(reward)" in report["reason"]
-
-
 def test_help_lists_the_commands():
     out = toolwise("--help")
     assert out.returncode == 0 and "plan" in out.stdout and "bench" in out.stdout

@@ -58,7 +58,7 @@ def plan(length, width, seed=0):
         LOW,
         RAISED,
         np.random.default_rng(seed),
-        GeneratorConfig(time_s=20.0, rrt_time_s=5.0),
+        GeneratorConfig(time_s=20.0, rrt_nodes=20_000, rrt_time_s=20.0),
     )
 
 
@@ -79,7 +79,7 @@ def test_a_stick_too_wide_for_the_tube_fails_with_the_reason():
 
 def test_a_stick_too_short_fails_with_the_reason():
     with pytest.raises(PlanningFailure, match="too short to reach it"):
-        plan(0.35, 0.03)
+        plan(0.3, 0.03)
     # Long enough to reach the box, not to push it out before the robot meets the tube.
     with pytest.raises(PlanningFailure, match="could not be brought into the goal region"):
         plan(0.6, 0.03)

@@ -40,7 +40,7 @@ def record(tmp_path, seed, noise=0.0, problem="stick-tube"):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed,noise,stick", [(9, 0.0, "stick1"), (3, 0.01, "stick3")])
+@pytest.mark.parametrize("seed,noise,stick", [(9, 0.0, "stick1"), (2, 0.01, "stick2")])
 def test_the_rivals_demonstration_is_explained_as_in_the_paper(tmp_path, seed, noise, stick):
     demo = record(tmp_path, seed, noise)
     assert demo.problem == "stick-tube" and demo.objects[stick] == "stick"

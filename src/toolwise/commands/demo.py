@@ -1,8 +1,10 @@
-"""``toolwise demo``: what toolwise can do today, on the stick-and-tube problem.
+"""``toolwise demo``: the whole pipeline on the stick and tube, in a few minutes.
 
-Until the learning pipeline exists, the demo shows the starting point of the
-paper: the robot's a-priori actions cannot get the reward out of the tube,
-and the planner says exactly why. That is the gap a tool action must fill.
+First the gap: with its a-priori actions the robot cannot get the reward out
+of the tube, and the planner says why. Then ``toolwise learn stick-tube``
+with its defaults (watch the rival, explain, learn the tool's primitives,
+experiment, generalise, incorporate), and three new instances solved with
+the learned action. It prints a short summary and where the report is.
 """
 
 from __future__ import annotations
@@ -10,52 +12,64 @@ from __future__ import annotations
 import argparse
 import json
 
-from toolwise.core.errors import PlanningFailure
-from toolwise.planning.base import Budget, get_planner
-from toolwise.problems import stick_tube
+SOLVE_SEEDS = (101, 102, 103)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--out", default="toolwise-demo", metavar="DIR", help="report folder")
+    parser.add_argument("--seed", type=int, default=0, help="the demonstration's instance")
+    parser.add_argument("--no-video", action="store_true", help="do not render videos")
     parser.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
+    parser.add_argument("--quiet", action="store_true", help="no progress messages")
 
 
 def run(args: argparse.Namespace) -> int:
+    from toolwise.commands.learn import learn_into
+    from toolwise.core.errors import PlanningFailure
+    from toolwise.planning.base import Budget, get_planner
+    from toolwise.problems import stick_tube
+
     domain = stick_tube.apriori_domain()
     problem = stick_tube.default_problem(domain)
-    planner = get_planner("auto")
     try:
-        plan = planner.solve(problem, Budget(time_s=30))
-        outcome, reason = "plan", None
-        steps = plan.text()
+        get_planner("auto").solve(problem, Budget(time_s=30))
+        gap = "a plan exists with the a-priori actions"
     except PlanningFailure as exc:
-        outcome, reason, steps = "no-plan", str(exc.info.get("reason", exc)), None
+        gap = str(exc.info.get("reason", exc))
+    if not (args.json or args.quiet):
+        print("toolwise demo: the stick-and-tube problem (Brown & Sammut 2007)\n")
+        print("With its a-priori actions (pickup, drop) the robot has no plan to get the reward:")
+        for part in gap.split("; "):
+            print(f"  - {part}")
+        print("\nIt watches a rival do it, and learns.\n", flush=True)
+    learn_args = argparse.Namespace(
+        problem="stick-tube",
+        seed=args.seed,
+        out=args.out,
+        noise=0.0,
+        experiments="informative",
+        max_experiments=10,
+        knowledge=None,
+        no_video=args.no_video,
+        json=args.json,
+        quiet=args.quiet,
+    )
+    summary, _ = learn_into(learn_args, solve_seeds=SOLVE_SEEDS)
+    summary["apriori_gap"] = gap
     if args.json:
-        print(
-            json.dumps(
-                {
-                    "problem": stick_tube.NAME,
-                    "actions": [a.signature() for a in domain.actions],
-                    "goal": [str(g) for g in problem.goal],
-                    "outcome": outcome,
-                    "plan": steps,
-                    "reason": reason,
-                }
-            )
-        )
-        return 0
-    print("toolwise demo: the stick-and-tube problem (Brown & Sammut 2007)\n")
-    print("The robot's a-priori actions:\n")
-    for action in domain.actions:
-        print("  " + action.describe().replace("\n", "\n  "))
-    facts = ", ".join(sorted(str(a) for a in problem.init.atoms))
-    print(f"\nThe world: {facts}")
-    print(f"The goal:  {', '.join(str(g) for g in problem.goal)}\n")
-    if steps is not None:
-        print("A plan: " + ", ".join(steps))
-        return 0
-    print("No plan exists with these actions. Why:")
-    for part in (reason or "").split("; "):
-        print(f"  - {part}")
-    print("\nThe robot needs a new action that takes the reward out of the tube.")
-    print("Learning it from a rival's demonstration is what the rest of toolwise is for.")
+        print(json.dumps(summary))
+        return 0 if summary["novel_actions"] else 1
+    novel = next(s for s in summary["explanation"] if s["kind"] == "novel")
+    print(f"\nNovel behaviour seen: {novel['name']}, effects {', '.join(novel['effects'])}")
+    print(f"{len(summary['primitives'])} tool primitives, {summary['n_experiments']} experiments")
+    for action in summary["novel_actions"]:
+        print(f"\nLearned clause:  {action['clause'][0]}")
+        print(f"\n{action['pddl']}")
+    if not summary["novel_actions"]:
+        print("Nothing was learned.")
+        return 1
+    for s in summary["solved"]:
+        tool = s["tried"][-1] if s["tried"] else "-"
+        print(f"new instance {s['seed']}: {s['answer']} with {tool}")
+    print(f"\nIt took {summary['timings']['total_s']:.0f} s. The report: {summary['report']}")
     return 0

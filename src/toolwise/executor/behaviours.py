@@ -47,7 +47,9 @@ SETTLED_M = 0.02  # m off the grasp pose that still closes on the object (finger
 class BehaviourConfig:
     """Budgets and tolerances of the behaviours."""
 
-    rrt: RRTConfig = RRTConfig(time_s=1.0)
+    # Bounded by nodes (about 1 s here), so that a run does not depend on the
+    # machine's load; the time is only a safety net.
+    rrt: RRTConfig = RRTConfig(max_nodes=2_500, time_s=5.0)
     replan_drift_m: float = 0.12
     max_replans: int = 8
     max_escapes: int = 40  # primitives run to back away from something too close
@@ -292,7 +294,7 @@ def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
     for attempt in range(ctx.config.max_grasp_tries):
         ctx.robot.set_gripper(closed=False)
         ctx.robot.set_lift(0.0)
-        outcome = _approach(ctx, obj)
+        outcome = _approach(ctx, obj, first=attempt)  # a grasp that did not hold: the next
         replans += outcome.replans
         if not outcome.success:
             if attempt + 1 == ctx.config.max_grasp_tries:
@@ -316,12 +318,13 @@ def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
     )
 
 
-def _approach(ctx: Context, obj: str) -> Outcome:
+def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     """Reach a grasp pose of ``obj``: RRT to a pre-grasp pose, then straight in.
 
     The pre-grasp pose is ``APPROACH_M`` back along the approach, or nearer or
     further when that is blocked; as a last resort one that only low objects
     (sticks lying flat, which the robot can push or drive over) are in the way of.
+    ``first`` starts at a later choice: after a grasp that did not hold, another.
     """
     if _standing_on(ctx) is not None:
         return _approach_on_top(ctx, obj)
@@ -329,23 +332,17 @@ def _approach(ctx: Context, obj: str) -> Outcome:
     state = ctx.robot.observe()
     full = workspace(ctx.scene, state)
     low = [r.name for r in full.obstacles if _is_low(ctx.scene, r.name)]
+    poses = grasp_poses(ctx, obj)
+    lows = tuple(sorted({n.split("#")[0] for n in low}))
     choices: list[tuple[Pose, Pose, Workspace, tuple[str, ...]]] = [
-        (grasp, back, full, ())
-        for grasp in grasp_poses(ctx, obj)[:2]
+        (grasp, back, space, ignore)
+        for space, ignore in ((full, ()), (full.without(low), lows))
+        for grasp in poses[:2]
         for back in _pre_grasps(grasp)
-    ]
-    choices += [
-        (grasp, back, full.without(low), tuple(sorted({n.split("#")[0] for n in low})))
-        for grasp in grasp_poses(ctx, obj)[:2]
-        for back in _pre_grasps(grasp)
-    ]
-    tried = 0
-    for grasp, back, space, ignore in choices:
-        if not space.clearance_ok(*back):
-            continue
-        tried += 1
-        if tried > 2:
-            break
+        if space.clearance_ok(*back)
+    ][:2]
+    first %= max(len(choices), 1)
+    for grasp, back, _, ignore in choices[first:] + choices[:first]:
         # Plan to the position only: the controller turns and aligns the last
         # stretch (heading-constrained RRT goals cost ten times more to reach).
         moved = goto(
@@ -359,7 +356,7 @@ def _approach(ctx: Context, obj: str) -> Outcome:
         if arrived and _settle_on(ctx, obj, grasp):
             return Outcome(True, replans=moved.replans)
         reasons.append("could not steer onto the grasp pose")
-    if not tried:
+    if not choices:
         reasons.append("no free approach")
     return Outcome(False, f"cannot reach {obj}: " + "; ".join(reasons))
 

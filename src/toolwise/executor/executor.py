@@ -9,6 +9,9 @@ The loop::
         plan broken         -> replan from the observed state (at most max_repairs times)
         otherwise           -> run the next action's behaviour, observe again
 
+Learned actions are carried out by the behaviours given in ``learned``, by
+action name (the agent passes one that attempts the tool motion).
+
 Every observation is logged in a :class:`~toolwise.core.trace.Trace` of
 abstract (and primitive) states. An action whose behaviour fails counts as a
 missing effect: the next judgement sees it and the plan is repaired.
@@ -17,14 +20,14 @@ missing effect: the next judgement sees it and the plan is repaired.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.trace import Trace, TraceStep
-from toolwise.executor.behaviours import BEHAVIOURS, BehaviourConfig, Context
+from toolwise.executor.behaviours import BEHAVIOURS, Behaviour, BehaviourConfig, Context
 from toolwise.executor.recorder import RecordingRobot
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.motion.primitives import CalibratedPrimitive
@@ -77,16 +80,19 @@ class Executor:
         config: ExecutorConfig = ExecutorConfig(),
         perturb: Perturbation | None = None,
         on_frame: Callable[[], None] | None = None,
+        learned: Mapping[str, Behaviour] | None = None,
     ) -> None:
         self.recorder = RecordingRobot(robot, config.record_every_s, on_frame)
         self.scene = scene
         self.problem = problem
-        self.objects = scene_objects(scene, problem.domain)
+        self.objects = problem.objects or scene_objects(scene, problem.domain)
         self.config = config
         self.perturb = perturb
         self.context = Context(self.recorder, scene, primitives, rng, config.behaviours)
         self.planner = get_planner(config.planner)
-        missing = [a.name for a in problem.domain.actions if a.name not in BEHAVIOURS]
+        self.behaviours = {name: run for name, (_, run) in BEHAVIOURS.items()}
+        self.behaviours.update(learned or {})
+        missing = [a.name for a in problem.domain.actions if a.name not in self.behaviours]
         if missing:
             raise PlanningFailure(
                 f"no behaviour carries out {', '.join(missing)}", reason="unknown action"
@@ -134,8 +140,7 @@ class Executor:
                 step = 0
                 continue
             action = plan.steps[step]
-            _, behaviour = BEHAVIOURS[action.name]
-            outcome = behaviour(self.context, *action.args)
+            outcome = self.behaviours[action.name](self.context, *action.args)
             report.executed.append(str(action))
             if not outcome.success:
                 report.events.append(f"{action} failed: {outcome.reason}")

@@ -281,8 +281,8 @@ def _hypotheses(
             level.append(np.all(on_left[rows], axis=0))
         if level:
             found.extend(level)
-            if size > 1 or len(found) > len(level):
-                break  # the least size with hypotheses (and, for single tests, pairs too)
+            if len(found) > len(level):
+                break  # the least size with hypotheses, and one more
         elif found:
             break
     return np.asarray(found) if found else None

@@ -22,7 +22,7 @@ from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
 from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
-from toolwise.motion.geometry import ROBOT_FOOTPRINT
+from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
 from toolwise.motion.primitives import Displacement, Pose, Primitive, relative, wrap
 from toolwise.motion.rrt import PoseGoal, RRTConfig
@@ -31,7 +31,7 @@ from toolwise.perception.regions import object_region
 
 ROBOT_DRIFT_M = 0.06  # m off the planned tip position, the tool at work
 OBJECT_DRIFT_M = 0.04  # m off the planned object pose
-SETTLE_M = 0.05  # m past the edge of the goal region that a plan aims for
+SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to grasp it
 MAX_REPLANS = 6
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
 
@@ -82,8 +82,7 @@ def attempt(
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
         robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
-        if reached(now):
-            result.success = True
+        if aim(now):  # the effects hold, with room to spare
             break
         # The plan treats the tool as held straight ahead (``ideal``), with the
         # robot where that would put the tip that is observed; executing, the
@@ -101,7 +100,7 @@ def attempt(
             for o in ctx.scene.objects
             if o.kind.movable and o.height <= LOW_OBJECT_M and o.name != tool
         )
-        space = workspace(ctx.scene, state, ignore=(obj, *flat), footprint=ROBOT_FOOTPRINT)
+        space = workspace(ctx.scene, state, ignore=(obj, *flat), footprint=FINGER_FOOTPRINT)
         # Held low, the tool shoves light things lying about aside: only fixed
         # obstacles stop it.
         movable = tuple(o.name for o in ctx.scene.objects if o.kind.movable)
@@ -130,10 +129,14 @@ def attempt(
             result.replans += 1
     else:
         result.reason = f"the object is not there after {MAX_REPLANS} replans"
-    if not result.success and not result.reason:
-        result.reason = "the object did not reach the goal region"
-    # Reverse straight back, drawing the tool out of wherever it went.
+    # Reverse straight back, drawing the tool out of wherever it went; then judge
+    # by where the object is: the effects hold, even if short of the margin, or not.
     back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
+    result.success = reached(pose_of(averaged(ctx.robot), obj))
+    if result.success:
+        result.reason = ""
+    elif not result.reason:
+        result.reason = "the object did not reach the goal region"
     return _done(result, started)
 
 
@@ -175,7 +178,7 @@ def _execute(
                 ctx.scene,
                 ctx.primitives,
                 ctx.rng,
-                replace(ctx.config, rrt=RRTConfig(time_s=2.0)),
+                replace(ctx.config, rrt=RRTConfig(max_nodes=5_000, time_s=8.0)),
             )
             target = real.robot_for_tip(ideal.tip_pose(step.robot))
             # To the position; the approach turns the robot onto its line.

@@ -30,31 +30,29 @@ def _size(spec: ObjectSpec) -> list[float]:
     return [round(spec.length, 4), round(spec.width, 4), round(spec.height, 4)]
 
 
-def load_primitives(
-    path: str | Path, tool: ObjectSpec, obj: ObjectSpec
+def find_primitives(
+    entries: list[dict[str, Any]], tool: ObjectSpec, obj: ObjectSpec
 ) -> tuple[ToolPrimitive, ...] | None:
-    """Return the primitives stored for this tool's and object's shapes, if any."""
-    data = _read(path)
-    for entry in data["tool_primitives"]:
+    """Return the primitives among ``entries`` for this tool's and object's shapes, if any."""
+    for entry in entries:
         if entry["tool_size_m"] == _size(tool) and entry["object_size_m"] == _size(obj):
             return tuple(ToolPrimitive.from_json(p) for p in entry["primitives"])
     return None
 
 
-def save_primitives(
-    path: str | Path, tool: ObjectSpec, obj: ObjectSpec, primitives: tuple[ToolPrimitive, ...]
-) -> None:
-    """Add (or replace) the entry for this tool and object, keeping the others."""
-    target = Path(path)
-    data: dict[str, Any] = (
-        _read(target) if target.exists() else {"format": FORMAT, "version": VERSION}
-    )
-    entries = [
+def with_primitives(
+    entries: list[dict[str, Any]],
+    tool: ObjectSpec,
+    obj: ObjectSpec,
+    primitives: tuple[ToolPrimitive, ...],
+) -> list[dict[str, Any]]:
+    """Return ``entries`` with this tool's and object's entry added or replaced."""
+    kept = [
         e
-        for e in data.get("tool_primitives", [])
+        for e in entries
         if not (e["tool_size_m"] == _size(tool) and e["object_size_m"] == _size(obj))
     ]
-    entries.append(
+    kept.append(
         {
             "tool": tool.name,
             "object": obj.name,
@@ -63,8 +61,30 @@ def save_primitives(
             "primitives": [p.to_json() for p in primitives],
         }
     )
-    data["tool_primitives"] = entries
-    target.write_text(json.dumps(data, indent=1))
+    return kept
+
+
+def load_primitives(
+    path: str | Path, tool: ObjectSpec, obj: ObjectSpec
+) -> tuple[ToolPrimitive, ...] | None:
+    """Return the primitives stored for this tool's and object's shapes, if any."""
+    return find_primitives(_read(path)["tool_primitives"], tool, obj)
+
+
+def save_primitives(
+    path: str | Path, tool: ObjectSpec, obj: ObjectSpec, primitives: tuple[ToolPrimitive, ...]
+) -> None:
+    """Add (or replace) the entry for this tool and object, keeping everything else."""
+    target = Path(path)
+    data: dict[str, Any] = (
+        _read(target) if target.exists() else {"format": FORMAT, "version": VERSION}
+    )
+    data["tool_primitives"] = with_primitives(
+        data.get("tool_primitives", []), tool, obj, primitives
+    )
+    tmp = target.with_name(f".{target.name}.tmp")
+    tmp.write_text(json.dumps(data, indent=1))
+    tmp.replace(target)
 
 
 def _read(path: str | Path) -> dict[str, Any]:

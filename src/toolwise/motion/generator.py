@@ -59,8 +59,11 @@ SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square
 
 @dataclass(frozen=True, slots=True)
 class GeneratorConfig:
-    time_s: float = 5.0  # for the whole plan
-    rrt_time_s: float = 1.0  # for one free path to a line-up pose
+    # Budgets are counted in nodes, so that the same seed gives the same plan
+    # however loaded the machine is; the times are only safety nets.
+    time_s: float = 20.0  # for the whole plan
+    rrt_nodes: int = 2_500  # for one free path to a line-up pose (about 1 s here)
+    rrt_time_s: float = 5.0
     max_lineups: int = 4  # tried per stage, nearest first
     max_stages: int = 3
     lineup_m: float = 0.1  # m from a line-up pose that the free path must reach
@@ -221,7 +224,7 @@ def _reach_lineup(
             )
 
         goal = PoseGoal(*lineup.start, config.lineup_m, config.lineup_rad)
-        budget = RRTConfig(time_s=config.rrt_time_s)
+        budget = RRTConfig(max_nodes=config.rrt_nodes, time_s=config.rrt_time_s)
         start = _escape(search, index, free, carrying)
         if start is None:
             search.free_failure = "boxed in: no primitive leads to a free pose"

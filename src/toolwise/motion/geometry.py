@@ -49,6 +49,12 @@ class Footprint:
 
 # Chassis, wheels and gripper of toolwise's robot (world/robot.py), with 2 cm to spare.
 ROBOT_FOOTPRINT = Footprint(((-0.2, 0.0, 0.21), (0.02, 0.0, 0.21), (0.2, 0.0, 0.13)))
+# The same body with each finger as its own small disc (1 cm to spare at the tips), for
+# tool use: a stick gripped by its end then reaches 7.5 cm past the body, not 14 cm past
+# the one front disc, and a box between the fingers can be taken from beside a wall.
+FINGER_FOOTPRINT = Footprint(
+    ((-0.2, 0.0, 0.21), (0.02, 0.0, 0.21), (0.22, 0.075, 0.045), (0.22, -0.075, 0.045))
+)
 
 
 class Workspace:

@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import importlib
 from types import ModuleType
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from toolwise.core.errors import InputError
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from toolwise.strips.domain import Domain
+    from toolwise.world.objects import ObjectSpec
     from toolwise.world.scene import SceneSpec
 
 PROBLEMS: dict[str, str] = {
@@ -57,3 +60,21 @@ def make_scene(problem: str, seed: int = 0) -> SceneSpec:
     get_problem(problem)
     scene_module = importlib.import_module(PROBLEMS[problem] + ".scene")
     return scene_module.make_scene(seed)  # type: ignore[no-any-return]
+
+
+def experiment_pool(problem: str, seed: int = 0) -> dict[str, list[ObjectSpec]]:
+    """Return the objects a problem offers for the robot's own experiments, by kind."""
+    return _scene_module(problem, "experiment_pool")(seed)  # type: ignore[no-any-return]
+
+
+def experiment_scene(problem: str, objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
+    """Return an instance of ``problem`` set up with ``objects`` under the names given."""
+    return _scene_module(problem, "experiment_scene")(objects, seed)  # type: ignore[no-any-return]
+
+
+def _scene_module(problem: str, function: str) -> Any:
+    get_problem(problem)
+    module = importlib.import_module(PROBLEMS[problem] + ".scene")
+    if not hasattr(module, function):
+        raise InputError(f"the {problem} problem does not set up experiments yet")
+    return getattr(module, function)

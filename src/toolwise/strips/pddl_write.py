@@ -60,6 +60,11 @@ def problem_to_pddl(problem: Problem) -> str:
     return "\n".join(lines) + "\n"
 
 
+def action_to_pddl(action: ActionModel) -> str:
+    """Return one action as the ``(:action ...)`` block of a PDDL domain."""
+    return _action(action)
+
+
 def requirements(domain: Domain) -> list[str]:
     """Return the PDDL requirements that ``domain`` uses, in a fixed order."""
     reqs = [":strips"]

@@ -7,8 +7,12 @@ drawn from the seeded generator: the same seed gives the same instance.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import replace
+
 import numpy as np
 
+from toolwise.core.errors import InputError
 from toolwise.world.objects import COLOURS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -21,28 +25,76 @@ TUBE_X = 1.6
 def make_scene(seed: int = 0, n_sticks: int = 4) -> SceneSpec:
     """Return the stick-and-tube instance of ``seed``."""
     rng = np.random.default_rng(seed)
-    length = round(float(rng.uniform(0.4, 0.7)), 3)
-    width = round(float(rng.uniform(0.08, 0.14)), 3)
-    tube = ObjectSpec(
-        "tube1", Kind.TUBE, TUBE_X, 0.0, length, width, 0.08, yaw=np.pi / 2, colour="grey"
+    tube = _tube(rng, "tube1")
+    sticks = [_stick(rng, f"stick{i + 1}") for i in range(n_sticks)]
+    return _placed(rng, tube, sticks)
+
+
+def experiment_pool(
+    seed: int = 0, n_sticks: int = 10, n_tubes: int = 3
+) -> dict[str, list[ObjectSpec]]:
+    """Objects at hand for the robot's own experiments: sticks and tubes of varied sizes.
+
+    They vary more than an instance's do, as odds and ends lying about would:
+    some sticks are wider than some tubes' openings, and some shorter.
+    """
+    rng = np.random.default_rng(seed)
+    tubes = [
+        _tube(rng, f"tube_{chr(97 + i)}", lengths=(0.35, 0.7), widths=(0.075, 0.13))
+        for i in range(n_tubes)
+    ]
+    sticks = [_stick(rng, f"stick_{chr(97 + i)}", widths=(0.02, 0.11)) for i in range(n_sticks)]
+    return {"tube": tubes, "stick": sticks}
+
+
+def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
+    """An instance set up for one experiment: the reward in the given tube, one stick.
+
+    ``objects`` maps the names the objects take in the scene (those of the
+    demonstration, so that the behaviour's effects still name them) to the
+    tube and the stick to use.
+    """
+    rng = np.random.default_rng(seed)
+    tubes = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.TUBE]
+    sticks = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.STICK]
+    if len(tubes) != 1 or not sticks:
+        raise InputError("a stick-tube experiment needs one tube and at least one stick")
+    (tube,) = tubes
+    return _placed(rng, replace(tube, x=TUBE_X, y=0.0, yaw=np.pi / 2), sticks)
+
+
+def _tube(
+    rng: np.random.Generator,
+    name: str,
+    lengths: tuple[float, float] = (0.4, 0.7),
+    widths: tuple[float, float] = (0.08, 0.14),
+) -> ObjectSpec:
+    length = round(float(rng.uniform(*lengths)), 3)
+    width = round(float(rng.uniform(*widths)), 3)
+    return ObjectSpec(
+        name, Kind.TUBE, TUBE_X, 0.0, length, width, 0.08, yaw=np.pi / 2, colour="grey"
     )
-    reward = ObjectSpec("reward", Kind.BOX, TUBE_X, 0.0, 0.06, 0.06, 0.06, colour="yellow")
-    sticks = []
-    for i in range(n_sticks):
-        colour = STICK_COLOURS[int(rng.integers(len(STICK_COLOURS)))]
-        assert colour in COLOURS
-        sticks.append(
-            ObjectSpec(
-                f"stick{i + 1}",
-                Kind.STICK,
-                0.0,
-                0.0,
-                length=round(float(rng.uniform(0.25, 1.0)), 3),
-                width=round(float(rng.uniform(0.02, 0.09)), 3),
-                height=0.03,
-                colour=colour,
-            )
-        )
+
+
+def _stick(
+    rng: np.random.Generator, name: str, widths: tuple[float, float] = (0.02, 0.09)
+) -> ObjectSpec:
+    colour = STICK_COLOURS[int(rng.integers(len(STICK_COLOURS)))]
+    assert colour in COLOURS
+    return ObjectSpec(
+        name,
+        Kind.STICK,
+        0.0,
+        0.0,
+        length=round(float(rng.uniform(0.25, 1.0)), 3),
+        width=round(float(rng.uniform(*widths)), 3),
+        height=0.03,
+        colour=colour,
+    )
+
+
+def _placed(rng: np.random.Generator, tube: ObjectSpec, sticks: list[ObjectSpec]) -> SceneSpec:
+    reward = ObjectSpec("reward", Kind.BOX, tube.x, tube.y, 0.06, 0.06, 0.06, colour="yellow")
 
     def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
         return SceneSpec(

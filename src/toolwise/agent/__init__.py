@@ -1,0 +1,1 @@
+"""The agent: the architecture wired together, and its knowledge base."""

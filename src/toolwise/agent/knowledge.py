@@ -1,0 +1,223 @@
+"""What the agent knows, on disk: action models, tool primitives and learned concepts.
+
+One versioned JSON file (the format ``toolwise attempt --knowledge`` reads
+too)::
+
+    {"format": "toolwise-knowledge", "version": 1,
+     "apriori": {"stick-tube": "<PDDL of the actions given a priori>"},
+     "domains": {"stick-tube": "<the same with the learned actions>"},
+     "learned_actions": [{"name", "problem", "tool_parameter", "object_parameter",
+                          "clauses", "effects"}],
+     "concepts": [{"action", "theory": {...}, "examples": {...}}],
+     "tool_primitives": [...]}
+
+It is written atomically (a temporary file, then a rename), so a crash never
+leaves half a file, and it is checked when it is read: a file that is not
+JSON, not toolwise knowledge, of another version, or inconsistent (a learned
+action missing from the domain) is a :class:`KnowledgeError`, never a
+half-loaded agent.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from toolwise.core.errors import KnowledgeError, ToolwiseError
+from toolwise.generaliser.examples import ExampleSet, parse_examples
+from toolwise.generaliser.ilp import Theory
+from toolwise.generaliser.model import incorporate
+from toolwise.strips.domain import Domain
+from toolwise.strips.model import ActionModel
+from toolwise.strips.pddl_read import read_domain
+from toolwise.strips.pddl_write import domain_to_pddl
+
+FORMAT = "toolwise-knowledge"
+VERSION = 1
+
+
+@dataclass(frozen=True)
+class LearnedAction:
+    """A learned action: its model, and how the executor runs it with the tool."""
+
+    model: ActionModel
+    problem: str
+    tool_parameter: str
+    object_parameter: str
+    clauses: tuple[str, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "name": self.model.name,
+            "problem": self.problem,
+            "tool_parameter": self.tool_parameter,
+            "object_parameter": self.object_parameter,
+            "clauses": list(self.clauses),
+            "effects": [f"not {a}" for a in self.model.delete] + [str(a) for a in self.model.add],
+        }
+
+
+@dataclass(frozen=True)
+class Concept:
+    """What made a tool useful for an action: the theory and its examples."""
+
+    action: str
+    theory: Theory
+    examples: ExampleSet
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "action": self.action,
+            "theory": self.theory.to_json(),
+            "examples": self.examples.to_json(),
+        }
+
+
+@dataclass
+class KnowledgeBase:
+    """The agent's knowledge: given and learned actions, primitives, concepts."""
+
+    apriori: dict[str, Domain] = field(default_factory=dict)
+    learned: list[LearnedAction] = field(default_factory=list)
+    concepts: list[Concept] = field(default_factory=list)
+    tool_primitives: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def problems(self) -> list[str]:
+        return list(self.apriori)
+
+    def domain(self, problem: str) -> Domain:
+        """The problem's a-priori actions with every action learned for it."""
+        if problem not in self.apriori:
+            raise KnowledgeError(f"nothing is known about the {problem} problem yet")
+        learned = [a.model for a in self.learned if a.problem == problem]
+        return incorporate(self.apriori[problem], learned)
+
+    def learned_action(self, name: str) -> LearnedAction | None:
+        return next((a for a in self.learned if a.model.name == name), None)
+
+    def add(self, action: LearnedAction, concept: Concept) -> None:
+        """Add a learned action (replacing one of the same name) and its concept."""
+        self.learned = [a for a in self.learned if a.model.name != action.model.name]
+        self.concepts = [c for c in self.concepts if c.action != action.model.name]
+        self.learned.append(action)
+        self.concepts.append(concept)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": FORMAT,
+            "version": VERSION,
+            "apriori": {p: domain_to_pddl(d) for p, d in self.apriori.items()},
+            "domains": {p: domain_to_pddl(self.domain(p)) for p in self.apriori},
+            "learned_actions": [a.to_json() for a in self.learned],
+            "concepts": [c.to_json() for c in self.concepts],
+            "tool_primitives": self.tool_primitives,
+        }
+
+    def save(self, path: str | Path) -> None:
+        """Write atomically: a temporary file in the same folder, then a rename."""
+        target = Path(path)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        text = json.dumps(self.to_json(), indent=1)
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                fh.write(text)
+            os.replace(tmp, target)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+
+    @classmethod
+    def load(cls, path: str | Path) -> KnowledgeBase:
+        """Read and check a knowledge file; any problem is a :class:`KnowledgeError`."""
+        try:
+            data = json.loads(Path(path).read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise KnowledgeError(f"{path}: no such knowledge file") from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise KnowledgeError(f"{path}: not a knowledge file ({exc})") from None
+        try:
+            return cls.from_json(data)
+        except KnowledgeError as exc:
+            raise KnowledgeError(f"{path}: {exc}") from None
+
+    @classmethod
+    def from_json(cls, data: Any) -> KnowledgeBase:
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
+            raise KnowledgeError("not a toolwise knowledge file")
+        if data.get("version") != VERSION:
+            raise KnowledgeError(f"knowledge version {data.get('version')!r}, expected {VERSION}")
+        if "apriori" not in data:
+            raise KnowledgeError("it holds tool primitives only, no actions (learn first)")
+        try:
+            apriori = {
+                p: read_domain(_text(data["apriori"], p), source=f"knowledge: apriori {p}")
+                for p in _mapping(data, "apriori")
+            }
+            full = {
+                p: read_domain(_text(data["domains"], p), source=f"knowledge: domain {p}")
+                for p in _mapping(data, "domains")
+            }
+            learned = [_learned(entry, full) for entry in _list(data, "learned_actions")]
+            concepts = [
+                Concept(
+                    _text(c, "action"),
+                    Theory.from_json(c["theory"]),
+                    parse_examples(c["examples"], source=f"concept {c.get('action')}"),
+                )
+                for c in _list(data, "concepts")
+            ]
+        except KnowledgeError:
+            raise
+        except (ToolwiseError, KeyError, TypeError, ValueError) as exc:
+            raise KnowledgeError(f"its contents do not check out ({exc})") from None
+        primitives = _list(data, "tool_primitives")
+        kb = cls(apriori, learned, concepts, primitives)
+        try:
+            for problem in kb.problems:
+                kb.domain(problem)
+        except ToolwiseError as exc:
+            raise KnowledgeError(f"its learned actions do not fit its domain ({exc})") from None
+        return kb
+
+
+def _learned(entry: Any, domains: dict[str, Domain]) -> LearnedAction:
+    name, problem = _text(entry, "name"), _text(entry, "problem")
+    if problem not in domains:
+        raise KnowledgeError(f"learned action {name} is for {problem}, which has no domain")
+    try:
+        model = domains[problem].action(name)
+    except ToolwiseError:
+        raise KnowledgeError(f"learned action {name} is not in its domain") from None
+    params = {p.var.name for p in model.parameters}
+    tool, obj = _text(entry, "tool_parameter"), _text(entry, "object_parameter")
+    if tool not in params or obj not in params:
+        raise KnowledgeError(f"learned action {name} has no parameter {tool} or {obj}")
+    clauses = tuple(str(c) for c in _list(entry, "clauses"))
+    return LearnedAction(model, problem, tool, obj, clauses)
+
+
+def _text(data: Any, key: str) -> str:
+    value = data.get(key) if isinstance(data, dict) else None
+    if not isinstance(value, str):
+        raise KnowledgeError(f"'{key}' must be a string")
+    return value
+
+
+def _mapping(data: Any, key: str) -> dict[str, Any]:
+    value = data.get(key) if isinstance(data, dict) else None
+    if not isinstance(value, dict):
+        raise KnowledgeError(f"'{key}' must map problems to PDDL")
+    return value
+
+
+def _list(data: Any, key: str) -> list[Any]:
+    value = data.get(key, []) if isinstance(data, dict) else None
+    if not isinstance(value, list):
+        raise KnowledgeError(f"'{key}' must be a list")
+    return value

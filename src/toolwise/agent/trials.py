@@ -1,0 +1,179 @@
+"""The robot's own experiments in the simulator: set up an instance, attempt, label.
+
+The Generaliser chooses which candidate to try; this module makes a
+candidate real. A candidate is one object per role of the novel behaviour
+that the problem offers to vary (the stick and the tube), the other objects
+kept as in the demonstration (the reward). It is described to the
+Generaliser by facts: a role fact per object (``stick(x3,x3_stick)``) and the
+object's attributes as perceived (``length(x3_stick,0.62)``,
+``colour(x3_stick,red)``). To run it, the problem sets up an instance with
+those objects under the demonstration's names, and the robot attempts the
+behaviour's effects with the tool: success is a positive example, failure a
+negative one, with the attempt's reason kept for the report.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from toolwise.core.errors import SimulationError, ToolwiseError
+from toolwise.core.logic import Literal
+from toolwise.executor.behaviours import Context
+from toolwise.executor.calibration import default_primitives
+from toolwise.generaliser.examples import Example, Fact
+from toolwise.generaliser.experiments import Candidate, Outcome
+from toolwise.manipulation.attempt import attempt
+from toolwise.manipulation.knowledge import find_primitives, with_primitives
+from toolwise.world.objects import ObjectSpec
+from toolwise.world.scene import SceneSpec
+from toolwise.world.sim import SimConfig, Simulator
+
+
+@dataclass(frozen=True)
+class Setting:
+    """The novel behaviour as the experiments need it.
+
+    Attributes:
+        problem: the problem's name.
+        scene: the demonstration's scene, as the robot perceived it.
+        roles: each behaviour object's name -> its role (its type: stick, tube, box).
+        tool: the name of the tool in the demonstration.
+        obj: the name of the object the tool moved.
+        effects: the behaviour's effects, over the demonstration's names.
+    """
+
+    problem: str
+    scene: SceneSpec
+    roles: Mapping[str, str]
+    tool: str
+    obj: str
+    effects: tuple[Literal, ...]
+
+
+def facts_of(
+    ident: str, objects: Mapping[str, ObjectSpec], roles: Mapping[str, str]
+) -> tuple[Fact, ...]:
+    """Describe one example: a role fact and the attributes of each object."""
+    facts: list[Fact] = []
+    for name in objects:
+        facts.append((roles[name], (ident, f"{ident}_{roles[name]}")))
+    for name, spec in objects.items():
+        key = f"{ident}_{roles[name]}"
+        for attr, value in spec.attributes().items():
+            facts.append((attr, (key, round(float(value), 4))))
+        for attr, symbol in spec.symbols().items():
+            facts.append((attr, (key, symbol)))
+    return tuple(facts)
+
+
+def demonstrated_example(setting: Setting) -> Example:
+    """The rival's own tool on its own instance: it worked, so a positive example."""
+    objects = {name: setting.scene.object(name) for name in setting.roles}
+    return Example("demo", 1, facts_of("demo", objects, setting.roles))
+
+
+def candidates(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> list[Candidate]:
+    """Every combination of offered objects, one per varied role, as candidates."""
+    out = []
+    for ident, chosen in _combinations(setting, pool):
+        objects = {name: setting.scene.object(name) for name in setting.roles}
+        objects.update(chosen)
+        about = {
+            setting.roles[n]: {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
+            for n, spec in chosen.items()
+        }
+        out.append(Candidate(ident, facts_of(ident, objects, setting.roles), about))
+    return out
+
+
+def _combinations(
+    setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]
+) -> list[tuple[str, dict[str, ObjectSpec]]]:
+    """``(id, {demonstration name: offered object})`` for every combination on offer."""
+    varied = [name for name, role in setting.roles.items() if role in pool]
+    choices = [pool[setting.roles[name]] for name in varied]
+    return [
+        (f"x{k}", dict(zip(varied, combo, strict=True)))
+        for k, combo in enumerate(itertools.product(*choices))
+    ]
+
+
+@dataclass
+class Trials:
+    """Runs candidates as attempts in fresh simulated instances.
+
+    Args:
+        setting: the behaviour to attempt.
+        pool: the objects on offer, by role.
+        make_scene: the problem's experiment scene: names -> objects, seed -> scene.
+        primitives: tool-primitive entries, shared with the knowledge base;
+            found by shape, and added to when a new tool is learned.
+        seed: the first instance's seed; each trial takes the next.
+        frames: a folder for a picture of how each trial ended, or None.
+    """
+
+    setting: Setting
+    pool: Mapping[str, Sequence[ObjectSpec]]
+    make_scene: Callable[[Mapping[str, ObjectSpec], int], SceneSpec]
+    primitives: list[dict[str, Any]]
+    seed: int = 0
+    frames: Path | None = None
+    ran: int = field(default=0, init=False)
+    by_id: dict[str, dict[str, ObjectSpec]] = field(default_factory=dict, init=False)
+
+    def __post_init__(self) -> None:
+        self.by_id = dict(_combinations(self.setting, self.pool))
+
+    def candidates(self) -> list[Candidate]:
+        return candidates(self.setting, self.pool)
+
+    def __call__(self, candidate: Candidate) -> Outcome:
+        """Attempt the behaviour with the candidate's objects; label it by the outcome."""
+        chosen = self.by_id[candidate.id]
+        seed = self.seed + self.ran
+        self.ran += 1
+        scene = self.make_scene(chosen, seed)
+        tool = scene.object(self.setting.tool)
+        obj = scene.object(self.setting.obj)
+        known = find_primitives(self.primitives, tool, obj)
+        sim = Simulator(scene, SimConfig(seed=seed))
+        ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
+        try:
+            result = attempt(ctx, tool.name, obj.name, self.setting.effects, known, seed=seed)
+            label, reason = int(result.success), result.reason
+        except SimulationError as exc:
+            return Outcome(0, f"the simulation diverged: {exc}", {"seed": seed})
+        if known is None and result.primitives:
+            self.primitives[:] = with_primitives(self.primitives, tool, obj, result.primitives)
+        details: dict[str, Any] = {
+            "seed": seed,
+            "replans": result.replans,
+            "sim_time_s": sim.time,
+            "wall_time_s": result.wall_time_s,
+        }
+        if self.frames is not None:
+            details["frame"] = _picture(sim, self.frames / f"{candidate.id}.png")
+        return Outcome(label, reason or ("it worked" if label else ""), details)
+
+
+def _picture(sim: Simulator, path: Path) -> str | None:
+    """A top-down picture of the end of a trial, or None where nothing can render."""
+    try:
+        from toolwise.world.render import Camera, FrameRenderer, write_png
+
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with FrameRenderer(sim, Camera.TOP, 320, 240) as renderer:
+            write_png(renderer.frame(), path)
+        return path.name
+    except ToolwiseError:
+        return None
+
+
+def _rounded(values: Mapping[str, float]) -> dict[str, float]:
+    return {k: round(float(v), 4) for k, v in values.items()}

@@ -1,0 +1,258 @@
+"""``toolwise learn PROBLEM``: watch the rival once, and learn a new tool action.
+
+Writes into ``--out``: ``knowledge.json`` (load it with ``solve``),
+``domain.pddl`` (the a-priori actions and the learned one), ``report.md``
+with its pictures, and, where rendering works, ``demonstration.mp4`` (the
+rival) and ``learned.mp4`` (the robot using a tool on a new instance).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("problem", help="a built-in problem (stick-tube)")
+    parser.add_argument("--seed", type=int, default=0, help="the demonstration's instance")
+    parser.add_argument("--out", default="learned", metavar="DIR", help="folder to write into")
+    parser.add_argument(
+        "--noise", type=float, default=0.0, metavar="SIGMA", help="observation noise, metres"
+    )
+    parser.add_argument(
+        "--experiments",
+        choices=("informative", "random"),
+        default="informative",
+        help="how experiments are chosen (default %(default)s)",
+    )
+    parser.add_argument(
+        "--max-experiments", type=int, default=10, metavar="K", help="experiment budget"
+    )
+    parser.add_argument(
+        "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"
+    )
+    parser.add_argument("--no-video", action="store_true", help="do not render videos")
+    parser.add_argument("--json", action="store_true", help="print a JSON summary")
+    parser.add_argument("--quiet", action="store_true", help="no progress messages")
+
+
+def run(args: argparse.Namespace) -> int:
+    from toolwise.core.errors import InputError
+
+    if args.max_experiments < 0:
+        raise InputError(f"--max-experiments {args.max_experiments}: give 0 or more")
+    if args.noise < 0:
+        raise InputError(f"--noise {args.noise}: give 0 or more")
+    summary, _ = learn_into(args)
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        _print(summary)
+    if not summary["novel_actions"]:
+        print(
+            "toolwise learn: nothing was learned (no clause fits the experiments)", file=sys.stderr
+        )
+        return 1
+    return 0
+
+
+def learn_into(
+    args: argparse.Namespace, solve_seeds: tuple[int, ...] = ()
+) -> tuple[dict[str, Any], Any]:
+    """Run the whole learning pipeline for ``args``; return the summary and the knowledge."""
+    from toolwise.agent.agent import Agent, LearnConfig
+    from toolwise.agent.knowledge import KnowledgeBase
+    from toolwise.core.errors import ToolwiseError
+    from toolwise.problems import get_problem, make_scene
+    from toolwise.problems.demonstration import demonstrate
+    from toolwise.strips.pddl_write import action_to_pddl, domain_to_pddl
+
+    started = time.perf_counter()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    say = _progress(args)
+    get_problem(args.problem)
+    videos: dict[str, str] = {}
+    render = not args.no_video and rendering_available()
+
+    def watch() -> tuple[dict[str, Any], Any]:
+        video = str(out / "demonstration.mp4") if render else None
+        shown = demonstrate(args.problem, args.seed, noise=args.noise, video=video)
+        if not shown.outcome.success:
+            raise ToolwiseError(
+                f"the rival could not demonstrate on instance {args.seed} "
+                f"({shown.outcome.reason}); try another --seed"
+            )
+        if video:
+            videos["demonstration"] = "demonstration.mp4"
+        (out / "demonstration.json").write_text(json.dumps(shown.trace))
+        return shown.trace, make_scene(args.problem, args.seed)
+
+    knowledge = KnowledgeBase.load(args.knowledge) if args.knowledge else None
+    agent = Agent(knowledge, progress=say)
+    config = LearnConfig(
+        strategy=args.experiments,
+        max_experiments=args.max_experiments,
+        seed=args.seed,
+        frames=out / "experiments" if render else None,
+    )
+    lesson = agent.learn(args.problem, watch, config)
+    kb = agent.knowledge
+    kb.save(out / "knowledge.json")
+    (out / "domain.pddl").write_text(domain_to_pddl(kb.domain(args.problem)))
+    campaign = lesson.campaign
+    assert campaign is not None
+    summary: dict[str, Any] = {
+        "problem": args.problem,
+        "seed": args.seed,
+        "strategy": args.experiments,
+        "explanation": [s.to_json() for s in lesson.explanation.steps],
+        "novel_actions": [
+            {
+                "name": a.model.name,
+                "parameters": [str(p) for p in a.model.parameters],
+                "precondition": [str(c) for c in a.model.precondition],
+                "effects": [f"not {d}" for d in a.model.delete] + [str(x) for x in a.model.add],
+                "clause": list(a.clauses),
+                "pddl": action_to_pddl(a.model),
+            }
+            for a in lesson.actions
+        ],
+        "experiments": [
+            {
+                "tool": r.candidate.about.get(lesson.setting.roles[lesson.setting.tool], {}).get(
+                    "name"
+                ),
+                "attributes": r.candidate.about,
+                "label": r.outcome.label,
+                "reason": r.outcome.reason,
+                "disagreement": r.disagreement,
+                **{
+                    k: v
+                    for k, v in r.outcome.details.items()
+                    if k in ("frame", "seed", "wall_time_s")
+                },
+            }
+            for r in campaign.records
+        ],
+        "n_experiments": len(campaign.records),
+        "settled": campaign.settled,
+        "primitives": [p.to_json() for p in lesson.primitives],
+        "learning_curve": held_out_curve(lesson),
+        "out": str(out),
+        "videos": videos,
+        "timings": dict(lesson.timings),
+    }
+    solved = []
+    if lesson.actions:
+        from toolwise.agent.solve import solve
+
+        first = True
+        for seed in solve_seeds or (args.seed + 1,):
+            video = str(out / "learned.mp4") if render and first else None
+            say(f"solving a new instance ({seed}) with what was learned")
+            result = solve(kb, args.problem, seed, video=video, progress=say)
+            if video:
+                videos["learned"] = "learned.mp4"
+            first = False
+            solved.append(result.to_json())
+        kb.save(out / "knowledge.json")  # primitives of tools used while solving
+    summary["solved"] = solved
+    summary["timings"]["total_s"] = time.perf_counter() - started
+    summary["report"] = str(_report(out, summary))
+    return summary, kb
+
+
+def held_out_curve(lesson: Any) -> list[float]:
+    """Accuracy of the theory after each experiment on 200 held-out candidates.
+
+    Graded against the problem's ground truth, which the learner never sees.
+    """
+    from toolwise.agent.trials import candidates
+
+    if lesson.problem != "stick-tube" or lesson.campaign is None:
+        return []
+    from toolwise.problems.stick_tube.scene import experiment_pool
+    from toolwise.problems.stick_tube.truth import useful
+
+    pool = experiment_pool(7_777, n_sticks=20, n_tubes=10)
+    specs = {o.name: o for objects in pool.values() for o in objects}
+    held = candidates(lesson.setting, pool)
+    labels = [
+        int(useful(specs[c.about["stick"]["name"]], specs[c.about["tube"]["name"]])) for c in held
+    ]
+    curve = []
+    for theory in lesson.campaign.theories:
+        right = sum(
+            int(theory.covers(c.example(0))) == y for c, y in zip(held, labels, strict=True)
+        )
+        curve.append(right / len(held))
+    return curve
+
+
+def rendering_available() -> bool:
+    """Whether videos can be made here; says why not when they cannot."""
+    try:
+        from toolwise.world._mujoco import GL_BACKEND
+    except Exception:  # noqa: BLE001 - any failure to load GL means no videos
+        return False
+    if GL_BACKEND is None:
+        print("toolwise: no OpenGL here, so no videos (install EGL or OSMesa)", file=sys.stderr)
+        return False
+    return True
+
+
+def _report(out: Path, summary: dict[str, Any]) -> Path:
+    from toolwise.motion.tools import ToolPrimitive
+    from toolwise.viz.plots import learning_curve, primitive_vectors, video_frames
+    from toolwise.viz.report import write_report
+
+    pictures: dict[str, list[str]] = {}
+    if summary["learning_curve"]:
+        learning_curve(
+            {summary["strategy"]: summary["learning_curve"]},
+            out / "learning_curve.png",
+            "held-out accuracy of the learned clause",
+        )
+        pictures["curve"] = ["learning_curve.png"]
+    primitives = [ToolPrimitive.from_json(p) for p in summary["primitives"]]
+    if primitives:
+        primitive_vectors(primitives, out / "primitives.png", "tool primitives: object motion")
+        pictures["primitives"] = ["primitives.png"]
+    for name in ("demonstration", "learned"):
+        if name in summary["videos"]:
+            frames = video_frames(out / summary["videos"][name], out, name)
+            pictures[name] = [f.name for f in frames]
+    return write_report(out, summary, pictures)
+
+
+def _print(summary: dict[str, Any]) -> None:
+    print(
+        f"learned from the rival's demonstration on {summary['problem']} "
+        f"instance {summary['seed']}:"
+    )
+    for step in summary["explanation"]:
+        print(f"  {step['name']}")
+    print(f"{summary['n_experiments']} experiments:")
+    for e in summary["experiments"]:
+        print(f"  {e['tool']}: {'worked' if e['label'] else 'failed'} {e['reason']}")
+    for action in summary["novel_actions"]:
+        print(f"\n{action['clause'][0]}.\n\n{action['pddl']}")
+    for s in summary["solved"]:
+        tool = s["tried"][-1] if s["tried"] else "-"
+        print(f"new instance {s['seed']}: {s['answer']} ({tool})")
+    print(f"\nreport: {summary['report']}")
+
+
+def _progress(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    began = time.perf_counter()
+
+    def say(text: str) -> None:
+        if not (args.quiet or args.json):
+            print(f"[{time.perf_counter() - began:5.0f} s] {text}", file=sys.stderr, flush=True)
+
+    return say

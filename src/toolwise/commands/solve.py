@@ -1,0 +1,55 @@
+"""``toolwise solve PROBLEM --knowledge FILE``: a new instance, solved with what was learned.
+
+The instance (``--seed``) has four candidate sticks. The robot judges each
+against the learned action's precondition, plans with one that satisfies it
+(the widest margin first), and executes with monitoring and repair; when no
+stick satisfies the precondition it says so, and why, and does not try.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("problem", help="a built-in problem (stick-tube)")
+    parser.add_argument(
+        "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
+    )
+    parser.add_argument("--seed", type=int, default=1, help="the instance to solve")
+    parser.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
+    parser.add_argument("--video", metavar="FILE.mp4", help="record the run")
+    parser.add_argument("--json", action="store_true", help="print a JSON summary")
+    parser.add_argument("--quiet", action="store_true", help="no progress messages")
+
+
+def run(args: argparse.Namespace) -> int:
+    from toolwise.agent.knowledge import KnowledgeBase
+    from toolwise.agent.solve import solve
+
+    kb = KnowledgeBase.load(args.knowledge)
+
+    def say(text: str) -> None:
+        if not (args.quiet or args.json):
+            print(text, file=sys.stderr, flush=True)
+
+    scene = None
+    if args.scene:
+        from toolwise.problems import make_scene
+
+        scene = make_scene(args.scene)
+    result = solve(kb, args.problem, args.seed, video=args.video, scene=scene, progress=say)
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        for t in result.tools:
+            print(f"{t.tool}: {t.why}" + (f" (margin {t.margin:.2f})" if t.satisfies else ""))
+        if result.success:
+            print(f"solved with {result.tried[-1]}: {', '.join(result.plan)}")
+            print(f"{result.sim_time_s:.1f} s simulated, {result.repairs} repairs")
+    if not result.success:
+        print(f"toolwise solve: {result.answer}: {result.reason}", file=sys.stderr)
+        return 1
+    return 0

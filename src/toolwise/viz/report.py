@@ -1,0 +1,173 @@
+"""The learning report: a Markdown page from a finished ``toolwise learn`` run.
+
+It reads the same summary ``learn --json`` prints, and the pictures already
+made, and writes ``report.md`` beside them: the explanation, the tool
+primitives, the experiments with their outcomes, the learned clause and
+action, the learning curve, the videos' frames, and the timings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+
+def write_report(
+    out_dir: str | Path, summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]
+) -> Path:
+    """Write ``report.md`` in ``out_dir``; ``pictures`` maps a section to image file names."""
+    out = Path(out_dir)
+    lines: list[str] = [f"# What the robot learned: {summary['problem']}", ""]
+    lines += [
+        f"Seed {summary['seed']}, experiments chosen {summary['strategy']}ly, "
+        f"{summary['n_experiments']} experiments, {summary['timings']['total_s']:.0f} s in all.",
+        "",
+    ]
+    lines += _demonstration(summary, pictures)
+    lines += _primitives(summary, pictures)
+    lines += _experiments(summary, pictures)
+    lines += _learned(summary, pictures)
+    lines += _solving(summary, pictures)
+    lines += ["## Timings", "", "| stage | wall time (s) |", "| --- | ---: |"]
+    for key, value in summary["timings"].items():
+        lines.append(f"| {key.removesuffix('_s').replace('_', ' ')} | {value:.1f} |")
+    lines.append("")
+    path = out / "report.md"
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
+
+
+def _images(names: Sequence[str], alt: str) -> list[str]:
+    return [" ".join(f"![{alt}]({n})" for n in names), ""] if names else []
+
+
+def _demonstration(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    lines = ["## The demonstration and its explanation", ""]
+    if summary.get("videos", {}).get("demonstration"):
+        lines += [
+            f"The rival, on video: [{summary['videos']['demonstration']}]"
+            f"({summary['videos']['demonstration']}).",
+            "",
+        ]
+    lines += _images(pictures.get("demonstration", ()), "the rival")
+    lines += ["The robot explained what it saw with its own actions:", ""]
+    lines += ["| from (s) | to (s) | step | effects | tool |", "| ---: | ---: | --- | --- | --- |"]
+    for step in summary["explanation"]:
+        effects = ", ".join(step.get("effects", [])) or ""
+        lines.append(
+            f"| {step['t_start']:.1f} | {step['t_end']:.1f} | `{step['name']}` | {effects} | "
+            f"{step.get('tool') or ''} |"
+        )
+    lines += ["", "The novel behaviour's effects are what the tool must achieve.", ""]
+    return lines
+
+
+def _primitives(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    lines = [
+        "## How the tool moves the object",
+        "",
+        "Tool primitives from the contact experiments: each is one robot primitive at one "
+        "contact (face, offset along it, angle of the tool), with the mean displacement of "
+        "the object in the contact frame (x into the face) and its spread.",
+        "",
+        "| name | primitive | face | offset (m) | angle (rad) | object dx (m) | dy (m) "
+        "| dyaw (rad) | spread (m) | trials |",
+        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for p in summary["primitives"]:
+        c, o, s = p["contact"], p["object"], p["spread"]
+        spread = (s["dx_m"] ** 2 + s["dy_m"] ** 2) ** 0.5
+        lines.append(
+            f"| {p['name']} | {p['primitive']} | {c['face']} | {c['offset_m']:.3f} | "
+            f"{c['angle_rad']:.2f} | {o['dx_m']:.3f} | {o['dy_m']:.3f} | {o['dtheta_rad']:.3f} | "
+            f"{spread:.3f} | {p['trials']} |"
+        )
+    lines.append("")
+    lines += _images(pictures.get("primitives", ()), "tool primitives")
+    return lines
+
+
+def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    lines = [
+        "## Experiments",
+        "",
+        "Each row is one attempt with other objects, on an instance the robot set up. "
+        "*Split* is how evenly the hypotheses disagreed on it when it was chosen.",
+        "",
+        "| # | tool: length, width (m), colour | tube: length, width (m) | outcome | reason "
+        "| split | picture |",
+        "| ---: | --- | --- | --- | --- | ---: | --- |",
+    ]
+    for k, e in enumerate(summary["experiments"], 1):
+        attrs = e["attributes"]
+        tool: dict[str, Any] = attrs.get("stick") or next(iter(attrs.values()), {})
+        tube: dict[str, Any] = attrs.get("tube", {})
+        picture = f"![]({e['frame']})" if e.get("frame") else ""
+        lines.append(
+            f"| {k} | {tool.get('name', '')}: {tool.get('length', 0):.3f}, "
+            f"{tool.get('width', 0):.3f}, {tool.get('colour', '')} | "
+            f"{tube.get('name', '')}: {tube.get('length', 0):.3f}, {tube.get('width', 0):.3f} | "
+            f"{'worked' if e['label'] else 'failed'} | {e['reason']} | "
+            f"{e.get('disagreement', 0):.2f} | {picture} |"
+        )
+    lines.append("")
+    lines += _images(pictures.get("curve", ()), "learning curve")
+    if pictures.get("curve"):
+        lines += [
+            "The curve is graded against the problem's ground truth on held-out candidates; "
+            "the robot never saw it.",
+            "",
+        ]
+    return lines
+
+
+def _learned(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    lines = ["## What was learned", ""]
+    actions = summary["novel_actions"]
+    if not actions:
+        return [
+            *lines,
+            "No clause separated the experiments that worked from those that did not.",
+            "",
+        ]
+    for action in actions:
+        lines += ["The clause:", "", "```prolog", *[f"{c}." for c in action["clause"]], "```", ""]
+        lines += [
+            f"The new action, `{action['name']}`:",
+            "",
+            "```",
+            f"{action['name']}({', '.join(action['parameters'])})",
+            f"  PRE: {', '.join(action['precondition'])}",
+            f"  EFF: {', '.join(action['effects'])}",
+            "```",
+            "",
+            "In PDDL (all of it is in `domain.pddl`):",
+            "",
+            "```pddl",
+            action["pddl"],
+            "```",
+            "",
+        ]
+    return lines
+
+
+def _solving(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    solved = summary.get("solved", [])
+    if not solved and not pictures.get("learned"):
+        return []
+    lines = ["## Using it on new instances", ""]
+    if summary.get("videos", {}).get("learned"):
+        lines += [
+            f"The robot using what it learned: [{summary['videos']['learned']}]"
+            f"({summary['videos']['learned']}).",
+            "",
+        ]
+    lines += _images(pictures.get("learned", ()), "the learned behaviour")
+    if solved:
+        lines += ["| instance | answer | tool | plan |", "| ---: | --- | --- | --- |"]
+        for s in solved:
+            tool = s["tried"][-1] if s["tried"] else ""
+            lines.append(f"| {s['seed']} | {s['answer']} | {tool} | {', '.join(s['plan'])} |")
+        lines.append("")
+    return lines

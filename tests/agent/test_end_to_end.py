@@ -1,0 +1,90 @@
+"""The agent end to end, as a user runs it: learn from one demonstration, then solve."""
+
+import json
+
+import pytest
+
+from tests.test_cli import toolwise
+
+
+@pytest.fixture(scope="module")
+def learned(tmp_path_factory):
+    out = tmp_path_factory.mktemp("learned")
+    done = toolwise("learn", "stick-tube", "--seed", "0", "--out", str(out), "--no-video", "--json")
+    assert done.returncode == 0, done.stderr
+    return out, json.loads(done.stdout)
+
+
+@pytest.mark.slow
+def test_learn_writes_the_knowledge_the_domain_and_the_report(learned):
+    out, summary = learned
+    for name in ("knowledge.json", "domain.pddl", "report.md", "learning_curve.png"):
+        assert (out / name).exists(), name
+    (action,) = summary["novel_actions"]
+    assert "length(Stick) > length(Tube)" in action["precondition"]
+    assert "width(Stick) < width(Tube)" in action["precondition"]
+    assert action["effects"] == ["not in(Box,Tube)"]
+    assert summary["n_experiments"] <= 10
+    assert set(summary["timings"]) >= {
+        "observe_s",
+        "explain_s",
+        "learn_manipulation_s",
+        "experiment_s",
+        "generalise_s",
+        "incorporate_s",
+        "total_s",
+    }
+    assert action["name"] in (out / "domain.pddl").read_text()
+    report = (out / "report.md").read_text()
+    assert "## Experiments" in report and "stick_out_of_tube" in report
+
+
+@pytest.mark.slow
+def test_solve_uses_the_learned_action_on_a_new_instance(learned):
+    out, _ = learned
+    done = toolwise(
+        "solve", "stick-tube", "--knowledge", str(out / "knowledge.json"), "--seed", "2", "--json"
+    )
+    result = json.loads(done.stdout)
+    assert done.returncode == 0, result["reason"]
+    assert result["answer"] == "solved"
+    assert any(step.startswith("stick_out_of_tube(") for step in result["executed"])
+    assert result["plan"][-1] == "pickup(reward)"
+
+
+@pytest.mark.slow
+def test_solve_says_when_no_stick_will_do(learned, tmp_path):
+    out, _ = learned
+    spec = tmp_path / "short.toml"
+    spec.write_text(
+        "[robot]\nx = 0.0\ny = 0.0\n"
+        '[[objects]]\nname = "tube1"\nkind = "tube"\nx = 1.6\ny = 0.0\nyaw = 1.5708\n'
+        "length = 0.6\nwidth = 0.1\nheight = 0.08\n"
+        '[[objects]]\nname = "reward"\nkind = "box"\nx = 1.6\ny = 0.0\n'
+        "length = 0.06\nwidth = 0.06\nheight = 0.06\n"
+        '[[objects]]\nname = "stick1"\nkind = "stick"\nx = 0.6\ny = 1.0\n'
+        "length = 0.3\nwidth = 0.03\nheight = 0.03\n"
+    )
+    done = toolwise(
+        "solve",
+        "stick-tube",
+        "--knowledge",
+        str(out / "knowledge.json"),
+        "--scene",
+        str(spec),
+        "--json",
+    )
+    result = json.loads(done.stdout)
+    assert done.returncode == 1
+    assert result["answer"] == "no suitable tool"
+    assert "length(stick1) > length(tube1) is false" in result["reason"]
+    assert result["executed"] == []
+
+
+def test_a_corrupt_knowledge_file_is_a_one_line_error(tmp_path):
+    bad = tmp_path / "knowledge.json"
+    bad.write_text('{"format": "something-else"}')
+    done = toolwise("solve", "stick-tube", "--knowledge", str(bad))
+    assert done.returncode == 2
+    assert "not a toolwise knowledge file" in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1

@@ -1,0 +1,86 @@
+"""The knowledge base: versioned, atomic, validated, incremental."""
+
+import json
+
+import pytest
+
+from tests.generaliser.test_model import STICK_BEHAVIOUR
+from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
+from toolwise.core.errors import KnowledgeError
+from toolwise.generaliser.ilp import learn
+from toolwise.generaliser.model import learned_actions
+from toolwise.problems import apriori_domain
+from toolwise.problems.concepts import make_examples
+
+
+@pytest.fixture(scope="module")
+def kb():
+    examples = make_examples("stick-tube", 32, seed=1)
+    theory = learn(examples)
+    (model,) = learned_actions("stick_out_of_tube", STICK_BEHAVIOUR, theory)
+    kb = KnowledgeBase({"stick-tube": apriori_domain("stick-tube")})
+    clauses = tuple(str(c.clause) for c in theory.clauses)
+    kb.add(
+        LearnedAction(model, "stick-tube", "Stick", "Box", clauses),
+        Concept(model.name, theory, examples),
+    )
+    return kb
+
+
+def test_round_trip(tmp_path, kb):
+    path = tmp_path / "k" / "knowledge.json"
+    kb.save(path)
+    again = KnowledgeBase.load(path)
+    assert again.domain("stick-tube") == kb.domain("stick-tube")
+    assert again.learned[0].tool_parameter == "Stick"
+    assert str(again.concepts[0].theory) == str(kb.concepts[0].theory)
+    assert len(again.concepts[0].examples.examples) == 32
+    assert not list(path.parent.glob(".*"))  # the temporary file is gone
+
+
+def test_learned_action_is_in_the_saved_domain(tmp_path, kb):
+    path = tmp_path / "knowledge.json"
+    kb.save(path)
+    data = json.loads(path.read_text())
+    assert "stick_out_of_tube" in data["domains"]["stick-tube"]
+    assert "stick_out_of_tube" not in data["apriori"]["stick-tube"]
+
+
+def test_a_second_problem_adds_to_the_same_knowledge(tmp_path, kb):
+    kb.apriori.setdefault("ramp", apriori_domain("ramp"))
+    path = tmp_path / "knowledge.json"
+    kb.save(path)
+    again = KnowledgeBase.load(path)
+    assert again.problems == ["stick-tube", "ramp"]
+    assert "stick_out_of_tube" not in {a.name for a in again.domain("ramp").actions}
+    del kb.apriori["ramp"]
+
+
+@pytest.mark.parametrize(
+    "mutate, message",
+    [
+        (lambda d: d.update(format="other"), "not a toolwise knowledge file"),
+        (lambda d: d.update(version=99), "version 99"),
+        (lambda d: d.pop("apriori"), "no actions"),
+        (lambda d: d["learned_actions"][0].update(name="nope"), "not in its domain"),
+        (lambda d: d["learned_actions"][0].update(tool_parameter="X"), "no parameter"),
+        (lambda d: d.update(concepts=[{"action": "a"}]), "do not check out"),
+        (lambda d: d["domains"].update({"stick-tube": "(define"}), "do not check out"),
+    ],
+)
+def test_corrupt_or_foreign_files_are_clear_errors(tmp_path, kb, mutate, message):
+    data = kb.to_json()
+    mutate(data)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(KnowledgeError, match=message):
+        KnowledgeBase.load(path)
+
+
+def test_not_json_and_missing_files(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    with pytest.raises(KnowledgeError, match="not a knowledge file"):
+        KnowledgeBase.load(bad)
+    with pytest.raises(KnowledgeError, match="no such knowledge file"):
+        KnowledgeBase.load(tmp_path / "none.json")
