@@ -183,7 +183,7 @@ class Agent:
             trials.candidates(),
             trials,
             chosen,
-            known=[demonstrated_example(setting)],
+            known=[demonstrated_example(setting, trials.pool)],
             target=TARGET,
             on_record=report,
         )

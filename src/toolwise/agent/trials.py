@@ -4,8 +4,8 @@ The Generaliser chooses which candidate to try; this module makes a
 candidate real. A candidate is one object per role of the novel behaviour
 that the problem offers to vary (the stick and the tube), the other objects
 kept as in the demonstration (the reward). It is described to the
-Generaliser by facts: a role fact per object (``stick(x3,x3_stick)``) and the
-object's attributes as perceived (``length(x3_stick,0.62)``,
+Generaliser by facts about the varied objects: a role fact per object
+(``stick(x3,x3_stick)``) and the object's attributes as perceived (``length(x3_stick,0.62)``,
 ``colour(x3_stick,red)``). To run it, the problem sets up an instance with
 those objects under the demonstration's names, and the robot attempts the
 behaviour's effects with the tool: success is a positive example, failure a
@@ -72,9 +72,13 @@ def facts_of(
     return tuple(facts)
 
 
-def demonstrated_example(setting: Setting) -> Example:
-    """The rival's own tool on its own instance: it worked, so a positive example."""
-    objects = {name: setting.scene.object(name) for name in setting.roles}
+def demonstrated_example(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> Example:
+    """The rival's own tool on its own instance: it worked, so a positive example.
+
+    Like every candidate, it describes the objects of the roles that are varied:
+    what stays the same in every experiment (the reward) can tell nothing apart.
+    """
+    objects = {n: setting.scene.object(n) for n, role in setting.roles.items() if role in pool}
     return Example("demo", 1, facts_of("demo", objects, setting.roles))
 
 
@@ -82,8 +86,7 @@ def candidates(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> li
     """Every combination of offered objects, one per varied role, as candidates."""
     out = []
     for ident, chosen in _combinations(setting, pool):
-        objects = {name: setting.scene.object(name) for name in setting.roles}
-        objects.update(chosen)
+        objects = dict(chosen)  # the varied roles only, as for the demonstration
         about = {
             setting.roles[n]: {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
             for n, spec in chosen.items()
@@ -170,7 +173,7 @@ def _picture(sim: Simulator, path: Path) -> str | None:
         path.parent.mkdir(parents=True, exist_ok=True)
         with FrameRenderer(sim, Camera.TOP, 320, 240) as renderer:
             write_png(renderer.frame(), path)
-        return path.name
+        return f"{path.parent.name}/{path.name}"  # relative to the folder the report is in
     except ToolwiseError:
         return None
 

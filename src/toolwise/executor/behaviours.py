@@ -26,7 +26,7 @@ from toolwise.core.logic import Atom, Var
 from toolwise.core.syntax import parse_atom, parse_conditions
 from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
-from toolwise.motion.geometry import Workspace
+from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
 from toolwise.perception.predicates import PREDICATES, View
@@ -143,7 +143,14 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
         space = workspace(ctx.scene, state, ignore, holding_footprint(ctx.scene, state))
         if not space.clearance_ok(*pose):
             low = [r.name for r in space.obstacles if _is_low(ctx.scene, r.name)]
-            if not (_escape(ctx, space, pose) or _escape(ctx, space.without(low), pose)):
+            # Last, the body as it is (each finger its own disc), when nothing is held:
+            # the front disc of the usual footprint can read a robot as stuck that is not.
+            fingers = space if state.gripper.held else space.with_footprint(FINGER_FOOTPRINT)
+            if not (
+                _escape(ctx, space, pose)
+                or _escape(ctx, space.without(low), pose)
+                or _escape(ctx, fingers.without(low), pose)
+            ):
                 return Outcome(False, "boxed in: no primitive leads to a free pose", replans)
             escapes += 1
             if escapes > cfg.max_escapes:
@@ -318,6 +325,9 @@ def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
     )
 
 
+Choice = tuple[Pose, Pose, Workspace, tuple[str, ...]]  # grasp, pre-grasp, space, ignored
+
+
 def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     """Reach a grasp pose of ``obj``: RRT to a pre-grasp pose, then straight in.
 
@@ -334,13 +344,22 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     low = [r.name for r in full.obstacles if _is_low(ctx.scene, r.name)]
     poses = grasp_poses(ctx, obj)
     lows = tuple(sorted({n.split("#")[0] for n in low}))
-    choices: list[tuple[Pose, Pose, Workspace, tuple[str, ...]]] = [
-        (grasp, back, space, ignore)
-        for space, ignore in ((full, ()), (full.without(low), lows))
-        for grasp in poses[:2]
-        for back in _pre_grasps(grasp)
-        if space.clearance_ok(*back)
-    ][:2]
+
+    def free(space: Workspace, ignore: tuple[str, ...], grasps: list[Pose]) -> list[Choice]:
+        return [
+            (g, b, space, ignore) for g in grasps for b in _pre_grasps(g) if space.clearance_ok(*b)
+        ]
+
+    over_low = full.without(low)
+    # The two nearest grasp poses, from free pre-grasp poses; then one that only
+    # low things are in the way of (a stick just dropped under the robot); then the
+    # nearest grasp pose where the robot would be clear of all but low things (a box
+    # just out of a tube's mouth is taken from the far side).
+    nearest = free(full, (), poses[:2]) + free(over_low, lows, poses[:2])
+    choices = nearest[:2] + [c for c in nearest[2:] if c[2] is over_low][:1]
+    around = workspace(ctx.scene, state, ignore=(obj,), footprint=FINGER_FOOTPRINT)
+    clear = [g for g in poses if around.without(low).clearance_ok(*g)][:1]
+    choices += [c for c in free(over_low, lows, clear)[:1] if c[0] not in {d[0] for d in choices}]
     first %= max(len(choices), 1)
     for grasp, back, _, ignore in choices[first:] + choices[:first]:
         # Plan to the position only: the controller turns and aligns the last

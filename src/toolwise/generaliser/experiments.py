@@ -11,15 +11,14 @@ The choice is made with a committee, in the spirit of a version space:
 * the **most specific** hypothesis is the bottom clause of a positive,
   generalised to cover every positive so far: the checks and relations true
   of all of them, and each number kept within the range they span;
-* the **most general** hypotheses are what the ILP learner finds from the
-  examples so far, with several seeds (until there is a negative, the most
-  general hypothesis is "everything").
+* the **general** hypotheses are the conjunctions of up to three of its
+  tests that reject every negative so far: the short clauses the ILP learner
+  could still settle on.
 
 The next experiment is the candidate on which the committee's votes are
-most evenly split; among equals, the one that breaks fewest of the most
-specific hypothesis's tests (a near miss, which tells most about which test
-matters). Experiments stop when the committee agrees on every candidate left,
-or when the budget is spent. ``strategy="random"`` picks uniformly instead,
+most evenly split (among equals, a seeded random one). Experiments stop
+when the committee agrees on every candidate left, or when the budget is
+spent. ``strategy="random"`` picks uniformly instead,
 as a baseline.
 """
 
@@ -245,10 +244,10 @@ def _most_informative(
 ) -> tuple[int, float]:
     """Index of the candidate the hypotheses split most on, and how split (0 to 0.5).
 
-    The hypotheses are the shortest conjunctions of the most specific
-    clause's tests that reject every negative so far (those of the least
-    size that has any, and of one more), as the ILP learner's length bias
-    prefers. Before there is a positive, every candidate is as good.
+    The hypotheses are the conjunctions of at most ``max_size`` of the most
+    specific clause's tests that reject every negative so far: the short
+    clauses the ILP learner could still choose. Before there is a positive,
+    every candidate is as good.
     """
     positives = [e for e in examples if e.label == 1]
     if not positives:
@@ -279,12 +278,7 @@ def _hypotheses(
             if on_negatives.shape[1] and np.all(on_negatives[rows], axis=0).any():
                 continue  # it accepts a negative
             level.append(np.all(on_left[rows], axis=0))
-        if level:
-            found.extend(level)
-            if len(found) > len(level):
-                break  # the least size with hypotheses, and one more
-        elif found:
-            break
+        found.extend(level)
     return np.asarray(found) if found else None
 
 
