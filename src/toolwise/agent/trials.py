@@ -166,12 +166,12 @@ class Trials:
 
 
 def _picture(sim: Simulator, path: Path) -> str | None:
-    """A top-down picture of the end of a trial, or None where nothing can render."""
+    """A picture of the end of a trial, or None where nothing can render."""
     try:
         from toolwise.world.render import Camera, FrameRenderer, write_png
 
         path.parent.mkdir(parents=True, exist_ok=True)
-        with FrameRenderer(sim, Camera.TOP, 320, 240) as renderer:
+        with FrameRenderer(sim, Camera.PERSPECTIVE, 400, 300) as renderer:
             write_png(renderer.frame(), path)
         return f"{path.parent.name}/{path.name}"  # relative to the folder the report is in
     except ToolwiseError:
