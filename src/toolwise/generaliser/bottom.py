@@ -24,10 +24,21 @@ look-ahead).
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import Enum
 
-from toolwise.core.logic import Atom, CompOp, Const, Value, Var
+from toolwise.core.logic import (
+    Atom,
+    Clause,
+    Comparison,
+    CompOp,
+    Condition,
+    Const,
+    Literal,
+    Value,
+    Var,
+)
 from toolwise.generaliser.examples import Example
 from toolwise.generaliser.modes import Mode
 
@@ -73,6 +84,34 @@ class Bottom:
     tests: tuple[Test, ...]
     kind_of: dict[Var, str]  # numeric variables and their kinds
     value_in_seed: dict[Var, Value]
+
+    def condition(
+        self, index: int, constant: float | None = None, op: CompOp | None = None
+    ) -> Condition:
+        """Test ``index`` as a condition; a threshold needs its ``constant`` (and may
+        take another ``op``, as a range does)."""
+        test = self.tests[index]
+        if test.kind is TestKind.FACT:
+            assert test.atom is not None
+            return Literal(test.atom)
+        assert test.op is not None and test.left is not None
+        if test.kind is TestKind.RELATION:
+            assert test.right is not None
+            return Comparison(test.op, test.left, test.right)
+        assert constant is not None
+        return Comparison(op or test.op, test.left, Const(constant))
+
+    def clause(self, conditions: Sequence[tuple[int, Condition]]) -> Clause:
+        """The clause of ``(test index, condition)`` pairs: each condition after the
+        generators its test needs that are not in the body yet."""
+        body: list[Condition] = []
+        emitted: set[int] = set()
+        for index, cond in conditions:
+            support = self.tests[index].support
+            body.extend(Literal(self.generators[g].atom) for g in sorted(support - emitted))
+            emitted |= support
+            body.append(cond)
+        return Clause(Atom(self.target, (self.head_var,)), tuple(body))
 
 
 def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int = DEPTH) -> Bottom:

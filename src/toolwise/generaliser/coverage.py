@@ -53,8 +53,11 @@ class Table:
         rows: Bool = np.all(self.matched[:, sorted(generators)], axis=1)
         return rows
 
-    def test_rows(self, index: int, threshold: float | None = None) -> Bool:
-        """Rows in which test ``index`` holds (a threshold test needs its constant)."""
+    def test_rows(
+        self, index: int, threshold: float | None = None, op: CompOp | None = None
+    ) -> Bool:
+        """Rows in which test ``index`` holds (a threshold test needs its constant, and
+        may take another ``op``, as the ends of a range do)."""
         test = self.bottom.tests[index]
         if test.kind is TestKind.FACT:
             return self.facts[index]
@@ -67,7 +70,7 @@ class Table:
             assert threshold is not None
             right = np.full_like(left, threshold)
         with np.errstate(invalid="ignore"):
-            return _compare(test.op, left, right)
+            return _compare(op or test.op, left, right)
 
     def covered(self, rows: Bool) -> Bool:
         """Examples with at least one of ``rows``."""

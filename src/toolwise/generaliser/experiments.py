@@ -33,7 +33,7 @@ import numpy as np
 import numpy.typing as npt
 
 from toolwise.core.errors import InputError
-from toolwise.core.logic import Atom, Clause, Comparison, CompOp, Condition, Const, Literal
+from toolwise.core.logic import CompOp
 from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
 from toolwise.generaliser.coverage import build_table
 from toolwise.generaliser.examples import Example, ExampleSet, Fact
@@ -156,13 +156,8 @@ def experiment(
 def most_specific(positives: Sequence[Example], target: str = "useful") -> Theory:
     """The most specific clause covering every positive: shared tests, numbers in range."""
     boundary = _Boundary.of(positives, target)
-    body: list[Condition] = []
-    emitted: set[int] = set()
-    for support, cond in boundary.conditions():
-        body.extend(Literal(boundary.bottom.generators[g].atom) for g in sorted(support - emitted))
-        emitted |= support
-        body.append(cond)
-    clause = Clause(Atom(target, (boundary.bottom.head_var,)), tuple(body))
+    bottom = boundary.bottom
+    clause = bottom.clause([(i, bottom.condition(i, c, op)) for i, op, c in boundary.tests])
     return Theory(target, (LearnedClause(clause, len(positives), 0, boundary.bottom.seed),))
 
 
@@ -200,21 +195,6 @@ class _Boundary:
                 tests.append((test.index, None, None))
         return cls(bottom, tests)
 
-    def conditions(self) -> list[tuple[frozenset[int], Condition]]:
-        out: list[tuple[frozenset[int], Condition]] = []
-        for index, op, constant in self.tests:
-            test = self.bottom.tests[index]
-            if op is not None:
-                assert test.left is not None and constant is not None
-                out.append((test.support, Comparison(op, test.left, Const(constant))))
-            elif test.kind is TestKind.FACT:
-                assert test.atom is not None
-                out.append((test.support, Literal(test.atom)))
-            else:
-                assert test.op is not None and test.left is not None and test.right is not None
-                out.append((test.support, Comparison(test.op, test.left, test.right)))
-        return out
-
     def holds(self, examples: Sequence[Example]) -> npt.NDArray[np.bool_]:
         """Tests x examples: whether each test holds of each example."""
         out = np.zeros((len(self.tests), len(examples)), dtype=bool)
@@ -223,14 +203,7 @@ class _Boundary:
         table = build_table(self.bottom, examples)
         for k, (index, op, constant) in enumerate(self.tests):
             test = self.bottom.tests[index]
-            rows = table.rows_for(test.support)
-            if op is None:
-                rows = rows & table.test_rows(index)
-            else:
-                assert test.left is not None and constant is not None
-                with np.errstate(invalid="ignore"):
-                    values = table.numbers[test.left]
-                    rows = rows & (values >= constant if op is CompOp.GE else values <= constant)
+            rows = table.rows_for(test.support) & table.test_rows(index, constant, op)
             out[k] = table.covered(rows)
         return out
 

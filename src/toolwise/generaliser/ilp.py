@@ -33,12 +33,8 @@ from typing import Any
 import numpy as np
 
 from toolwise.core.logic import (
-    Atom,
     Clause,
-    Comparison,
-    Condition,
     Const,
-    Literal,
     Substitution,
     Var,
     match,
@@ -290,19 +286,6 @@ def _acceptable(c: _Candidate, config: ILPConfig) -> bool:
 
 def _clause(bottom: Bottom, found: _Candidate) -> Clause:
     """The clause's body: each test after the generators it needs, in bottom order."""
-    body: list[Condition] = []
-    emitted: set[int] = set()
-    for index, threshold in sorted(found.tests):
-        test = bottom.tests[index]
-        for g in sorted(test.support - emitted):
-            body.append(Literal(bottom.generators[g].atom))
-        emitted |= test.support
-        if test.kind is TestKind.FACT:
-            assert test.atom is not None
-            body.append(Literal(test.atom))
-        else:
-            assert test.op is not None and test.left is not None
-            right = test.right if test.kind is TestKind.RELATION else Const(threshold or 0.0)
-            assert right is not None
-            body.append(Comparison(test.op, test.left, right))
-    return Clause(Atom(bottom.target, (bottom.head_var,)), tuple(body))
+    return bottom.clause(
+        [(i, bottom.condition(i, threshold)) for i, threshold in sorted(found.tests)]
+    )
