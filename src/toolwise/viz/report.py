@@ -42,15 +42,18 @@ def _images(names: Sequence[str], alt: str) -> list[str]:
     return [" ".join(f"![{alt}]({n})" for n in names), ""] if names else []
 
 
+def _video(
+    summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]], key: str, lead: str, alt: str
+) -> list[str]:
+    """A link to the video ``key``, if there is one, and its frames."""
+    video = summary.get("videos", {}).get(key)
+    lines = [f"{lead}: [{video}]({video}).", ""] if video else []
+    return lines + _images(pictures.get(key, ()), alt)
+
+
 def _demonstration(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
     lines = ["## The demonstration and its explanation", ""]
-    if summary.get("videos", {}).get("demonstration"):
-        lines += [
-            f"The rival, on video: [{summary['videos']['demonstration']}]"
-            f"({summary['videos']['demonstration']}).",
-            "",
-        ]
-    lines += _images(pictures.get("demonstration", ()), "the rival")
+    lines += _video(summary, pictures, "demonstration", "The rival, on video", "the rival")
     lines += ["The robot explained what it saw with its own actions:", ""]
     lines += ["| from (s) | to (s) | step | effects | tool |", "| ---: | ---: | --- | --- | --- |"]
     for step in summary["explanation"]:
@@ -157,13 +160,9 @@ def _solving(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) 
     if not solved and not pictures.get("learned"):
         return []
     lines = ["## Using it on new instances", ""]
-    if summary.get("videos", {}).get("learned"):
-        lines += [
-            f"The robot using what it learned: [{summary['videos']['learned']}]"
-            f"({summary['videos']['learned']}).",
-            "",
-        ]
-    lines += _images(pictures.get("learned", ()), "the learned behaviour")
+    lines += _video(
+        summary, pictures, "learned", "The robot using what it learned", "the learned behaviour"
+    )
     if solved:
         lines += ["| instance | answer | tool | plan |", "| ---: | --- | --- | --- |"]
         for s in solved:
