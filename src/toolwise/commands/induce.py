@@ -63,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
         "time_s": theory.time_s,
         "predictions": predictions,
     }
-    if test is not None and _all_labelled(args.test):
+    if test is not None and test.labelled:
         summary["test_accuracy"] = theory.accuracy(test.examples)
     if args.json:
         print(json.dumps(summary))
@@ -84,9 +84,3 @@ def run(args: argparse.Namespace) -> int:
         print(f"toolwise induce: no clause for {theory.target} fits the examples", file=sys.stderr)
         return 1
     return 0
-
-
-def _all_labelled(path: str) -> bool:
-    with open(path, encoding="utf-8") as fh:
-        data = json.load(fh)
-    return all(isinstance(e, dict) and "label" in e for e in data.get("examples", []))

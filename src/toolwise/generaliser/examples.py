@@ -55,6 +55,7 @@ class ExampleSet:
     target: str
     examples: tuple[Example, ...]
     modes: Mapping[str, Sequence[str]] | None = None
+    labelled: bool = True  # every example came with its label
 
     @property
     def positives(self) -> tuple[Example, ...]:
@@ -129,7 +130,8 @@ def parse_examples(data: Any, *, source: str = "examples", labelled: bool = True
         )
     ):
         raise InputError(f"{source}: 'modes' maps predicates to lists like ['+object', '-number']")
-    return ExampleSet(target, examples, modes)
+    every = all(isinstance(e, dict) and "label" in e for e in raw)
+    return ExampleSet(target, examples, modes, every)
 
 
 def check_arities(examples: Iterable[Example], source: str) -> None:
