@@ -21,8 +21,6 @@ half-loaded agent.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -31,13 +29,11 @@ from toolwise.core.errors import KnowledgeError, ToolwiseError
 from toolwise.generaliser.examples import ExampleSet, parse_examples
 from toolwise.generaliser.ilp import Theory
 from toolwise.generaliser.model import incorporate
+from toolwise.manipulation.knowledge import FORMAT, VERSION, write_atomically
 from toolwise.strips.domain import Domain
 from toolwise.strips.model import ActionModel
 from toolwise.strips.pddl_read import read_domain
 from toolwise.strips.pddl_write import domain_to_pddl
-
-FORMAT = "toolwise-knowledge"
-VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -120,17 +116,7 @@ class KnowledgeBase:
 
     def save(self, path: str | Path) -> None:
         """Write atomically: a temporary file in the same folder, then a rename."""
-        target = Path(path)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        text = json.dumps(self.to_json(), indent=1)
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                fh.write(text)
-            os.replace(tmp, target)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        write_atomically(path, json.dumps(self.to_json(), indent=1))
 
     @classmethod
     def load(cls, path: str | Path) -> KnowledgeBase:

@@ -15,6 +15,8 @@ sizes of the tool and the object.
 from __future__ import annotations
 
 import json
+import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -82,9 +84,21 @@ def save_primitives(
     data["tool_primitives"] = with_primitives(
         data.get("tool_primitives", []), tool, obj, primitives
     )
-    tmp = target.with_name(f".{target.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=1))
-    tmp.replace(target)
+    write_atomically(target, json.dumps(data, indent=1))
+
+
+def write_atomically(path: str | Path, text: str) -> None:
+    """Write a knowledge file whole or not at all: a temporary file beside it, then a rename."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def _read(path: str | Path) -> dict[str, Any]:
