@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
+from toolwise.agent.trials import attempt_with
 from toolwise.core.errors import KnowledgeError
 from toolwise.core.logic import (
     Comparison,
@@ -40,8 +41,6 @@ from toolwise.executor.behaviours import Context, Outcome, drop
 from toolwise.executor.calibration import default_primitives
 from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
-from toolwise.manipulation.attempt import attempt
-from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.perception.abstract import abstract_state
 from toolwise.problems import get_problem, make_scene
 from toolwise.strips.domain import Domain, Problem
@@ -252,13 +251,7 @@ def _tool_behaviour(
         theta = {Var(k): Const(v) for k, v in bound.items()}
         effects = tuple(Literal(substitute_atom(a, theta), False) for a in action.model.delete)
         effects += tuple(Literal(substitute_atom(a, theta)) for a in action.model.add)
-        tool_spec, obj_spec = ctx.scene.object(tool), ctx.scene.object(obj)
-        known = find_primitives(knowledge.tool_primitives, tool_spec, obj_spec)
-        result = attempt(ctx, tool, obj, effects, known, seed=seed)
-        if known is None and result.primitives:
-            knowledge.tool_primitives = with_primitives(
-                knowledge.tool_primitives, tool_spec, obj_spec, result.primitives
-            )
+        result = attempt_with(ctx, knowledge.tool_primitives, tool, obj, effects, seed)
         return Outcome(result.success, result.reason, replans=result.replans)
 
     return run

@@ -28,7 +28,7 @@ from toolwise.executor.behaviours import Context
 from toolwise.executor.calibration import default_primitives
 from toolwise.generaliser.examples import Example, Fact
 from toolwise.generaliser.experiments import Candidate, Outcome
-from toolwise.manipulation.attempt import attempt
+from toolwise.manipulation.attempt import AttemptResult, attempt
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.world.objects import ObjectSpec
 from toolwise.world.scene import SceneSpec
@@ -144,16 +144,15 @@ class Trials:
         scene = self.make_scene(chosen, seed)
         tool = scene.object(self.setting.tool)
         obj = scene.object(self.setting.obj)
-        known = find_primitives(self.primitives, tool, obj)
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
         try:
-            result = attempt(ctx, tool.name, obj.name, self.setting.effects, known, seed=seed)
+            result = attempt_with(
+                ctx, self.primitives, tool.name, obj.name, self.setting.effects, seed
+            )
             label, reason = int(result.success), result.reason
         except SimulationError as exc:
             return Outcome(0, f"the simulation diverged: {exc}", {"seed": seed})
-        if known is None and result.primitives:
-            self.primitives[:] = with_primitives(self.primitives, tool, obj, result.primitives)
         details: dict[str, Any] = {
             "seed": seed,
             "replans": result.replans,
@@ -163,6 +162,24 @@ class Trials:
         if self.frames is not None:
             details["frame"] = _picture(sim, self.frames / f"{candidate.id}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details)
+
+
+def attempt_with(
+    ctx: Context,
+    primitives: list[dict[str, Any]],
+    tool: str,
+    obj: str,
+    effects: tuple[Literal, ...],
+    seed: int,
+) -> AttemptResult:
+    """Attempt with the tool primitives known for these shapes among ``primitives``;
+    when there are none the attempt learns them, and they are added (in place)."""
+    tool_spec, obj_spec = ctx.scene.object(tool), ctx.scene.object(obj)
+    known = find_primitives(primitives, tool_spec, obj_spec)
+    result = attempt(ctx, tool, obj, effects, known, seed=seed)
+    if known is None and result.primitives:
+        primitives[:] = with_primitives(primitives, tool_spec, obj_spec, result.primitives)
+    return result
 
 
 def _picture(sim: Simulator, path: Path) -> str | None:
