@@ -210,7 +210,7 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
         learned.append(LearnedClause(_clause(bottom, found), found.p, found.n, bottom.seed))
         active &= ~found.covered
     theory = Theory(data.target, tuple(learned), time.perf_counter() - started)
-    return Theory(theory.target, theory.clauses, theory.time_s, theory.accuracy(examples))
+    return replace(theory, train_accuracy=theory.accuracy(examples))
 
 
 def _search(
