@@ -57,9 +57,7 @@ def make_scene(problem: str, seed: int = 0) -> SceneSpec:
         from toolwise.world.spec import load_scene
 
         return load_scene(problem)
-    get_problem(problem)
-    scene_module = importlib.import_module(PROBLEMS[problem] + ".scene")
-    return scene_module.make_scene(seed)  # type: ignore[no-any-return]
+    return _scene_module(problem, "make_scene")(seed)  # type: ignore[no-any-return]
 
 
 def experiment_pool(problem: str, seed: int = 0) -> dict[str, list[ObjectSpec]]:
