@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
-import sys
 from typing import Any
 
 UNSOLVABLE_EVERY = 5
@@ -123,5 +122,4 @@ def _bar(total: int):  # type: ignore[no-untyped-def]
         if done[0] >= total:
             progress.stop()
 
-    print("", end="", file=sys.stderr)
     return step
