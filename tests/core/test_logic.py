@@ -1,3 +1,5 @@
+import pytest
+
 from toolwise.core.logic import (
     EMPTY,
     Atom,
@@ -89,3 +91,27 @@ def test_substitute_atom_and_literal_text():
     lit = Literal(substitute_atom(Atom("in", (X, T)), {X: Const("reward")}), positive=False)
     assert str(lit) == "not in(reward,T)"
     assert str(Comparison(CompOp.GT, Var("Ls"), Var("Lt"))) == "Ls > Lt"
+
+
+def test_a_margin_shifts_the_right_side():
+    state = AbstractState(
+        [atom("stick(s1)"), atom("stick(s2)"), atom("tube(t1)")],
+        {
+            Func("length", (Const("s1"),)): 0.55,
+            Func("length", (Const("s2"),)): 0.7,
+            Func("length", (Const("t1"),)): 0.5,
+        },
+    )
+    longer = parse_conditions("stick(S), tube(T), length(S) > length(T) + 0.1")
+    assert [theta.walk(S) for theta in match(longer, state)] == [Const("s2")]
+    slack = parse_conditions("stick(S), tube(T), length(S) > length(T) - 0.1")
+    assert len(list(match(slack, state))) == 2
+
+
+def test_a_margin_is_a_finite_number_and_never_shifts_a_symbol():
+    with pytest.raises(ValueError):
+        Comparison(CompOp.GT, X, Y, float("inf"))
+    with pytest.raises(TypeError):
+        Comparison(CompOp.GT, X, Y, True)  # type: ignore[arg-type]
+    assert not Comparison(CompOp.EQ, X, Y, 0.1).holds_between("red", "red")
+    assert Comparison(CompOp.EQ, X, Y).holds_between("red", "red")

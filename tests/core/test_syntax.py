@@ -93,9 +93,40 @@ def test_every_comparison_round_trips(op, fname, var, number):
     assert parse_condition(str(comp)) == comp
 
 
+@given(
+    st.sampled_from([CompOp.GT, CompOp.LT, CompOp.GE, CompOp.LE]),
+    names,
+    variables,
+    variables,
+    st.floats(-5, 5),
+)
+def test_every_comparison_with_a_margin_round_trips(op, fname, left, right, margin):
+    comp = Comparison(op, Func(fname, (left,)), Func(fname, (right,)), margin)
+    assert parse_condition(str(comp)) == comp
+
+
+def test_margins_are_written_with_their_sign():
+    assert str(parse_condition("Ls > Lt+0.1")) == "Ls > Lt + 0.1"
+    assert str(parse_condition("Ws < Wt -0.02")) == "Ws < Wt - 0.02"
+    assert parse_condition("Ws < Wt - 0.02").offset == -0.02
+    assert parse_condition("Ls > Lt").offset == 0.0
+
+
 @pytest.mark.parametrize(
     "bad",
-    ["in(reward,", "in(reward tube1)", "not", "in(a,b))", "3 >", "in(a,b) extra", "#", "Ls >> Lt"],
+    [
+        "in(reward,",
+        "in(reward tube1)",
+        "not",
+        "in(a,b))",
+        "3 >",
+        "in(a,b) extra",
+        "#",
+        "Ls >> Lt",
+        "Ls > Lt +",
+        "Ls > Lt + Wt",
+        "Ls + 0.1 > Lt",
+    ],
 )
 def test_malformed_text_is_a_parse_error_naming_the_column(bad):
     with pytest.raises(ParseError, match="column"):

@@ -4,10 +4,11 @@ import itertools
 
 import pytest
 
-from tests.conftest import carry_problem, sticks_problem
+from tests.conftest import DATA, carry_problem, sticks_problem
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.planning.base import PLANNERS, Budget, Plan, get_planner
 from toolwise.strips.domain import Problem
+from toolwise.strips.pddl_read import load_domain
 
 BACKENDS = sorted(PLANNERS)
 
@@ -69,6 +70,18 @@ def test_no_plan_when_no_stick_fits(backend, learned):
         get_planner(backend).solve(sticks_problem(learned, sticks), Budget(time_s=20))
     assert "ruled out" in info.value.info["reason"]
     assert "length(s1) > length(tube1)" in info.value.info["reason"]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_margins_rule_out_the_near_misses(backend):
+    margins = load_domain(DATA / "pddl" / "stick_tube_margins.pddl")
+    # s1 longer than the tube, but not by 0.1; s3 narrower, but not by 0.02.
+    sticks = {"s1": (0.55, 0.05), "s2": (0.7, 0.05), "s3": (0.7, 0.09)}
+    plan = get_planner(backend).solve(sticks_problem(margins, sticks), Budget(time_s=20))
+    assert "push-from-tube(reward,s2,tube1)" in plan.text()
+    with pytest.raises(PlanningFailure):
+        near = {"s1": (0.55, 0.05), "s3": (0.7, 0.09)}
+        get_planner(backend).solve(sticks_problem(margins, near), Budget(time_s=20))
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

@@ -5,7 +5,7 @@ import pytest
 from tests.conftest import DATA, carry_problem, sticks_problem
 from toolwise.core.errors import DomainError, InputError, ParseError
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal
-from toolwise.strips.pddl_read import load_problem, read_domain, read_problem
+from toolwise.strips.pddl_read import load_domain, load_problem, read_domain, read_problem
 from toolwise.strips.pddl_write import domain_to_pddl, problem_to_pddl
 
 DOMAINS = sorted((DATA / "pddl").glob("*.pddl"))
@@ -79,6 +79,14 @@ def test_the_pddl_package_reads_our_problems(learned):
     assert {o.name for o in theirs.objects} == {"reward", "s1", "tube1"}
 
 
+def _numeric(precondition: str) -> str:
+    return (
+        "(define (domain d) (:requirements :strips :numeric-fluents)\n"
+        " (:predicates (p ?x)) (:functions (len ?x))\n"
+        f" (:action a :parameters (?x) :precondition {precondition} :effect (p ?x)))"
+    )
+
+
 BAD_DOMAINS = {
     "unbalanced": ("(define (domain d) (:predicates (p ?x))", "never closed", 1),
     "unknown predicate": (
@@ -115,6 +123,21 @@ BAD_DOMAINS = {
         1,
     ),
     "empty": ("", "empty", None),
+    "arithmetic on the left": (
+        _numeric("(> (+ (len ?x) 0.1) (len ?x))"),
+        "only a comparison's right side may add a margin",
+        None,
+    ),
+    "a margin that is no number": (
+        _numeric("(> (len ?x) (+ (len ?x) (len ?x)))"),
+        "adds a number to an expression",
+        None,
+    ),
+    "multiplication": (
+        _numeric("(> (len ?x) (* (len ?x) 2))"),
+        "arithmetic (* ...) is not supported",
+        None,
+    ),
 }
 
 
@@ -170,3 +193,20 @@ def test_negated_equality_reads_as_not_equal():
     assert isinstance(pre[0], Literal)
     assert isinstance(pre[1], Comparison) and pre[1].op is CompOp.NE
     assert read_domain(domain_to_pddl(domain)) == domain
+
+
+def test_margins_read_as_offsets_and_write_back():
+    domain = load_domain(DATA / "pddl" / "stick_tube_margins.pddl")
+    pre = domain.action("push-from-tube").precondition
+    comps = [str(c) for c in pre if isinstance(c, Comparison)]
+    assert comps == ["length(Stick) > length(Tube) + 0.1", "width(Stick) < width(Tube) - 0.02"]
+    text = domain_to_pddl(domain)
+    assert "(+ (length ?tube) 0.1)" in text and "(- (width ?tube) 0.02)" in text
+
+
+def test_the_pddl_package_reads_our_margins():
+    pytest.importorskip("pddl")
+    domain = load_domain(DATA / "pddl" / "stick_tube_margins.pddl")
+    theirs = _parse_with_pddl(domain_to_pddl(domain))
+    push = next(a for a in theirs.actions if a.name == "push-from-tube")
+    assert "0.1" in str(push.precondition) and "0.02" in str(push.precondition)

@@ -232,6 +232,7 @@ def _margin(
         left, right = evaluate_term(ground.left, state), evaluate_term(ground.right, state)
         if not isinstance(left, int | float) or not isinstance(right, int | float):
             return 0.0, f"{ground} cannot be judged: an attribute is unknown"
+        right += ground.offset
         if not ground.op.holds(left, right):
             return 0.0, f"{ground} is false ({left:g} against {right:g})"
         slack = (left - right) if ground.op in (CompOp.GT, CompOp.GE) else (right - left)

@@ -3,7 +3,8 @@
 Terms are variables, constants (symbols or numbers) and numeric function terms
 such as ``length(S)``. Atoms apply a predicate to variables and constants;
 literals are atoms or their negations; comparisons relate two terms with
-``>``, ``<``, ``>=``, ``<=`` or ``=``. Everything is a frozen dataclass, so
+``>``, ``<``, ``>=``, ``<=`` or ``=``, the right one perhaps shifted by a
+constant margin. Everything is a frozen dataclass, so
 values can be hashed, shared and put in sets.
 
 The one text syntax for all of them lives in :mod:`toolwise.core.syntax`;
@@ -172,17 +173,46 @@ _NEGATED = {
 
 @dataclass(frozen=True, slots=True)
 class Comparison:
-    """A numeric (or, with ``=``, symbolic) relation between two terms."""
+    """A numeric (or, with ``=``, symbolic) relation between two terms.
+
+    ``offset`` is a margin added to the right side: ``length(S) > length(T) +
+    0.12`` is ``Comparison(GT, length(S), length(T), 0.12)``. It is how a
+    learned precondition says "longer than the tube, by enough".
+    """
 
     op: CompOp
     left: Term
     right: Term
+    offset: float = 0.0
+
+    def __post_init__(self) -> None:
+        if isinstance(self.offset, bool) or not isinstance(self.offset, int | float):
+            raise TypeError(f"a comparison's offset is a number, not {self.offset!r}")
+        if not math.isfinite(self.offset):
+            raise ValueError(f"a comparison's offset must be finite, not {self.offset!r}")
 
     def variables(self) -> frozenset[Var]:
         return term_variables(self.left) | term_variables(self.right)
 
+    def holds_between(self, left: Value, right: Value) -> bool:
+        """Whether ``left OP right + offset`` for the two sides' values.
+
+        A symbol on the right with a non-zero offset makes it false.
+        """
+        if self.offset:
+            if isinstance(right, str):
+                return False
+            right = right + self.offset
+        return self.op.holds(left, right)
+
     def __str__(self) -> str:
-        return f"{self.left} {self.op.value} {self.right}"
+        text = f"{self.left} {self.op.value} {self.right}"
+        if not self.offset:
+            return text
+        from toolwise.core.syntax import format_value
+
+        sign = "+" if self.offset > 0 else "-"
+        return f"{text} {sign} {format_value(abs(self.offset))}"
 
 
 Condition = Literal | Comparison
@@ -295,7 +325,10 @@ def substitute(cond: Condition, theta: Mapping[Var, Var | Const]) -> Condition:
     if isinstance(cond, Literal):
         return Literal(substitute_atom(cond.atom, theta), cond.positive)
     return Comparison(
-        cond.op, substitute_term(cond.left, theta), substitute_term(cond.right, theta)
+        cond.op,
+        substitute_term(cond.left, theta),
+        substitute_term(cond.right, theta),
+        cond.offset,
     )
 
 
@@ -348,7 +381,7 @@ def comparison_holds(comp: Comparison, state: AbstractState) -> bool:
     right = evaluate_term(comp.right, state)
     if left is None or right is None:
         return False
-    return comp.op.holds(left, right)
+    return comp.holds_between(left, right)
 
 
 def condition_holds(cond: Condition, state: AbstractState) -> bool:

@@ -6,6 +6,7 @@ Examples::
     not in(reward,tube1)           a negated atom
     Ls > Lt                        a comparison between variables
     length(S) > length(T)          a comparison between attribute terms
+    Ls > Lt + 0.12                 a comparison with a margin
     useful(E) :- stick(E,S), length(S,Ls), Ls > 0.3     a clause
 
 Names that start with a lower-case letter are constants (hyphens allowed, as
@@ -52,6 +53,7 @@ _TOKEN_RE = re.compile(
   | (?P<name>[a-z][A-Za-z0-9_]*(?:-[A-Za-z0-9_]+)*)
   | (?P<neck>:-)
   | (?P<op>>=|<=|!=|>|<|=)
+  | (?P<sign>[-+])
   | (?P<punct>[(),])
     """,
     re.VERBOSE,
@@ -188,9 +190,21 @@ class _Reader:
         left = self.term()
         if self.at("op"):
             op = CompOp(self.take("op").text)
-            return Comparison(op, left, self.term())
+            right = self.term()
+            return Comparison(op, left, right, self.offset())
         self.pos = start
         return Literal(self.atom(), positive=True)
+
+    def offset(self) -> float:
+        """The margin after a comparison's right side: ``+ 0.12``, ``- 0.02`` or none."""
+        if self.at("sign"):
+            sign = -1.0 if self.take("sign").text == "-" else 1.0
+            return sign * float(_number(self.take("number").text))
+        tok = self.peek()
+        if tok is not None and tok.kind == "number" and tok.text[0] in "+-":
+            self.pos += 1
+            return float(_number(tok.text))
+        return 0.0
 
     def conditions(self) -> tuple[Condition, ...]:
         if self.peek() is None:

@@ -87,7 +87,7 @@ def requirements(domain: Domain) -> list[str]:
 
 
 def _is_numeric(comp: Comparison) -> bool:
-    return any(
+    return bool(comp.offset) or any(
         isinstance(t, Func) or (isinstance(t, Const) and t.is_number)
         for t in (comp.left, comp.right)
     )
@@ -177,9 +177,13 @@ def _condition(
     cond: Condition, names: dict[Var, str], quantified: dict[Var, str], action: ActionModel | None
 ) -> str:
     if isinstance(cond, Comparison):
+        left, right = _term(cond.left, names), _term(cond.right, names)
+        if cond.offset:
+            sign = "+" if cond.offset > 0 else "-"
+            right = f"({sign} {right} {format_value(abs(cond.offset))})"
         if cond.op is CompOp.NE:
-            return f"(not (= {_term(cond.left, names)} {_term(cond.right, names)}))"
-        return f"({cond.op.value} {_term(cond.left, names)} {_term(cond.right, names)})"
+            return f"(not (= {left} {right}))"
+        return f"({cond.op.value} {left} {right})"
     text = _atom(cond.atom, names)
     if cond.positive:
         return text

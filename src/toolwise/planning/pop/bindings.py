@@ -208,7 +208,7 @@ class Bindings:
         right = self._evaluate(comp.right, extra)
         if left is None or right is None:
             return False
-        return comp.op.holds(left, right)
+        return comp.holds_between(left, right)
 
     def _evaluate(self, term: Term, extra: Mapping[Key, str]) -> int | float | str | None:
         if isinstance(term, Func):

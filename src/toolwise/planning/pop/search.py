@@ -265,7 +265,11 @@ class _POP:
 
     @staticmethod
     def constrain(bindings: Bindings, comp: Comparison) -> Bindings | None:
-        objects = isinstance(comp.left, Var | Const) and isinstance(comp.right, Var | Const)
+        objects = (
+            not comp.offset
+            and isinstance(comp.left, Var | Const)
+            and isinstance(comp.right, Var | Const)
+        )
         if objects and not any(
             isinstance(t, Const) and t.is_number for t in (comp.left, comp.right)
         ):

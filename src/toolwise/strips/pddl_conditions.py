@@ -1,0 +1,222 @@
+"""What the PDDL domain and problem readers share: names, typed lists, conditions.
+
+A condition is read into a flat conjunction of literals and comparisons (see
+:mod:`toolwise.strips.pddl_read` for the fragment). A comparison's right side
+may add a constant margin, ``(> (length ?s) (+ (length ?t) 0.1))``, the one
+arithmetic a learned precondition needs; any other arithmetic is refused.
+"""
+
+from __future__ import annotations
+
+from toolwise.core.errors import DomainError, ParseError
+from toolwise.core.logic import (
+    Atom,
+    Comparison,
+    CompOp,
+    Condition,
+    Const,
+    Func,
+    Literal,
+    Term,
+    Var,
+)
+from toolwise.strips.domain import Checker
+from toolwise.strips.model import OBJECT, Parameter
+from toolwise.strips.sexpr import SExpr, SList, Symbol
+
+_COMPARISONS = {">": CompOp.GT, "<": CompOp.LT, ">=": CompOp.GE, "<=": CompOp.LE, "=": CompOp.EQ}
+
+
+def pddl_var(text: str) -> Var:
+    """Return the logic variable for a PDDL variable such as ``?stick-1``."""
+    name = text[1:].replace("-", "_")
+    if not name or not (name[0].isalpha() or name[0] == "_"):
+        name = "V" + name
+    return Var(name[0].upper() + name[1:])
+
+
+class Reader:
+    """What the domain and problem readers share: errors, typed lists, conditions."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.checker: Checker | None = None
+
+    def fail(self, node: SExpr | None, message: str) -> ParseError:
+        return ParseError(message, source=self.source, line=node.line if node else None)
+
+    def checked(self, node: SExpr, check: object, *args: object) -> None:
+        """Run a :class:`Checker` method, moving its message to ``node``'s line."""
+        try:
+            check(*args)  # type: ignore[operator]
+        except DomainError as exc:
+            raise DomainError(
+                f"{self.source}:{node.line}: {exc.message}", source=self.source, line=node.line
+            ) from None
+
+    def sections(self, top: SList, kind: str) -> tuple[str, list[SList]]:
+        if top.head() != "define" or len(top.items) < 2:
+            raise self.fail(top, f"expected (define ({kind} NAME) ...)")
+        header = top.items[1]
+        if not isinstance(header, SList) or header.head() != kind or len(header.items) != 2:
+            raise self.fail(header, f"expected ({kind} NAME) after define")
+        name = self.symbol(header.items[1], f"{kind} name")
+        out: list[SList] = []
+        for item in top.items[2:]:
+            if not isinstance(item, SList) or not (item.head() or "").startswith(":"):
+                raise self.fail(item, f"expected a (:section ...) in the {kind}")
+            out.append(item)
+        return name, out
+
+    def symbol(self, node: SExpr, what: str) -> str:
+        if not isinstance(node, Symbol):
+            raise self.fail(node, f"expected {what}, found a list")
+        return node.text
+
+    def typed_list(self, items: tuple[SExpr, ...], what: str) -> list[tuple[str, str, SExpr]]:
+        """Read ``a b - t c`` into ``[(a, t), (b, t), (c, object)]``, with nodes."""
+        out: list[tuple[str, str, SExpr]] = []
+        pending: list[Symbol] = []
+        i = 0
+        while i < len(items):
+            node = items[i]
+            if isinstance(node, Symbol) and node.text == "-":
+                if i + 1 >= len(items):
+                    raise self.fail(node, f"'-' without a type in {what}")
+                typ = items[i + 1]
+                if isinstance(typ, SList):
+                    raise self.fail(typ, f"(either ...) types are not supported in {what}")
+                if not pending:
+                    raise self.fail(node, f"'- {typ.text}' with nothing before it in {what}")
+                out.extend((p.text, typ.text, p) for p in pending)
+                pending = []
+                i += 2
+                continue
+            if isinstance(node, SList):
+                raise self.fail(node, f"unexpected list in {what}")
+            pending.append(node)
+            i += 1
+        out.extend((p.text, OBJECT, p) for p in pending)
+        return out
+
+    def term(self, node: SExpr, scope: dict[Var, str]) -> Var | Const:
+        text = self.symbol(node, "a term")
+        if text.startswith("?"):
+            var = pddl_var(text)
+            if var not in scope:
+                raise DomainError(
+                    f"{self.source}:{node.line}: variable {text} is not declared",
+                    source=self.source,
+                    line=node.line,
+                )
+            return var
+        return Const(text)
+
+    def atom(self, node: SExpr, scope: dict[Var, str]) -> Atom:
+        if not isinstance(node, SList) or not node.items:
+            raise self.fail(node, "expected an atom (predicate arg ...)")
+        pred = self.symbol(node.items[0], "a predicate name")
+        atom = Atom(pred, tuple(self.term(a, scope) for a in node.items[1:]))
+        if self.checker is not None:
+            self.checker.scope = scope
+            self.checked(node, self.checker.check_atom, atom, "this expression")
+        return atom
+
+    def fexp(self, node: SExpr, scope: dict[Var, str]) -> Term:
+        if isinstance(node, Symbol):
+            try:
+                return Const(
+                    float(node.text) if "." in node.text or "e" in node.text else int(node.text)
+                )
+            except ValueError:
+                return self.term(node, scope)
+        if not node.items:
+            raise self.fail(node, "empty numeric expression")
+        name = self.symbol(node.items[0], "a function name")
+        if name in {"+", "-", "*", "/"}:
+            raise self.fail(
+                node,
+                f"arithmetic ({name} ...) is not supported here; only a comparison's "
+                "right side may add a margin, as in (> (length ?s) (+ (length ?t) 0.1))",
+            )
+        func = Func(name, tuple(self.term(a, scope) for a in node.items[1:]))
+        if self.checker is not None:
+            self.checker.scope = scope
+            self.checked(node, self.checker.check_function, func, "this expression")
+        return func
+
+    def condition(
+        self, node: SExpr, scope: dict[Var, str], quantified: list[Parameter]
+    ) -> list[Condition]:
+        """Read a goal description into a flat conjunction."""
+        if not isinstance(node, SList):
+            raise self.fail(node, "expected a condition")
+        head = node.head()
+        if not node.items:
+            return []
+        if head == "and":
+            out: list[Condition] = []
+            for item in node.items[1:]:
+                out.extend(self.condition(item, scope, quantified))
+            return out
+        if head in _COMPARISONS:
+            return [self.comparison(node, scope)]
+        if head == "not":
+            return [self.negation(node, scope, quantified)]
+        if head in {"or", "imply", "forall", "exists", "when"}:
+            raise self.fail(node, f"({head} ...) is not supported in a precondition or goal")
+        return [Literal(self.atom(node, scope))]
+
+    def comparison(self, node: SList, scope: dict[Var, str]) -> Comparison:
+        if len(node.items) != 3:
+            raise self.fail(node, f"({node.head()} ...) takes two arguments")
+        op = _COMPARISONS[node.head() or ""]
+        right, offset = self.shifted(node.items[2], scope)
+        return Comparison(op, self.fexp(node.items[1], scope), right, offset)
+
+    def shifted(self, node: SExpr, scope: dict[Var, str]) -> tuple[Term, float]:
+        """A comparison's right side: an expression, or ``(+ expression number)``
+        or ``(- expression number)``, the one arithmetic a margin needs."""
+        if not (isinstance(node, SList) and node.head() in {"+", "-"}):
+            return self.fexp(node, scope), 0.0
+        if len(node.items) != 3:
+            raise self.fail(node, f"({node.head()} ...) takes an expression and a number")
+        margin = self.fexp(node.items[2], scope)
+        if not (isinstance(margin, Const) and margin.is_number):
+            raise self.fail(
+                node, f"({node.head()} ...) adds a number to an expression, not {margin}"
+            )
+        assert not isinstance(margin.value, str)
+        sign = 1.0 if node.head() == "+" else -1.0
+        return self.fexp(node.items[1], scope), sign * float(margin.value)
+
+    def negation(
+        self, node: SList, scope: dict[Var, str], quantified: list[Parameter]
+    ) -> Condition:
+        if len(node.items) != 2 or not isinstance(node.items[1], SList):
+            raise self.fail(node, "(not ...) takes one condition")
+        inner = node.items[1]
+        if inner.head() in _COMPARISONS:
+            comp = self.comparison(inner, scope)
+            return Comparison(comp.op.negated(), comp.left, comp.right, comp.offset)
+        if inner.head() == "exists":
+            if len(inner.items) != 3 or not isinstance(inner.items[1], SList):
+                raise self.fail(inner, "expected (exists (?v - type ...) (atom ...))")
+            params = [
+                Parameter(pddl_var(n), t)
+                for n, t, _ in self.typed_list(inner.items[1].items, "exists")
+            ]
+            body = inner.items[2]
+            if not isinstance(body, SList) or body.head() in {"and", "or", "not", "exists"}:
+                raise self.fail(body, "(not (exists ...)) must wrap a single atom")
+            for p in params:
+                if p.var in scope:
+                    raise self.fail(inner, f"exists variable {p.var} shadows another")
+            inner_scope = dict(scope) | {p.var: p.type for p in params}
+            atom = self.atom(body, inner_scope)
+            used = atom.variables()
+            quantified.extend(p for p in params if p.var in used)
+            return Literal(atom, positive=False)
+        if inner.head() in {"and", "or", "not", "forall", "imply"}:
+            raise self.fail(inner, f"(not ({inner.head()} ...)) is not supported")
+        return Literal(self.atom(inner, scope), positive=False)
