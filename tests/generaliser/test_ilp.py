@@ -133,6 +133,49 @@ def test_thresholds_sit_between_the_examples_they_separate():
     assert isinstance(comp.right, Const) and 0.4 < comp.right.value < 0.44
 
 
+def _margin_examples(n: int, seed: int) -> ExampleSet:
+    """Sticks that work only when longer than the tube by 0.12 and narrower by 0.02:
+    what the simulator's physics asks."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    examples = []
+    for i in range(n):
+        ls, lt = rng.uniform(0.3, 1.0), rng.uniform(0.35, 0.7)
+        ws, wt = rng.uniform(0.02, 0.11), rng.uniform(0.075, 0.13)
+        label = int(ls > lt + 0.12 and ws < wt - 0.02)
+        facts = (
+            ("stick", (f"x{i}", f"s{i}")),
+            ("tube", (f"x{i}", f"t{i}")),
+            ("length", (f"s{i}", round(ls, 3))),
+            ("length", (f"t{i}", round(lt, 3))),
+            ("width", (f"s{i}", round(ws, 3))),
+            ("width", (f"t{i}", round(wt, 3))),
+        )
+        examples.append(Example(f"x{i}", label, facts))
+    return ExampleSet("useful", tuple(examples))
+
+
+def test_margins_are_learned_where_the_concept_needs_them():
+    held_out = _margin_examples(500, seed=40).examples
+    accuracy = []
+    for seed in range(5):
+        theory = learn(_margin_examples(60, seed))
+        (learned,) = theory.clauses
+        comps = {c.left: c for c in learned.clause.body if isinstance(c, Comparison)}
+        assert set(comps) == {Var("Ls"), Var("Ws")}, str(theory)  # nothing redundant
+        assert comps[Var("Ls")].right == Var("Lt") and 0.06 < comps[Var("Ls")].offset < 0.25
+        assert comps[Var("Ws")].right == Var("Wt") and -0.04 < comps[Var("Ws")].offset < 0.0
+        accuracy.append(theory.accuracy(held_out))
+    assert sum(accuracy) / len(accuracy) >= 0.95
+
+
+def test_a_relation_is_preferred_to_a_margin_it_equals():
+    # Without a margin in the concept, the shorter clause with no constants wins.
+    theory = learn(make_examples("stick-tube", 32, seed=1))
+    assert not any(isinstance(c, Comparison) and c.offset for c in theory.clauses[0].clause.body)
+
+
 def test_given_modes_override_the_inferred_ones():
     data = make_examples("stick-tube", 32, seed=1)
     # Say width is a plain constant: no comparison of widths can be made.

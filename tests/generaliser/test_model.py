@@ -74,3 +74,28 @@ def test_symbolic_tests_declare_their_values():
     domain = incorporate(apriori_domain("stick-tube"), [action])
     assert ("red", "symbol") in domain.constants
     assert "(colour ?stick red)" in domain_to_pddl(domain)
+
+
+@pytest.mark.parametrize("backend", ["pop", "pyperplan"])
+def test_a_clause_with_margins_becomes_an_action_the_planners_keep(backend):
+    from toolwise.core.syntax import parse_clause
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+
+    clause = parse_clause(
+        "useful(E) :- stick(E,S), tube(E,T), length(S,Ls), length(T,Lt), Ls > Lt + 0.12, "
+        "width(S,Ws), width(T,Wt), Ws < Wt - 0.02"
+    )
+    theory = Theory("useful", (LearnedClause(clause, 5, 0, "e0"),))
+    (action,) = learned_actions("stick_out_of_tube", STICK_BEHAVIOUR, theory)
+    assert [str(c) for c in action.precondition[2:]] == [
+        "length(Stick) > length(Tube) + 0.12",
+        "width(Stick) < width(Tube) - 0.02",
+    ]
+    domain = incorporate(apriori_domain("stick-tube"), [action])
+    text = domain_to_pddl(domain)
+    assert "(> (length ?stick) (+ (length ?tube) 0.12))" in text
+    assert read_domain(text).action("stick_out_of_tube") == action
+    # s1 is longer than the tube (0.5) by too little, s3 narrower by too little.
+    sticks = {"s1": (0.6, 0.04), "s2": (0.7, 0.05), "s3": (0.8, 0.09)}
+    plan = get_planner(backend).solve(sticks_problem(domain, sticks), Budget(time_s=20))
+    assert "stick_out_of_tube(s2,reward,tube1)" in plan.text()

@@ -11,8 +11,9 @@ The literals fall in two groups:
   ``length(S,Ls)`` a number;
 * **tests** only check: a fact with nothing new to bind (``colour(S,red)``),
   a comparison of two numbers of one kind that holds in the seed
-  (``Ls > Lt``), or a comparison of a number with a constant (``Ls > c``)
-  whose threshold is left open until the search places it (Aleph's lazy
+  (``Ls > Lt``), a comparison of a number with a constant (``Ls > c``), or
+  of two numbers of one kind with a margin (``Ls > Lt + c``). The constant
+  of the last two is left open until the search places it (Aleph's lazy
   evaluation; see :mod:`toolwise.generaliser.coverage`).
 
 Each test records its *support*, the generators that bind its variables. A
@@ -49,6 +50,12 @@ class TestKind(Enum):
     FACT = "fact"  # a fact with nothing new to bind: colour(S,red), touching(S,T)
     RELATION = "relation"  # two numbers of one kind: Ls > Lt
     THRESHOLD = "threshold"  # a number and a constant placed by the search: Ls > c
+    MARGIN = "margin"  # two numbers of one kind and a margin placed by the search: Ls > Lt + c
+
+    @property
+    def placed(self) -> bool:
+        """Whether the search places a constant for the test."""
+        return self in (TestKind.THRESHOLD, TestKind.MARGIN)
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,9 +75,9 @@ class Test:
     kind: TestKind
     support: frozenset[int]
     atom: Atom | None = None  # FACT
-    op: CompOp | None = None  # RELATION and THRESHOLD
+    op: CompOp | None = None  # all but FACT
     left: Var | None = None
-    right: Var | None = None  # RELATION
+    right: Var | None = None  # RELATION and MARGIN
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,8 +95,8 @@ class Bottom:
     def condition(
         self, index: int, constant: float | None = None, op: CompOp | None = None
     ) -> Condition:
-        """Test ``index`` as a condition; a threshold needs its ``constant`` (and may
-        take another ``op``, as a range does)."""
+        """Test ``index`` as a condition; a threshold or a margin needs its
+        ``constant`` (and may take another ``op``, as a range does)."""
         test = self.tests[index]
         if test.kind is TestKind.FACT:
             assert test.atom is not None
@@ -99,6 +106,9 @@ class Bottom:
             assert test.right is not None
             return Comparison(test.op, test.left, test.right)
         assert constant is not None
+        if test.kind is TestKind.MARGIN:
+            assert test.right is not None
+            return Comparison(op or test.op, test.left, test.right, constant)
         return Comparison(op or test.op, test.left, Const(constant))
 
     def clause(self, conditions: Sequence[tuple[int, Condition]]) -> Clause:
@@ -206,6 +216,19 @@ def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int
                     right=w,
                 )
             )
+    for u, w in itertools.combinations(numeric, 2):
+        if kind_of[u] == kind_of[w]:
+            for op in (CompOp.GT, CompOp.LT):
+                tests.append(
+                    Test(
+                        len(tests),
+                        TestKind.MARGIN,
+                        support(frozenset((u, w))),
+                        op=op,
+                        left=u,
+                        right=w,
+                    )
+                )
     for n in numeric:
         for op in (CompOp.GT, CompOp.LT):
             tests.append(

@@ -13,7 +13,8 @@ array operations.
 Thresholds (``Ls > c``) are placed lazily, as Aleph does: given the rows a
 clause keeps, the best value of the variable in each example is known, and
 the threshold goes halfway across the gap that best separates the active
-positives from the negatives, never excluding the seed.
+positives from the negatives, never excluding the seed. Margins (``Ls > Lt +
+c``) are placed the same way on the difference ``Ls - Lt``.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -66,11 +68,25 @@ class Table:
         if test.kind is TestKind.RELATION:
             assert test.right is not None
             right = self.numbers[test.right]
+        elif test.kind is TestKind.MARGIN:
+            assert test.right is not None and threshold is not None
+            right = self.numbers[test.right] + threshold
         else:
             assert threshold is not None
             right = np.full_like(left, threshold)
         with np.errstate(invalid="ignore"):
             return _compare(op or test.op, left, right)
+
+    def placed_values(self, index: int) -> npt.NDArray[np.float64]:
+        """What the constant of threshold or margin test ``index`` is compared with,
+        row by row: the number (``Ls`` of ``Ls > c``) or the difference (``Ls - Lt``
+        of ``Ls > Lt + c``)."""
+        test = self.bottom.tests[index]
+        assert test.left is not None
+        if test.kind is TestKind.MARGIN:
+            assert test.right is not None
+            return self.numbers[test.left] - self.numbers[test.right]
+        return self.numbers[test.left]
 
     def covered(self, rows: Bool) -> Bool:
         """Examples with at least one of ``rows``."""
@@ -146,7 +162,8 @@ def place_threshold(
     seed: int,
     negative_weight: float = 1.0,
 ) -> float | None:
-    """Return the constant for threshold test ``index`` that best separates, or ``None``.
+    """Return the constant for threshold or margin test ``index`` that best separates,
+    or ``None``.
 
     ``rows`` are the rows the clause keeps so far; ``positive`` and
     ``negative`` mark the examples that count for and against (a negative
@@ -154,8 +171,8 @@ def place_threshold(
     example (index ``seed``) must stay covered.
     """
     test = table.bottom.tests[index]
-    assert test.kind is TestKind.THRESHOLD and test.left is not None
-    values = np.where(rows, table.numbers[test.left], np.nan)
+    assert test.kind.placed and test.left is not None
+    values = np.where(rows, table.placed_values(index), np.nan)
     greater = test.op is CompOp.GT
     best = np.full(table.n_examples, -np.inf if greater else np.inf)
     valid = ~np.isnan(values)
@@ -172,18 +189,20 @@ def place_threshold(
     if len(levels) == 0:
         return None
     upper = np.append(levels[1:], seed_value)
-    score = np.asarray(
-        [
-            np.count_nonzero(positive & finite & (best > lv))
-            - negative_weight * np.count_nonzero(negative & finite & (best > lv))
-            for lv in levels
-        ]
+    score = _above(best[positive & finite], levels) - negative_weight * _above(
+        best[negative & finite], levels
     )
     gaps = upper - levels
     order = np.lexsort((-gaps, -score))
     k = int(order[0])
     cut = _round_between(float(levels[k]), float(upper[k]))
     return cut if greater else -cut
+
+
+def _above(values: npt.NDArray[np.float64], levels: npt.NDArray[np.float64]) -> npt.NDArray[Any]:
+    """How many of ``values`` are greater than each of ``levels``."""
+    ordered = np.sort(values)
+    return len(ordered) - np.searchsorted(ordered, levels, side="right")
 
 
 def _matches(

@@ -10,7 +10,8 @@ The choice is made with a committee, in the spirit of a version space:
 
 * the **most specific** hypothesis is the bottom clause of a positive,
   generalised to cover every positive so far: the checks and relations true
-  of all of them, and each number kept within the range they span;
+  of all of them, and each number, and each difference of two numbers of
+  one kind, kept within the range they span;
 * the **general** hypotheses are the conjunctions of up to three of its
   tests that reject every negative so far: the short clauses the ILP learner
   could still settle on.
@@ -41,6 +42,7 @@ from toolwise.generaliser.ilp import ILPConfig, LearnedClause, Theory, learn
 from toolwise.generaliser.modes import infer_modes
 
 STRATEGIES = ("informative", "random")
+MARGIN_SLACK = 1e-9
 
 
 @dataclass(frozen=True, slots=True)
@@ -182,15 +184,16 @@ class _Boundary:
         tests: list[tuple[int, CompOp | None, float | None]] = []
         for test in bottom.tests:
             rows = table.rows_for(test.support)
-            if test.kind is TestKind.THRESHOLD:
+            if test.kind.placed:
                 if test.op is not CompOp.GT:
-                    continue  # one range per number
-                assert test.left is not None
-                values = table.numbers[test.left][rows]
+                    continue  # one range per number or difference
+                values = table.placed_values(test.index)[rows]
                 everywhere = len(np.unique(table.example_of_row[rows])) == len(positives)
                 if everywhere and not np.isnan(values).any():
-                    tests.append((test.index, CompOp.GE, float(values.min())))
-                    tests.append((test.index, CompOp.LE, float(values.max())))
+                    # a difference read back as ``Lt + d`` may be off by a rounding
+                    slack = MARGIN_SLACK if test.kind is TestKind.MARGIN else 0.0
+                    tests.append((test.index, CompOp.GE, float(values.min()) - slack))
+                    tests.append((test.index, CompOp.LE, float(values.max()) + slack))
             elif table.covered(rows & table.test_rows(test.index)).all():
                 tests.append((test.index, None, None))
         return cls(bottom, tests)

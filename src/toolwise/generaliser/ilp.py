@@ -40,7 +40,7 @@ from toolwise.core.logic import (
     match,
 )
 from toolwise.core.syntax import parse_clause
-from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
+from toolwise.generaliser.bottom import Bottom, bottom_clause
 from toolwise.generaliser.coverage import Bool, Table, build_table, place_threshold
 from toolwise.generaliser.examples import Example, ExampleSet
 from toolwise.generaliser.modes import infer_modes
@@ -202,6 +202,8 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
             bottom = bottom_clause(examples[s], modes, data.target, config.depth)
             table = build_table(bottom, examples)
             found = _search(table, active, negative, s, config)
+            if found is not None:
+                found = _refit(table, found, active, negative, s, config)
             if found is not None and (best is None or found.score > best[0].score):
                 best = (found, bottom)
         if best is None or best[0].score <= 0:
@@ -260,7 +262,7 @@ def _refine(
     base = parent.rows & table.rows_for(test.support)
     threshold = None
     cost = config.test_cost
-    if test.kind is TestKind.THRESHOLD:
+    if test.kind.placed:
         threshold = place_threshold(
             table, index, base, active, negative, seed, config.negative_weight
         )
@@ -278,6 +280,77 @@ def _refine(
     cost += parent.cost
     score = p - config.negative_weight * n - cost
     return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, cost, score)
+
+
+def _refit(
+    table: Table, found: _Candidate, active: Bool, negative: Bool, seed: int, config: ILPConfig
+) -> _Candidate:
+    """Place each constant of ``found`` again, given all its other tests.
+
+    The search places a constant given the tests before it, so a threshold
+    placed early may fence off what a later test excludes anyway. Placing
+    each again with the others fixed, until nothing moves, keeps the clause's
+    tests and never lowers its score.
+    """
+    tests = list(found.tests)
+    best = found
+    for _ in range(len(tests) + 1):
+        moved = False
+        for k, (index, constant) in enumerate(tests):
+            if constant is None:
+                continue
+            others = _rows(table, [t for j, t in enumerate(tests) if j != k])
+            base = others & table.rows_for(table.bottom.tests[index].support)
+            placed = place_threshold(
+                table, index, base, active, negative, seed, config.negative_weight
+            )
+            if placed is None or placed == constant:
+                continue
+            trial = [*tests[:k], (index, placed), *tests[k + 1 :]]
+            candidate = _scored(table, trial, active, negative, found.cost, config)
+            if candidate.covered[seed] and candidate.score > best.score:
+                tests, best, moved = trial, candidate, True
+        if not moved:
+            break
+    return _pruned(table, best, active, negative, seed, config)
+
+
+def _pruned(
+    table: Table, found: _Candidate, active: Bool, negative: Bool, seed: int, config: ILPConfig
+) -> _Candidate:
+    """Drop the tests that later ones made redundant (``Ls > Lt`` once ``Ls > Lt +
+    0.1`` is in): the clause covers the same and costs less."""
+    best = found
+    for index, constant in found.tests:
+        trial = [t for t in best.tests if t[0] != index]
+        cost = best.cost - (config.test_cost if constant is None else config.threshold_cost)
+        candidate = _scored(table, trial, active, negative, cost, config)
+        if candidate.covered[seed] and candidate.score > best.score:
+            best = candidate
+    return best
+
+
+def _rows(table: Table, tests: Sequence[tuple[int, float | None]]) -> Bool:
+    rows = np.ones(len(table.example_of_row), dtype=bool)
+    for index, constant in tests:
+        rows &= table.rows_for(table.bottom.tests[index].support) & table.test_rows(index, constant)
+    return rows
+
+
+def _scored(
+    table: Table,
+    tests: Sequence[tuple[int, float | None]],
+    active: Bool,
+    negative: Bool,
+    cost: float,
+    config: ILPConfig,
+) -> _Candidate:
+    rows = _rows(table, tests)
+    covered = table.covered(rows)
+    p = int(np.count_nonzero(covered & active))
+    n = int(np.count_nonzero(covered & negative))
+    score = p - config.negative_weight * n - cost
+    return _Candidate(tuple(tests), rows, covered, p, n, cost, score)
 
 
 def _acceptable(c: _Candidate, config: ILPConfig) -> bool:

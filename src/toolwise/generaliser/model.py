@@ -121,7 +121,8 @@ def clause_conditions(
             out.append(Literal(Atom(lit.atom.predicate, lift(lit.atom.args, lit)), lit.positive))
     for cond in clause.body:
         if isinstance(cond, Comparison):
-            out.append(Comparison(cond.op, _term(cond.left, numbers), _term(cond.right, numbers)))
+            left, right = _term(cond.left, numbers), _term(cond.right, numbers)
+            out.append(Comparison(cond.op, left, right, cond.offset))
     return tuple(out)
 
 
