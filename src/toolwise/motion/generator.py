@@ -52,6 +52,7 @@ APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (ro
 NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
 MAX_BACK = 1.5  # m: the longest approach
 LINE_STEP_M = 0.04  # m between the poses checked along an approach
+ON_LINE_M = 0.02  # m off an approach line (or past its contact) a robot may be to drive on
 CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
 CONTACT_TOLERANCE_RAD = 0.65  # a pushed box turns; the tip is still on its face
 SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square, tried in turn
@@ -263,12 +264,14 @@ def _escape(
 
 
 def _on_line(robot: Pose, lineup: _LineUp) -> bool:
-    """Whether the robot is already on the approach line, heading along it."""
+    """Whether the robot is already on the approach line, heading along it, and not
+    yet past the contact (a tool that slid by the object must be drawn back first)."""
     c, s = math.cos(lineup.start[2]), math.sin(lineup.start[2])
     dx, dy = robot[0] - lineup.start[0], robot[1] - lineup.start[1]
     along, across = c * dx + s * dy, -s * dx + c * dy
+    contact = c * (lineup.contact[0] - lineup.start[0]) + s * (lineup.contact[1] - lineup.start[1])
     turn = abs(wrap(robot[2] - lineup.start[2]))
-    return 0.0 <= along <= MAX_BACK and abs(across) < 0.04 and turn < 0.1
+    return 0.0 <= along <= contact + ON_LINE_M and abs(across) < ON_LINE_M and turn < 0.1
 
 
 def _reason(search: _Search) -> str:
