@@ -44,10 +44,10 @@ def out_of_tube(pose):
     return abs(pose[0] - 1.5) > TUBE_LENGTH / 2 + HALF[0] + 0.05
 
 
-def plan(length, width, seed=0):
+def plan(length, width, seed=0, start=(0.0, 1.0, 0.0)):
     held = HeldTool(Displacement(0.19 + length, 0.0, 0.0), length, width)
     return plan_tool_motion(
-        (0.0, 1.0, 0.0),
+        start,
         BOX,
         HALF,
         out_of_tube,
@@ -91,3 +91,19 @@ def test_the_same_seed_gives_the_same_plan():
         (s.kind, s.name, s.robot) for s in again.steps
     ]
     assert math.isfinite(first.planning_s)
+
+
+def test_a_robot_on_the_line_drives_straight_in_from_where_it_is():
+    reach = 0.19 + 0.9
+    start = (BOX[0] - HALF[0] - reach - 0.3, 0.0, 0.0)  # 0.3 m short of the box's face
+    first = plan(0.9, 0.03, start=start).steps[0]
+    assert first.kind == "approach" and first.via == start
+
+
+def test_a_tool_that_slid_past_the_object_is_lined_up_again():
+    reach = 0.19 + 0.9
+    start = (BOX[0] + 0.05 - reach, 0.0, 0.0)  # the tip 5 cm past the box's centre
+    steps = plan(0.9, 0.03, start=start).steps
+    approach = next(s for s in steps if s.kind == "approach")
+    assert approach.via != start
+    assert approach.via[0] < BOX[0] - HALF[0] - reach  # backed off behind the face
