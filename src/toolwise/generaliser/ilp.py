@@ -40,7 +40,7 @@ from toolwise.core.logic import (
     match,
 )
 from toolwise.core.syntax import parse_clause
-from toolwise.generaliser.bottom import Bottom, bottom_clause
+from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
 from toolwise.generaliser.coverage import Bool, Table, build_table, place_threshold
 from toolwise.generaliser.examples import Example, ExampleSet
 from toolwise.generaliser.modes import infer_modes
@@ -66,6 +66,8 @@ class ILPConfig:
         threshold_cost: the cost of a comparison with a constant. It is more
             than a relation between two objects costs: a threshold can be
             placed to fit any sample, so it must earn its place.
+        margin_cost: the cost of a comparison of two numbers with a margin
+            (``Ls > Lt + c``): a relation with a constant placed to fit.
         depth: layers of the bottom clause.
         max_clauses: clauses in the theory at most.
         seeds_per_clause: seeds tried for each clause; the best clause wins.
@@ -80,6 +82,7 @@ class ILPConfig:
     negative_weight: float = 2.0
     test_cost: float = 1.0
     threshold_cost: float = 2.0
+    margin_cost: float = 3.0
     depth: int = 3
     max_clauses: int = 4
     seeds_per_clause: int = 3
@@ -261,14 +264,13 @@ def _refine(
     test = table.bottom.tests[index]
     base = parent.rows & table.rows_for(test.support)
     threshold = None
-    cost = config.test_cost
+    cost = _cost(table, index, config)
     if test.kind.placed:
         threshold = place_threshold(
             table, index, base, active, negative, seed, config.negative_weight
         )
         if threshold is None:
             return None
-        cost = config.threshold_cost
     rows = base & table.test_rows(index, threshold)
     covered = table.covered(rows)
     if not covered[seed] or np.array_equal(covered, parent.covered):
@@ -321,9 +323,9 @@ def _pruned(
     """Drop the tests that later ones made redundant (``Ls > Lt`` once ``Ls > Lt +
     0.1`` is in): the clause covers the same and costs less."""
     best = found
-    for index, constant in found.tests:
+    for index, _ in found.tests:
         trial = [t for t in best.tests if t[0] != index]
-        cost = best.cost - (config.test_cost if constant is None else config.threshold_cost)
+        cost = best.cost - _cost(table, index, config)
         candidate = _scored(table, trial, active, negative, cost, config)
         if candidate.covered[seed] and candidate.score > best.score:
             best = candidate
@@ -351,6 +353,13 @@ def _scored(
     n = int(np.count_nonzero(covered & negative))
     score = p - config.negative_weight * n - cost
     return _Candidate(tuple(tests), rows, covered, p, n, cost, score)
+
+
+def _cost(table: Table, index: int, config: ILPConfig) -> float:
+    kind = table.bottom.tests[index].kind
+    if kind is TestKind.MARGIN:
+        return config.margin_cost
+    return config.threshold_cost if kind is TestKind.THRESHOLD else config.test_cost
 
 
 def _acceptable(c: _Candidate, config: ILPConfig) -> bool:

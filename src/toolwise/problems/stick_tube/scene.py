@@ -36,15 +36,28 @@ def experiment_pool(
     """Objects at hand for the robot's own experiments: sticks and tubes of varied sizes.
 
     They vary more than an instance's do, as odds and ends lying about would:
-    some sticks are wider than some tubes' openings, and some shorter.
+    some sticks are wider than some tubes' openings, and some shorter. Each
+    size is spread over its range (one draw in each of ``n`` equal slices,
+    the slices shuffled), so that a pool is never all long or all narrow.
     """
     rng = np.random.default_rng(seed)
+    tube_lengths, tube_widths = _spread(rng, 0.35, 0.7, n_tubes), _spread(rng, 0.075, 0.13, n_tubes)
     tubes = [
-        _tube(rng, f"tube_{chr(97 + i)}", lengths=(0.35, 0.7), widths=(0.075, 0.13))
-        for i in range(n_tubes)
+        replace(_tube(rng, f"tube_{chr(97 + i)}"), length=length, width=width)
+        for i, (length, width) in enumerate(zip(tube_lengths, tube_widths, strict=True))
     ]
-    sticks = [_stick(rng, f"stick_{chr(97 + i)}", widths=(0.02, 0.11)) for i in range(n_sticks)]
+    lengths, widths = _spread(rng, 0.25, 1.0, n_sticks), _spread(rng, 0.02, 0.12, n_sticks)
+    sticks = [
+        replace(_stick(rng, f"stick_{chr(97 + i)}"), length=length, width=width)
+        for i, (length, width) in enumerate(zip(lengths, widths, strict=True))
+    ]
     return {"tube": tubes, "stick": sticks}
+
+
+def _spread(rng: np.random.Generator, low: float, high: float, n: int) -> list[float]:
+    """``n`` values, one uniform in each of ``n`` equal slices of ``[low, high)``, shuffled."""
+    slices = rng.permutation(n) + rng.uniform(size=n)
+    return [round(low + (high - low) * float(v) / n, 3) for v in slices]
 
 
 def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
