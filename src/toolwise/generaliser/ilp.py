@@ -17,7 +17,8 @@ The stages follow the algorithm, each in its own place:
    longer, wrong clause.
 5. **Covering**: the positives an accepted clause covers are set aside, and
    the loop goes on while enough positives are left, so a concept may need
-   several clauses.
+   several clauses. A clause is kept when it compresses; the first need only
+   separate the examples, since a few experiments cannot pay for any clause.
 
 The learner sees the examples and nothing else.
 """
@@ -67,7 +68,9 @@ class ILPConfig:
             than a relation between two objects costs: a threshold can be
             placed to fit any sample, so it must earn its place.
         margin_cost: the cost of a comparison of two numbers with a margin
-            (``Ls > Lt + c``): a relation with a constant placed to fit.
+            (``Ls > Lt + c``): a relation with a constant placed to fit, and
+            more than a threshold, since there are many more pairs of numbers
+            than numbers to fit a constant to.
         depth: layers of the bottom clause.
         max_clauses: clauses in the theory at most.
         seeds_per_clause: seeds tried for each clause; the best clause wins.
@@ -80,9 +83,9 @@ class ILPConfig:
     min_pos: int = 2
     min_share: float = 0.1
     negative_weight: float = 2.0
-    test_cost: float = 1.0
-    threshold_cost: float = 2.0
-    margin_cost: float = 3.0
+    test_cost: float = 0.5
+    threshold_cost: float = 1.5
+    margin_cost: float = 2.5
     depth: int = 3
     max_clauses: int = 4
     seeds_per_clause: int = 3
@@ -209,7 +212,7 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
                 found = _refit(table, found, active, negative, s, config)
             if found is not None and (best is None or found.score > best[0].score):
                 best = (found, bottom)
-        if best is None or best[0].score <= 0:
+        if best is None or not _worth_keeping(best[0], first=not learned):
             continue
         found, bottom = best
         learned.append(LearnedClause(_clause(bottom, found), found.p, found.n, bottom.seed))
@@ -360,6 +363,14 @@ def _cost(table: Table, index: int, config: ILPConfig) -> float:
     if kind is TestKind.MARGIN:
         return config.margin_cost
     return config.threshold_cost if kind is TestKind.THRESHOLD else config.test_cost
+
+
+def _worth_keeping(c: _Candidate, first: bool) -> bool:
+    """A clause is kept when it compresses (its score is positive). The first
+    clause need only separate, covering more than its weighted negatives: from
+    the handful of examples the robot's own experiments give, no clause of two
+    comparisons can pay for itself, yet the robot must act on something."""
+    return c.score + c.cost > 0 if first else c.score > 0
 
 
 def _acceptable(c: _Candidate, config: ILPConfig) -> bool:
