@@ -87,3 +87,26 @@ def test_bad_settings_are_input_errors():
         ExperimentConfig(strategy="clever")
     with pytest.raises(InputError):
         ExperimentConfig(max_experiments=-1)
+
+
+def test_where_the_committee_agrees_a_theory_alone_on_a_candidate_asks_for_it():
+    import numpy as np
+
+    from toolwise.core.syntax import parse_clause
+    from toolwise.generaliser.examples import Example
+    from toolwise.generaliser.experiments import ALONE, ExperimentConfig, _most_informative
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+
+    def thing(ident: str, size: float, label: int = 0) -> Example:
+        facts = (("thing", (ident, f"{ident}_o")), ("size", (f"{ident}_o", size)))
+        return Example(ident, label, facts)
+
+    examples = [thing("p1", 0.5, 1), thing("p2", 0.6, 1), thing("n1", 0.1)]
+    left = [Candidate("low", thing("low", 0.2).facts), Candidate("mid", thing("mid", 0.55).facts)]
+    rng = np.random.default_rng(0)
+    assert _most_informative(left, examples, ExperimentConfig(), "useful", rng)[1] == 0.0
+    # A theory that tolerated the mid sizes as noise disagrees with all of them on "mid".
+    odd = parse_clause("useful(E) :- thing(E,O), size(O,S), S > 0.9")
+    theory = Theory("useful", (LearnedClause(odd, 0, 0, "p1"),))
+    index, split = _most_informative(left, examples, ExperimentConfig(), "useful", rng, theory)
+    assert left[index].id == "mid" and split == ALONE

@@ -17,10 +17,12 @@ The choice is made with a committee, in the spirit of a version space:
   could still settle on.
 
 The next experiment is the candidate on which the committee's votes are
-most evenly split (among equals, a seeded random one). Experiments stop
-when the committee agrees on every candidate left, or when the budget is
-spent. ``strategy="random"`` picks uniformly instead,
-as a baseline.
+most evenly split (among equals, a seeded random one). When the committee
+agrees on every candidate left, the learner's current theory, which
+tolerates noise and so may say what no consistent hypothesis does, is asked
+too: a candidate it alone disagrees on is tried next. Experiments stop when
+nobody disagrees on any candidate left, or when the budget is spent.
+``strategy="random"`` picks uniformly instead, as a baseline.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from toolwise.generaliser.ilp import ILPConfig, LearnedClause, Theory, learn
 from toolwise.generaliser.modes import infer_modes
 
 STRATEGIES = ("informative", "random")
+ALONE = 0.1  # the split of a candidate only the learner's theory disagrees on
 MARGIN_SLACK = 1e-9
 
 
@@ -138,7 +141,7 @@ def experiment(
         if config.strategy == "random":
             index, split = int(rng.integers(len(left))), 0.0
         else:
-            index, split = _most_informative(left, examples, config, target, rng)
+            index, split = _most_informative(left, examples, config, target, rng, campaign.theory)
             if split == 0.0 and _has_both(examples):
                 campaign.settled = True
                 break
@@ -151,7 +154,8 @@ def experiment(
         if on_record is not None:
             on_record(record)
     if config.strategy == "informative" and not campaign.settled and left:
-        campaign.settled = _most_informative(left, examples, config, target, rng)[1] == 0.0
+        split = _most_informative(left, examples, config, target, rng, campaign.theory)[1]
+        campaign.settled = split == 0.0
     return campaign
 
 
@@ -217,13 +221,17 @@ def _most_informative(
     config: ExperimentConfig,
     target: str,
     rng: np.random.Generator,
+    theory: Theory | None = None,
 ) -> tuple[int, float]:
     """Index of the candidate the hypotheses split most on, and how split (0 to 0.5).
 
     The hypotheses are the conjunctions of at most ``max_size`` of the most
     specific clause's tests that reject every negative so far: the short
-    clauses the ILP learner could still choose. Before there is a positive,
-    every candidate is as good.
+    clauses the ILP learner could still choose. When they all agree, the
+    learner's current ``theory`` may still part from them, since it tolerates
+    noise and prefers short clauses (a wide tube, where all but one positive
+    were in wide tubes); a candidate it is alone on is tried next, counted as
+    split by ``ALONE``. Before there is a positive, every candidate is as good.
     """
     positives = [e for e in examples if e.label == 1]
     if not positives:
@@ -236,6 +244,9 @@ def _most_informative(
         return int(rng.integers(len(left))), 0.0
     share = accepts.mean(axis=0)
     split = np.minimum(share, 1 - share)
+    if not split.any() and theory is not None and theory.clauses:
+        votes = np.asarray([theory.covers(c.example(0)) for c in left])
+        split = np.where(votes != (share > 0.5), ALONE, 0.0)
     order = np.lexsort((rng.random(len(left)), -split))
     best = int(order[0])
     return best, float(split[best])
