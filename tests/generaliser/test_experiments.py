@@ -110,3 +110,21 @@ def test_where_the_committee_agrees_a_theory_alone_on_a_candidate_asks_for_it():
     theory = Theory("useful", (LearnedClause(odd, 0, 0, "p1"),))
     index, split = _most_informative(left, examples, ExperimentConfig(), "useful", rng, theory)
     assert left[index].id == "mid" and split == ALONE
+
+
+def test_the_committee_loosens_each_end_of_a_range_halfway_to_the_nearest_negative():
+    from toolwise.core.logic import CompOp
+    from toolwise.generaliser.examples import Example
+    from toolwise.generaliser.experiments import _Boundary
+
+    def thing(ident: str, size: float, label: int) -> Example:
+        facts = (("thing", (ident, f"{ident}_o")), ("size", (f"{ident}_o", size)))
+        return Example(ident, label, facts)
+
+    positives = [thing("p1", 0.5, 1), thing("p2", 0.6, 1)]
+    boundary = _Boundary.of(positives, "useful")
+    ends = {op: c for _, op, c in boundary.tests if op is not None}
+    assert ends == {CompOp.GE: 0.5, CompOp.LE: 0.6}
+    loose = boundary.widened([thing("n1", 0.1, 0)])
+    ends = {op: c for _, op, c in loose.tests if op is not None}
+    assert ends == {CompOp.GE: 0.3, CompOp.LE: 0.6}  # no negative above: that end stays

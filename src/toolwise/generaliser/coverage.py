@@ -195,7 +195,7 @@ def place_threshold(
     gaps = upper - levels
     order = np.lexsort((-gaps, -score))
     k = int(order[0])
-    cut = _round_between(float(levels[k]), float(upper[k]))
+    cut = round_between(float(levels[k]), float(upper[k]))
     return cut if greater else -cut
 
 
@@ -246,7 +246,7 @@ def _compare(op: CompOp, left: npt.NDArray[np.float64], right: npt.NDArray[np.fl
     return left <= right
 
 
-def _round_between(low: float, high: float) -> float:
+def round_between(low: float, high: float) -> float:
     """The shortest decimal strictly between ``low`` and ``high``, near their middle."""
     middle = (low + high) / 2
     for digits in range(1, 12):

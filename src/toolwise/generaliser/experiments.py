@@ -14,7 +14,8 @@ The choice is made with a committee, in the spirit of a version space:
   one kind, kept within the range they span;
 * the **general** hypotheses are the conjunctions of up to three of its
   tests that reject every negative so far: the short clauses the ILP learner
-  could still settle on.
+  could still settle on. Each end of a range is as loose as the negatives
+  allow, halfway to the nearest one beyond it, as the learner would place it.
 
 The next experiment is the candidate on which the committee's votes are
 most evenly split (among equals, a seeded random one). When the committee
@@ -38,7 +39,7 @@ import numpy.typing as npt
 from toolwise.core.errors import InputError
 from toolwise.core.logic import CompOp
 from toolwise.generaliser.bottom import Bottom, TestKind, bottom_clause
-from toolwise.generaliser.coverage import build_table
+from toolwise.generaliser.coverage import build_table, round_between
 from toolwise.generaliser.examples import Example, ExampleSet, Fact
 from toolwise.generaliser.ilp import ILPConfig, LearnedClause, Theory, learn
 from toolwise.generaliser.modes import infer_modes
@@ -202,6 +203,34 @@ class _Boundary:
                 tests.append((test.index, None, None))
         return cls(bottom, tests)
 
+    def widened(self, negatives: Sequence[Example]) -> _Boundary:
+        """The boundary with each end of a range as loose as the negatives allow:
+        halfway to the nearest negative value beyond it, where the ILP learner
+        would place it (an end with no negative beyond it stays as it is).
+
+        The most specific ends would never accept a candidate outside the range
+        the positives span, so two hypotheses such as ``Ls > 0.7`` and
+        ``Ls > Lt + 0.1``, which part exactly there, would always agree.
+        """
+        if not negatives:
+            return self
+        table = build_table(self.bottom, negatives)
+        tests: list[tuple[int, CompOp | None, float | None]] = []
+        for index, op, end in self.tests:
+            if op is None or end is None:
+                tests.append((index, op, end))
+                continue
+            rows = table.rows_for(self.bottom.tests[index].support)
+            values = table.placed_values(index)[rows]
+            values = values[~np.isnan(values)]
+            beyond = values[values < end] if op is CompOp.GE else values[values > end]
+            if beyond.size:
+                nearest = float(beyond.max() if op is CompOp.GE else beyond.min())
+                low, high = sorted((nearest, end))
+                end = round_between(low, high)
+            tests.append((index, op, end))
+        return _Boundary(self.bottom, tests)
+
     def holds(self, examples: Sequence[Example]) -> npt.NDArray[np.bool_]:
         """Tests x examples: whether each test holds of each example."""
         out = np.zeros((len(self.tests), len(examples)), dtype=bool)
@@ -236,9 +265,10 @@ def _most_informative(
     positives = [e for e in examples if e.label == 1]
     if not positives:
         return int(rng.integers(len(left))), 0.5
-    boundary = _Boundary.of(positives, target)
+    negatives = [e for e in examples if e.label == 0]
+    boundary = _Boundary.of(positives, target).widened(negatives)
     on_left = boundary.holds([c.example(0) for c in left])
-    on_negatives = boundary.holds([e for e in examples if e.label == 0])
+    on_negatives = boundary.holds(negatives)
     accepts = _hypotheses(on_left, on_negatives, config.max_size)
     if accepts is None:
         return int(rng.integers(len(left))), 0.0
