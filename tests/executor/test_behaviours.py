@@ -48,7 +48,9 @@ def test_pickup_and_drop(problem, obj, seed):
     assert picked.success, picked.reason
     assert held == obj
     assert dropped.success and sim.observe().gripper.held is None
-    assert sim.observe().body(obj).z < 0.02, "dropped onto the floor"
+    spec = make_scene(problem, seed).object(obj)
+    lying = max(spec.height, min(spec.width, spec.length)) / 2  # on its side, if it rolled
+    assert sim.observe().body(obj).z < lying + 0.005, "dropped onto the floor"
 
 
 def test_the_reward_once_out_of_the_tube_can_be_picked_up():

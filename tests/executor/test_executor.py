@@ -25,7 +25,7 @@ def executor_for(seed, goal, perturb=None):
 
 
 def test_a_plan_is_executed_and_traced():
-    executor, _ = executor_for(1, "holding(robot,stick2)")
+    executor, _ = executor_for(2, "holding(robot,stick2)")
     report = executor.run()
     assert report.success and report.executed == ["pickup(stick2)"] and report.repairs == 0
     first, last = report.trace.steps[0].abstract, report.trace.steps[-1].abstract

@@ -41,6 +41,9 @@ STICK_END_X = 0.19  # m ahead of the robot's origin, where a stick's end sits in
 BOX_CENTRE_X = GRIPPER_X + 0.06  # m, a box centred between the fingers
 APPROACH_M = 0.3  # m back from the grasp pose, where the final straight approach starts
 SETTLED_M = 0.02  # m off the grasp pose that still closes on the object (fingers 13.4 cm apart)
+GRIP_RAD, STEER_RAD = 0.08, 0.04  # rad: a grip's turn off the object; the last steer's
+STICK_GRIP_RAD, STICK_STEER_RAD = 0.03, 0.015  # what a stick is tried for, held as a tool
+STRAIGHTEN_TRIES = 1  # comings-in again for a straighter grip (each may nudge the stick)
 
 
 @dataclass(frozen=True, slots=True)
@@ -419,9 +422,14 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
     Objects get nudged on the way in. The grasp pose nearest the one planned
     is recomputed from the object's observed pose; if the robot is off it, it
     backs straight out and comes straight in again (turning with the fingers
-    around the object would shove it aside).
+    around the object would shove it aside). A stick is held as a tool, and a
+    grip a few hundredths of a radian askew sweeps its far end across a tube's
+    opening as it goes in; so for a stick the robot tries to come in straighter,
+    and settles for the usual grip when it cannot.
     """
-    for _ in range(corrections):
+    straight = STICK_GRIP_RAD if ctx.scene.object(obj).kind is Kind.STICK else GRIP_RAD
+    holds, straightened = False, 0
+    for _ in range(corrections + 1):
         current = min(
             grasp_poses(ctx, obj),
             key=lambda g: (
@@ -432,8 +440,12 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
         error = relative(robot, current)
         # Along the axis the fingers allow the grip point from 4 cm short of the
         # planned pose to 5 cm past it; across, SETTLED_M either way.
-        if abs(error.dy) < SETTLED_M and abs(error.dtheta) < 0.08 and -0.05 < error.dx < 0.04:
+        holds = (
+            abs(error.dy) < SETTLED_M and abs(error.dtheta) < GRIP_RAD and -0.05 < error.dx < 0.04
+        )
+        if holds and (abs(error.dtheta) < straight or straightened == STRAIGHTEN_TRIES):
             return True
+        straightened += holds
         back = (
             current[0] - APPROACH_M * math.cos(current[2]),
             current[1] - APPROACH_M * math.sin(current[2]),
@@ -441,13 +453,15 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
         )
         _back_off(ctx, APPROACH_M * 0.8)
         steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0)
+        # Coming in again to straighten a grip that would hold, steer finer.
+        fine = STICK_STEER_RAD if holds else STEER_RAD
         arrived, _ = steer_to(
-            ctx.robot, current, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0
+            ctx.robot, current, tolerance_m=0.01, tolerance_rad=fine, timeout_s=8.0
         )
-        if not arrived:
+        if not arrived and not holds:
             return False
         planned = current
-    return False
+    return holds
 
 
 def _pre_grasps(grasp: Pose) -> list[Pose]:
