@@ -15,6 +15,7 @@ robot learns.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -193,15 +194,22 @@ def _is_low(scene: SceneSpec, part: str) -> bool:
 
 
 def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
-    """From a pose too close to something, run one primitive that ends clear of it.
+    """From a pose too close to something, run one primitive, or failing that two,
+    that end clear of it.
 
     Reversing is tried first: a robot is usually too close to what is ahead.
+    Two are needed where one leaves it as close to something else, as beside a
+    tube's mouth with a stick just dropped behind it.
     """
     order = sorted(ctx.primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
     for prim in order:
-        end = compose(pose, prim.mean)
-        if space.clearance_ok(*end):
+        if space.clearance_ok(*compose(pose, prim.mean)):
             run_primitive(ctx.robot, prim.primitive)
+            return True
+    for first, second in itertools.product(order, order):
+        if space.clearance_ok(*compose(compose(pose, first.mean), second.mean)):
+            run_primitive(ctx.robot, first.primitive)
+            run_primitive(ctx.robot, second.primitive)
             return True
     return False
 
