@@ -362,14 +362,19 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
         ]
 
     over_low = full.without(low)
+    # Grasp poses where the robot's body fits (with the fingers around the object)
+    # come first: one beside a tube's mouth can never be steered onto.
+    around = workspace(ctx.scene, state, ignore=(obj,), footprint=FINGER_FOOTPRINT).without(low)
+    poses = [g for g in poses if around.clearance_ok(*g)] + [
+        g for g in poses if not around.clearance_ok(*g)
+    ]
     # The two nearest grasp poses, from free pre-grasp poses; then one that only
     # low things are in the way of (a stick just dropped under the robot); then the
     # nearest grasp pose where the robot would be clear of all but low things (a box
     # just out of a tube's mouth is taken from the far side).
-    nearest = free(full, (), poses[:2]) + free(over_low, lows, poses[:2])
+    nearest = _one_each(free(full, (), poses[:2])) + _one_each(free(over_low, lows, poses[:2]))
     choices = nearest[:2] + [c for c in nearest[2:] if c[2] is over_low][:1]
-    around = workspace(ctx.scene, state, ignore=(obj,), footprint=FINGER_FOOTPRINT)
-    clear = [g for g in poses if around.without(low).clearance_ok(*g)][:1]
+    clear = [g for g in poses if around.clearance_ok(*g)][:1]
     choices += [c for c in free(over_low, lows, clear)[:1] if c[0] not in {d[0] for d in choices}]
     first %= max(len(choices), 1)
     for grasp, back, _, ignore in choices[first:] + choices[:first]:
@@ -389,6 +394,18 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     if not choices:
         reasons.append("no free approach")
     return Outcome(False, f"cannot reach {obj}: " + "; ".join(reasons))
+
+
+def _one_each(choices: list[Choice]) -> list[Choice]:
+    """The first choice for each grasp pose: another way in to a grasp pose that
+    could not be steered onto is no second chance."""
+    seen: set[Pose] = set()
+    out = []
+    for c in choices:
+        if c[0] not in seen:
+            seen.add(c[0])
+            out.append(c)
+    return out
 
 
 def _standing_on(ctx: Context) -> str | None:
