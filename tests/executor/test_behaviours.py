@@ -7,7 +7,7 @@ import pytest
 
 from toolwise.executor.behaviours import Context, drop, pickup
 from toolwise.executor.calibration import calibrate, default_primitives
-from toolwise.motion.primitives import ROBOT_PRIMITIVES, kinematic
+from toolwise.motion.primitives import ROBOT_PRIMITIVES, compose, kinematic
 from toolwise.problems import make_scene
 from toolwise.world.sim import SimConfig, Simulator
 
@@ -114,3 +114,29 @@ def test_the_executor_carries_an_item_to_the_other_room():
     report = Executor(sim, scene, task, default_primitives(), np.random.default_rng(3)).run()
     assert report.success, report.reason
     assert report.executed == ["pickup(item2)", "goto(room1,room2)"]
+
+
+def test_an_escape_takes_two_primitives_where_one_is_not_enough():
+    from toolwise.executor.behaviours import escape_route
+    from toolwise.motion.geometry import Rect, Workspace
+    from toolwise.motion.primitives import uncalibrated
+
+    def between(ahead: float, behind: float) -> Workspace:
+        walls = [
+            Rect("ahead", ahead + 0.05, 0, 0, 0.05, 1.0),
+            Rect("behind", -behind - 0.05, 0, 0, 0.05, 1.0),
+        ]
+        return Workspace(walls, (-3, 3, -3, 3))
+
+    prims = uncalibrated()
+    roomy = escape_route(prims, between(0.25, 0.5), (0.0, 0.0, 0.0))
+    assert roomy is not None and len(roomy) == 1 and roomy[0].mean.dx < 0  # reversing first
+    tight = between(0.25, 0.3)
+    route = escape_route(prims, tight, (0.0, 0.0, 0.0))
+    assert route is not None and len(route) == 2
+    end = (0.0, 0.0, 0.0)
+    for prim in route:
+        end = compose(end, prim.mean)
+    assert tight.clearance_ok(*end)
+    boxed = Workspace([Rect("box", 0, 0, 0, 0.5, 0.5)], (-3, 3, -3, 3))
+    assert escape_route(prims, boxed, (0.0, 0.0, 0.0)) is None

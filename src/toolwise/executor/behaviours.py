@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -194,24 +194,30 @@ def _is_low(scene: SceneSpec, part: str) -> bool:
 
 
 def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
-    """From a pose too close to something, run one primitive, or failing that two,
-    that end clear of it.
+    """From a pose too close to something, run the primitives of an escape route."""
+    route = escape_route(ctx.primitives, space, pose)
+    for prim in route or ():
+        run_primitive(ctx.robot, prim.primitive)
+    return route is not None
+
+
+def escape_route(
+    primitives: Sequence[CalibratedPrimitive], space: Workspace, pose: Pose
+) -> tuple[CalibratedPrimitive, ...] | None:
+    """One primitive, or failing that two, that end clear of everything; or None.
 
     Reversing is tried first: a robot is usually too close to what is ahead.
     Two are needed where one leaves it as close to something else, as beside a
     tube's mouth with a stick just dropped behind it.
     """
-    order = sorted(ctx.primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
+    order = sorted(primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
     for prim in order:
         if space.clearance_ok(*compose(pose, prim.mean)):
-            run_primitive(ctx.robot, prim.primitive)
-            return True
+            return (prim,)
     for first, second in itertools.product(order, order):
         if space.clearance_ok(*compose(compose(pose, first.mean), second.mean)):
-            run_primitive(ctx.robot, first.primitive)
-            run_primitive(ctx.robot, second.primitive)
-            return True
-    return False
+            return (first, second)
+    return None
 
 
 NEAR_OBJECT_M = 0.6  # m from an object's centre that counts as "at" it, give or take 0.15
