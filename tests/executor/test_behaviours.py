@@ -140,3 +140,16 @@ def test_an_escape_takes_two_primitives_where_one_is_not_enough():
     assert tight.clearance_ok(*end)
     boxed = Workspace([Rect("box", 0, 0, 0, 0.5, 0.5)], (-3, 3, -3, 3))
     assert escape_route(prims, boxed, (0.0, 0.0, 0.0)) is None
+
+
+@pytest.mark.parametrize("seed", [5, 6, 7, 8])
+def test_the_reward_just_out_of_the_mouth_is_taken_where_the_body_fits(seed):
+    # 4 cm past the tube's end, the nearest grasp poses put the robot's body on the
+    # tube; one where it fits is tried first.
+    scene = make_scene("stick-tube", seed)
+    tube = scene.object("tube1")
+    sim = Simulator(scene)
+    sim.place("reward", tube.x - 0.045, tube.length / 2 + 0.04)
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
+    outcome = pickup(ctx, "reward")
+    assert outcome.success, outcome.reason
