@@ -117,7 +117,7 @@ def test_the_executor_carries_an_item_to_the_other_room():
 
 
 def test_an_escape_takes_two_primitives_where_one_is_not_enough():
-    from toolwise.executor.behaviours import escape_route
+    from toolwise.motion.escape import escape_route
     from toolwise.motion.geometry import Rect, Workspace
     from toolwise.motion.primitives import uncalibrated
 

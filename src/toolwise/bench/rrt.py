@@ -24,9 +24,9 @@ def run_benchmark(
 ) -> dict[str, Any]:
     """Return the RRT planning times of goto tasks in every scene."""
     from toolwise.core.errors import PlanningFailure, PlanningTimeout
-    from toolwise.executor.behaviours import uniform_sampler
     from toolwise.executor.calibration import default_primitives
     from toolwise.executor.worldmodel import workspace
+    from toolwise.motion.escape import uniform_sampler
     from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
     from toolwise.problems import PROBLEMS, make_scene
     from toolwise.world.sim import Simulator

@@ -15,9 +15,8 @@ robot learns.
 
 from __future__ import annotations
 
-import itertools
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,8 +26,9 @@ from toolwise.core.logic import Atom, Var
 from toolwise.core.syntax import parse_atom, parse_conditions
 from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
+from toolwise.motion.escape import escape_route, uniform_sampler
 from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
-from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose, relative, wrap
+from toolwise.motion.primitives import CalibratedPrimitive, Pose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
 from toolwise.perception.predicates import PREDICATES, View
 from toolwise.strips.model import ActionModel, Parameter
@@ -119,22 +119,6 @@ DROP_MODEL = _model(
 # -- goto --------------------------------------------------------------------
 
 
-def uniform_sampler(
-    bounds: tuple[float, float, float, float],
-) -> Callable[[np.random.Generator], Pose]:
-    """Return a sampler of poses uniform over ``bounds`` and every heading."""
-    x0, x1, y0, y1 = bounds
-
-    def sample(rng: np.random.Generator) -> Pose:
-        return (
-            float(rng.uniform(x0, x1)),
-            float(rng.uniform(y0, y1)),
-            float(rng.uniform(-math.pi, math.pi)),
-        )
-
-    return sample
-
-
 def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcome:
     """Drive into ``goal`` along RRT paths, replanning when the robot drifts."""
     cfg = ctx.config
@@ -150,12 +134,15 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
             # Last, the body as it is (each finger its own disc), when nothing is held:
             # the front disc of the usual footprint can read a robot as stuck that is not.
             fingers = space if state.gripper.held else space.with_footprint(FINGER_FOOTPRINT)
-            if not (
-                _escape(ctx, space, pose)
-                or _escape(ctx, space.without(low), pose)
-                or _escape(ctx, fingers.without(low), pose)
-            ):
+            route = (
+                escape_route(ctx.primitives, space, pose)
+                or escape_route(ctx.primitives, space.without(low), pose)
+                or escape_route(ctx.primitives, fingers.without(low), pose)
+            )
+            if route is None:
                 return Outcome(False, "boxed in: no primitive leads to a free pose", replans)
+            for prim in route:
+                run_primitive(ctx.robot, prim.primitive)
             escapes += 1
             if escapes > cfg.max_escapes:
                 return Outcome(False, f"still boxed in after {cfg.max_escapes} escapes", replans)
@@ -191,33 +178,6 @@ def _is_low(scene: SceneSpec, part: str) -> bool:
     if all(o.name != name for o in scene.objects):
         return False
     return scene.object(name).height <= LOW_OBJECT_M
-
-
-def _escape(ctx: Context, space: Workspace, pose: Pose) -> bool:
-    """From a pose too close to something, run the primitives of an escape route."""
-    route = escape_route(ctx.primitives, space, pose)
-    for prim in route or ():
-        run_primitive(ctx.robot, prim.primitive)
-    return route is not None
-
-
-def escape_route(
-    primitives: Sequence[CalibratedPrimitive], space: Workspace, pose: Pose
-) -> tuple[CalibratedPrimitive, ...] | None:
-    """One primitive, or failing that two, that end clear of everything; or None.
-
-    Reversing is tried first: a robot is usually too close to what is ahead.
-    Two are needed where one leaves it as close to something else, as beside a
-    tube's mouth with a stick just dropped behind it.
-    """
-    order = sorted(primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
-    for prim in order:
-        if space.clearance_ok(*compose(pose, prim.mean)):
-            return (prim,)
-    for first, second in itertools.product(order, order):
-        if space.clearance_ok(*compose(compose(pose, first.mean), second.mean)):
-            return (first, second)
-    return None
 
 
 NEAR_OBJECT_M = 0.6  # m from an object's centre that counts as "at" it, give or take 0.15

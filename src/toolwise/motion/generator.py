@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.motion.escape import escape_route
 from toolwise.motion.geometry import Footprint, Workspace
 from toolwise.motion.holding import GAP, Both, HeldTool, clear_of_object, object_discs, tool_discs
 from toolwise.motion.primitives import (
@@ -249,18 +250,20 @@ def _reach_lineup(
 def _escape(
     search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: Both
 ) -> int | None:
-    """Return ``index``, or, if its pose is too close to something, a node one free
-    primitive away that is not (reversing first: what is close is usually ahead)."""
+    """Return ``index``, or, if its pose is too close to something, the node at the
+    end of an escape route (one free primitive or two) that is not."""
     node = search.nodes[index]
     if space.clearance_ok(*node.robot):
         return index
-    order = sorted(free, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
-    for prim in order:
-        end = compose(node.robot, prim.mean)
-        if space.clearance_ok(*end):
-            search.nodes.append(_Node(end, node.obj, index, Step("free", prim.name, end, node.obj)))
-            return len(search.nodes) - 1
-    return None
+    route = escape_route(free, space, node.robot)
+    if route is None:
+        return None
+    end = node.robot
+    for prim in route:
+        end = compose(end, prim.mean)
+        search.nodes.append(_Node(end, node.obj, index, Step("free", prim.name, end, node.obj)))
+        index = len(search.nodes) - 1
+    return index
 
 
 def _on_line(robot: Pose, lineup: _LineUp) -> bool:

@@ -18,10 +18,10 @@ from toolwise.executor.behaviours import (
     Outcome,
     goto,
     pickup,
-    uniform_sampler,
 )
 from toolwise.executor.drive import averaged, back_up, behind, pose_of, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
+from toolwise.motion.escape import uniform_sampler
 from toolwise.motion.primitives import Displacement, Pose, compose
 from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
 from toolwise.world.objects import TRAY_HANDLE, Kind, ObjectSpec
