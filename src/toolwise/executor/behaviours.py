@@ -331,17 +331,16 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     # Grasp poses where the robot's body fits (with the fingers around the object)
     # come first: one beside a tube's mouth can never be steered onto.
     around = workspace(ctx.scene, state, ignore=(obj,), footprint=FINGER_FOOTPRINT).without(low)
-    poses = [g for g in poses if around.clearance_ok(*g)] + [
-        g for g in poses if not around.clearance_ok(*g)
-    ]
+    fits = [g for g in poses if around.clearance_ok(*g)]
+    poses = fits + [g for g in poses if g not in fits]
     # The two nearest grasp poses, from free pre-grasp poses; then one that only
     # low things are in the way of (a stick just dropped under the robot); then the
     # nearest grasp pose where the robot would be clear of all but low things (a box
     # just out of a tube's mouth is taken from the far side).
     nearest = _one_each(free(full, (), poses[:2])) + _one_each(free(over_low, lows, poses[:2]))
     choices = nearest[:2] + [c for c in nearest[2:] if c[2] is over_low][:1]
-    clear = [g for g in poses if around.clearance_ok(*g)][:1]
-    choices += [c for c in free(over_low, lows, clear)[:1] if c[0] not in {d[0] for d in choices}]
+    taken = {c[0] for c in choices}
+    choices += [c for c in free(over_low, lows, fits[:1])[:1] if c[0] not in taken]
     first %= max(len(choices), 1)
     for grasp, back, _, ignore in choices[first:] + choices[:first]:
         # Plan to the position only: the controller turns and aligns the last

@@ -193,9 +193,13 @@ def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int
     for atom in facts_as_tests:
         tests.append(Test(len(tests), TestKind.FACT, support(atom.variables()), atom=atom))
     numeric = [v for g in generators for v in g.outputs if v in kind_of]
-    for u, w in itertools.combinations(numeric, 2):
-        if kind_of[u] != kind_of[w]:
-            continue
+    pairs = [(u, w) for u, w in itertools.combinations(numeric, 2) if kind_of[u] == kind_of[w]]
+
+    def compare(kind: TestKind, op: CompOp, u: Var, w: Var) -> None:
+        tests.append(Test(len(tests), kind, support(frozenset((u, w))), op=op, left=u, right=w))
+
+    # All relations first, then all margins: test order is the search's tie-break.
+    for u, w in pairs:
         x, y = value_of[u], value_of[w]
         assert isinstance(x, int | float) and isinstance(y, int | float)
         ops = (
@@ -206,29 +210,10 @@ def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int
             else [CompOp.GE, CompOp.LE]
         )
         for op in ops:
-            tests.append(
-                Test(
-                    len(tests),
-                    TestKind.RELATION,
-                    support(frozenset((u, w))),
-                    op=op,
-                    left=u,
-                    right=w,
-                )
-            )
-    for u, w in itertools.combinations(numeric, 2):
-        if kind_of[u] == kind_of[w]:
-            for op in (CompOp.GT, CompOp.LT):
-                tests.append(
-                    Test(
-                        len(tests),
-                        TestKind.MARGIN,
-                        support(frozenset((u, w))),
-                        op=op,
-                        left=u,
-                        right=w,
-                    )
-                )
+            compare(TestKind.RELATION, op, u, w)
+    for u, w in pairs:
+        for op in (CompOp.GT, CompOp.LT):
+            compare(TestKind.MARGIN, op, u, w)
     for n in numeric:
         for op in (CompOp.GT, CompOp.LT):
             tests.append(

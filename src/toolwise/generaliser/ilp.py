@@ -227,7 +227,7 @@ def _search(
     rows = np.ones(len(table.example_of_row), dtype=bool)
     covered = table.covered(rows)
     p, n = int(np.count_nonzero(covered & active)), int(np.count_nonzero(covered & negative))
-    root = _Candidate((), rows, covered, p, n, 0.0, p - config.negative_weight * n)
+    root = _Candidate((), rows, covered, p, n, 0.0, _score(p, n, 0.0, config))
     best = root if _acceptable(root, config) else None
     beam = [root]
     seen: set[frozenset[int]] = {root.key}
@@ -283,7 +283,7 @@ def _refine(
         return None
     n = int(np.count_nonzero(covered & negative))
     cost += parent.cost
-    score = p - config.negative_weight * n - cost
+    score = _score(p, n, cost, config)
     return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, cost, score)
 
 
@@ -354,8 +354,12 @@ def _scored(
     covered = table.covered(rows)
     p = int(np.count_nonzero(covered & active))
     n = int(np.count_nonzero(covered & negative))
-    score = p - config.negative_weight * n - cost
-    return _Candidate(tuple(tests), rows, covered, p, n, cost, score)
+    return _Candidate(tuple(tests), rows, covered, p, n, cost, _score(p, n, cost, config))
+
+
+def _score(p: int, n: int, cost: float, config: ILPConfig) -> float:
+    """Positives covered, less the weighted negatives, less the clause's cost."""
+    return p - config.negative_weight * n - cost
 
 
 def _cost(table: Table, index: int, config: ILPConfig) -> float:
