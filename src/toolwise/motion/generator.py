@@ -21,7 +21,8 @@ tool edges while one is at its contact and the goal is not reached. When the
 pushes stall short of the goal it goes on from there (the object has moved)
 for up to ``max_stages`` stages. The goal is a region of object poses, given
 as a function (the caller builds it from a novel behaviour's effects through
-the predicate definitions). It is seeded, bounded in time, and says why it
+the predicate definitions); :mod:`.targets` gives it a direction, and only
+pushes that make progress toward it are taken. It is seeded, bounded in time, and says why it
 failed: no approach is free (the tool does not fit), or the object could not
 be brought into the goal region.
 """
@@ -37,8 +38,17 @@ import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.motion.escape import escape_route
+from toolwise.motion.freepath import free_path
 from toolwise.motion.geometry import Footprint, Workspace
-from toolwise.motion.holding import GAP, Both, HeldTool, clear_of_object, object_discs, tool_discs
+from toolwise.motion.holding import (
+    GAP,
+    AvoidingObject,
+    Both,
+    HeldTool,
+    clear_of_object,
+    object_discs,
+    tool_discs,
+)
 from toolwise.motion.primitives import (
     CalibratedPrimitive,
     Displacement,
@@ -46,7 +56,8 @@ from toolwise.motion.primitives import (
     compose,
     wrap,
 )
-from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
+from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
+from toolwise.motion.targets import Targets, goal_targets
 from toolwise.motion.tools import ToolPrimitive
 
 APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
@@ -67,7 +78,7 @@ class GeneratorConfig:
     rrt_nodes: int = 2_500  # for one free path to a line-up pose (about 1 s here)
     rrt_time_s: float = 5.0
     max_lineups: int = 4  # tried per stage, nearest first
-    max_stages: int = 3
+    max_stages: int = 6  # a heavy object drifts off the tip: a long push takes several
     lineup_m: float = 0.1  # m from a line-up pose that the free path must reach
     lineup_rad: float = 0.2
 
@@ -118,6 +129,7 @@ class _Search:
     tool_blocked: int = 0  # approaches the tool itself does not fit
     body_blocked: int = 0  # approaches that run the robot's body into something
     free_failure: str = ""
+    targets: Targets = Targets()  # where pushes should take the object
 
 
 def plan_tool_motion(
@@ -140,7 +152,8 @@ def plan_tool_motion(
     the robot's footprint; ``low`` holds those low enough to hit the tool held
     low to push, which passes under a tube's roof where the robot's body
     cannot; ``raised`` those tall enough to hit it carried high, as it is on
-    free edges (over sticks lying about, and over the object). Raises
+    free edges (over sticks lying about, and over the object, round which
+    the robot's body goes wherever the object lies at the time). Raises
     :class:`PlanningFailure` with the reason when no plan is found.
     """
     started = time.perf_counter()
@@ -148,9 +161,10 @@ def plan_tool_motion(
     discs = Footprint(tool_discs(held))
     with_tool = Both(scene, low.with_footprint(discs))
     carrying = Both(scene, raised.with_footprint(discs))
-    search = _Search([_Node(robot, obj, -1, None)])
     if goal(obj):
         return ToolPlan([], 1, 0.0)
+    targets = goal_targets(goal, obj, low.with_footprint(object_discs(object_half)))
+    search = _Search([_Node(robot, obj, -1, None)], targets=targets)
     straight = frozenset(p.name for p in free if p.primitive.omega == 0.0)
     # Replanning part-way through a push, the tool may be at the object already.
     if any(_at_contact(robot, obj, t, held, object_half) for t in tools):
@@ -162,7 +176,11 @@ def plan_tool_motion(
         reached: list[int] = []
         for index in frontier:
             node = search.nodes[index]
-            lineups = _lineups(search, node.obj, object_half, held, tools, with_tool)
+            lineups = [
+                lu
+                for lu in _lineups(search, node.obj, object_half, held, tools, with_tool)
+                if targets.towards(node.obj, scaled_apply(lu.tool, node.obj, 1.0, lu.contact[2]))
+            ]
             # Nearest first (to 0.3 m); among those, the simplest tool primitive.
             rank = {t.name: i for i, t in enumerate(tools)}
             lineups.sort(
@@ -176,7 +194,9 @@ def plan_tool_motion(
                     raise PlanningTimeout(
                         f"tool motion: {_reason(search)} (time budget of {config.time_s:g} s)"
                     )
-                lined = _reach_lineup(search, index, lineup, carrying, free, rng, config)
+                lined = _reach_lineup(
+                    search, index, lineup, object_half, carrying, free, rng, config
+                )
                 if lined is None:
                     continue
                 end = _push_on(
@@ -194,7 +214,13 @@ def plan_tool_motion(
                     reached.append(end)
         if not reached:
             break
-        frontier = reached[:2]
+        # Go on from where the pushes got furthest toward the goal.
+        reached.sort(key=lambda i: targets.distance(search.nodes[i].obj))
+        frontier = []
+        for i in reached:  # different lineups often end in the same push
+            if all(search.nodes[i].obj != search.nodes[j].obj for j in frontier):
+                frontier.append(i)
+        frontier = frontier[:2]
     raise PlanningFailure(f"tool motion: {_reason(search)}")
 
 
@@ -202,6 +228,7 @@ def _reach_lineup(
     search: _Search,
     index: int,
     lineup: _LineUp,
+    half: tuple[float, float],
     carrying: Both,
     free: Sequence[CalibratedPrimitive],
     rng: np.random.Generator,
@@ -216,6 +243,7 @@ def _reach_lineup(
     if _on_line(node.robot, lineup):
         via = node.robot
     else:
+        space = AvoidingObject(carrying, node.obj, half, carrying.body.footprint)
         bounds = carrying.bounds
 
         def sample(r: np.random.Generator) -> Pose:
@@ -225,15 +253,13 @@ def _reach_lineup(
                 float(r.uniform(-math.pi, math.pi)),
             )
 
-        goal = PoseGoal(*lineup.start, config.lineup_m, config.lineup_rad)
-        budget = RRTConfig(max_nodes=config.rrt_nodes, time_s=config.rrt_time_s)
-        start = _escape(search, index, free, carrying)
+        start = _escape(search, index, free, space)
         if start is None:
             search.free_failure = "boxed in: no primitive leads to a free pose"
             return None
         index, node = start, search.nodes[start]
         try:
-            path = plan_rrt(node.robot, goal, free, carrying.valid, sample, rng, budget)
+            path = free_path(node.robot, lineup.start, free, space, sample, rng, config)
         except (PlanningFailure, PlanningTimeout) as exc:
             search.free_failure = str(exc)
             return None
@@ -248,7 +274,7 @@ def _reach_lineup(
 
 
 def _escape(
-    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: Both
+    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: AvoidingObject
 ) -> int | None:
     """Return ``index``, or, if its pose is too close to something, the node at the
     end of an escape route (one free primitive or two) that is not."""
@@ -380,9 +406,8 @@ def _push_on(
     """From a node at a contact, apply tool primitives greedily; return the last node.
 
     A straight push is executed with the tool's tip steered along its line,
-    so the robot is modelled as going straight along its heading, by as far
-    as the tip went in the experiments; other primitives move it by their
-    measured mean.
+    so the robot is modelled as going straight along its heading, by
+    :func:`straight_travel`; other primitives move it by their measured mean.
     """
     obj_space = low.with_footprint(object_discs(half))
     current = index
@@ -394,14 +419,18 @@ def _push_on(
                 continue
             for scale in SCALES:
                 move = (
-                    Displacement(tool.tool.dx, 0.0, 0.0)
+                    Displacement(straight_travel(tool), 0.0, 0.0)
                     if tool.primitive in straight
-                    else _robot_move(tool, node.robot, node.obj, held, half)
+                    else robot_move(tool, node.robot, node.obj, held, half)
                 )
-                robot = compose(node.robot, _scaled(move, scale))
-                obj = _scaled_apply(tool, node.obj, scale, node.robot[2])
+                robot = compose(node.robot, scaled(move, scale))
+                obj = scaled_apply(tool, node.obj, scale, node.robot[2])
                 search.tool_moves += 1
-                if with_tool.clearance_ok(*robot) and obj_space.clearance_ok(*obj):
+                if (
+                    search.targets.towards(node.obj, obj)
+                    and with_tool.clearance_ok(*robot)
+                    and obj_space.clearance_ok(*obj)
+                ):
                     moved = (tool, robot, obj, scale)
                     break
             if moved is not None:
@@ -415,36 +444,6 @@ def _push_on(
         if goal(obj):
             return current
     return current
-
-
-SCALES = (1.0, 0.5, 0.25)  # of a tool primitive, tried in turn when the whole one collides
-
-
-def _scaled(d: Displacement, scale: float) -> Displacement:
-    return Displacement(d.dx * scale, d.dy * scale, d.dtheta * scale)
-
-
-def _scaled_apply(tool: ToolPrimitive, obj: Pose, scale: float, heading: float) -> Pose:
-    """Move the object by the tool primitive's displacement, scaled, taken in the
-    direction the tip pushes (``heading``, the tool's axis, less the contact's
-    angle): met at a slant, a turned box goes where it is pushed, not along its
-    own face's normal."""
-    d = _scaled(tool.object, scale)
-    along = heading - tool.contact.angle
-    c, s = math.cos(along), math.sin(along)
-    return (obj[0] + c * d.dx - s * d.dy, obj[1] + s * d.dx + c * d.dy, wrap(obj[2] + d.dtheta))
-
-
-def _robot_move(
-    tool: ToolPrimitive, robot: Pose, obj: Pose, held: HeldTool, half: tuple[float, float]
-) -> Displacement:
-    """The robot's displacement in its own frame, from the tip's in the contact frame."""
-    frame = tool.contact.frame(obj, *half)
-    turn = wrap(frame[2] - robot[2])
-    c, s = math.cos(turn), math.sin(turn)
-    return Displacement(
-        c * tool.tool.dx - s * tool.tool.dy, s * tool.tool.dx + c * tool.tool.dy, tool.tool.dtheta
-    )
 
 
 def _at_contact(

@@ -90,8 +90,33 @@ def clear_of_object(
     poses: np.ndarray, obj: Pose, half: tuple[float, float], held: HeldTool
 ) -> np.ndarray:
     """For poses of shape (..., 3): whether the tool's discs stay out of the object."""
+    return discs_clear_of_object(poses, obj, half, np.array(tool_discs(held)))
+
+
+class AvoidingObject:
+    """A space that also keeps the robot's body (with what it holds) off the object,
+    where the object lies now: moving freely, the robot goes round it."""
+
+    def __init__(self, space: Both, obj: Pose, half: tuple[float, float], body: Footprint) -> None:
+        self.space, self.obj, self.half, self.bounds = space, obj, half, space.bounds
+        self._discs = np.array(body.discs, dtype=float)
+
+    def clearance_ok(self, x: float, y: float, yaw: float) -> bool:
+        return bool(self.valid(np.array([[x, y, yaw]]))[0])
+
+    def valid(self, poses: np.ndarray) -> np.ndarray:
+        ok: np.ndarray = self.space.valid(poses) & discs_clear_of_object(
+            poses, self.obj, self.half, self._discs
+        )
+        return ok
+
+
+def discs_clear_of_object(
+    poses: np.ndarray, obj: Pose, half: tuple[float, float], discs: np.ndarray
+) -> np.ndarray:
+    """For poses of shape (..., 3): whether discs (x, y, r) in the robot's frame stay
+    out of the object's footprint."""
     flat = poses.reshape(-1, 3)
-    discs = np.array(tool_discs(held))
     c, s = np.cos(flat[:, 2:3]), np.sin(flat[:, 2:3])
     wx = flat[:, 0:1] + c * discs[:, 0] - s * discs[:, 1]
     wy = flat[:, 1:2] + s * discs[:, 0] + c * discs[:, 1]
