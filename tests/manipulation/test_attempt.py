@@ -1,4 +1,9 @@
-"""``toolwise attempt``: the demonstrated novel behaviour, tried with a given stick (slow)."""
+"""``toolwise attempt``: the demonstrated novel behaviour, tried with a given tool (slow).
+
+With a stick the robot pushes the reward out of the tube; with a ramp (the
+demonstrated tool was itself what the rival moved) it pushes the ramp
+against the platform with its own fingers.
+"""
 
 import json
 import subprocess
@@ -10,9 +15,9 @@ from toolwise.problems import make_scene
 from toolwise.world.objects import Kind
 
 
-def attempt(*args):
+def attempt(*args, problem="stick-tube"):
     done = subprocess.run(
-        [sys.executable, "-m", "toolwise", "attempt", "stick-tube", *args, "--json"],
+        [sys.executable, "-m", "toolwise", "attempt", problem, *args, "--json"],
         capture_output=True,
         text=True,
         timeout=600,
@@ -48,3 +53,35 @@ def test_attempt_refuses_a_tool_that_is_not_there_or_not_a_stick():
     assert code == 2 and "no such object" in err
     code, _, err = attempt("--seed", "8", "--tool", "tube1")
     assert code == 2 and "only a stick" in err
+
+
+@pytest.mark.slow
+def test_the_robot_pushes_the_rivals_ramp_against_the_platform_with_its_fingers(tmp_path):
+    knowledge = tmp_path / "knowledge.json"
+    args = ("--seed", "0", "--tool", "ramp2", "--knowledge", str(knowledge))
+    code, report, err = attempt(*args, problem="ramp")
+    assert code == 0, err
+    assert report["success"] and report["object"] == "ramp2"
+    assert report["effects"] == ["against(ramp2,platform1)"]
+    # Pushed at its toe (face 2, the -x end), the ramp goes forward, toward its tall end.
+    toe = [
+        p for p in report["primitives"] if p["primitive"] == "forward" and p["contact"]["face"] == 2
+    ]
+    assert toe and toe[0]["object"]["dx_m"] > 0.05
+    saved = json.loads(knowledge.read_text())["tool_primitives"]
+    assert [(e["tool"], e["object"]) for e in saved] == [("ramp2", "ramp2")]
+
+
+@pytest.mark.slow
+def test_another_ramp_is_tried_in_place_of_the_demonstrated_one():
+    # The rival pushed ramp2 on instance 0; on instance 1 the robot tries ramp1,
+    # whose straight push to the platform is clear, and the effects follow it.
+    args = ("--seed", "1", "--demo-seed", "0", "--tool", "ramp1")
+    code, report, err = attempt(*args, problem="ramp")
+    assert code == 0, err
+    assert report["success"] and report["effects"] == ["against(ramp1,platform1)"]
+
+
+def test_attempt_refuses_to_push_something_of_another_kind_for_a_ramp():
+    code, _, err = attempt("--seed", "0", "--tool", "reward", problem="ramp")
+    assert code == 2 and "try an object of its kind" in err

@@ -50,3 +50,43 @@ def test_tool_primitives_round_trip_through_json(trials):
     kept = learn_tool_primitives(trials)
     text = json.dumps([p.to_json() for p in kept])
     assert tuple(ToolPrimitive.from_json(raw) for raw in json.loads(text)) == kept
+
+
+def test_every_face_that_moves_the_object_keeps_a_primitive_strong_or_not():
+    # Pushed at its sides a heavy object moves twice as far as pushed at its
+    # end; the end's push is weak, but it alone takes the object along its axis.
+    from toolwise.manipulation.experiments import Trial
+    from toolwise.motion.primitives import Displacement
+    from toolwise.motion.tools import Contact
+
+    def trial(face, offset, angle, primitive, dx):
+        moved = Displacement(dx, 0.0, 0.0)
+        return Trial(Contact(face, offset, angle), primitive, moved, moved, (0.3, 0.0, 0.0))
+
+    strong = [
+        trial(face, offset, angle, primitive, 0.12)
+        for face in (1, 3)
+        for offset in (-0.1, 0.0, 0.1)
+        for angle in (-0.35, 0.0, 0.35)
+        for primitive in ("forward", "forward-left")
+    ]
+    weak = [trial(2, 0.0, 0.0, "forward", 0.05)]
+    assert len(learn_tool_primitives(strong)) == 4  # each face, each primitive, once
+    kept = learn_tool_primitives(strong + weak, max_kept=3)
+    assert {p.contact.face for p in kept} == {1, 2, 3}
+    assert kept[0].moves_object_m > 0.1  # the strongest still comes first
+
+
+def test_with_no_tool_the_fingers_push_a_ramp_by_its_toe():
+    from toolwise.motion.primitives import ROBOT_PRIMITIVES
+    from toolwise.motion.tools import Contact
+
+    ramp = ObjectSpec("ramp1", Kind.RAMP, 0.0, 0.0, 0.7, 0.5, 0.16)
+    forward = tuple(p for p in ROBOT_PRIMITIVES if p.name in ("forward", "reverse"))
+    trials = run_experiments(None, ramp, [Contact(2, 0.0, 0.0)], forward, repeats=2, seed=0)
+    pushed = [t for t in trials if t.primitive == "forward"]
+    assert all(t.object.dx > 0.05 and abs(t.object.dtheta) < 0.05 for t in pushed)
+    # Backing away, the fingers leave the ramp where it is.
+    assert all(abs(t.object.dx) < CULL_M for t in trials if t.primitive == "reverse")
+    (kept,) = learn_tool_primitives(trials)
+    assert kept.primitive == "forward" and kept.contact.face == 2

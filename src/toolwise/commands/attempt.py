@@ -61,17 +61,30 @@ def run(args: argparse.Namespace) -> int:
     names = {o.name for o in scene.objects}
     if args.tool not in names:
         raise InputError(f"--tool {args.tool}: no such object in instance {args.seed}")
-    if scene.object(args.tool).kind is not Kind.STICK:
-        raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
     say("explaining the rival's demonstration ...")
     novel = _novel_behaviour(args)
     tool_spec = scene.object(args.tool)
-    # The object is what the effects are about (the demonstration's tool is not).
-    about = [a for a in novel["arguments"] if a in names and a not in (args.tool, novel["tool"])]
-    targets = [a for a in about if scene.object(a).kind.movable]
-    if not targets:
-        raise InputError("the novel behaviour moves no object this tool could push")
-    obj = targets[0]
+    if novel["tool"] in novel["arguments"]:
+        # The demonstrated tool was itself moved (a ramp pushed against the
+        # platform): the robot moves the tool tried in its place with its fingers.
+        if tool_spec.kind is not scene_kind(novel["tool"], scene):
+            raise InputError(
+                f"--tool {args.tool}: the rival moved {novel['tool']} itself; "
+                f"try an object of its kind"
+            )
+        obj = args.tool
+        novel = _renamed(novel, novel["tool"], args.tool)
+    else:
+        if tool_spec.kind is not Kind.STICK:
+            raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
+        # The object is what the effects are about (the demonstration's tool is not).
+        about = [
+            a for a in novel["arguments"] if a in names and a not in (args.tool, novel["tool"])
+        ]
+        targets = [a for a in about if scene.object(a).kind.movable]
+        if not targets:
+            raise InputError("the novel behaviour moves no object this tool could push")
+        obj = targets[0]
     primitives = None
     if args.knowledge:
         primitives = load_primitives(args.knowledge, tool_spec, scene.object(obj))
@@ -112,6 +125,33 @@ def run(args: argparse.Namespace) -> int:
         print(f"toolwise attempt: {args.tool} did not do it: {result.reason}", file=sys.stderr)
         return 1
     return 0
+
+
+def scene_kind(name: str, scene: Any) -> Any:
+    """The kind of the scene's object ``name``, or None where the scene has none by that name."""
+    names = {o.name for o in scene.objects}
+    return scene.object(name).kind if name in names else None
+
+
+def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:
+    """The novel behaviour with object ``old`` replaced by ``new`` in its effects."""
+    from toolwise.core.logic import Atom, Const, Literal
+
+    def swap(arg: Any) -> Any:
+        return Const(new) if isinstance(arg, Const) and str(arg.value) == old else arg
+
+    literals = tuple(
+        Literal(Atom(lit.atom.predicate, tuple(swap(a) for a in lit.atom.args)), lit.positive)
+        for lit in novel["literals"]
+    )
+    arguments = [new if a == old else a for a in novel["arguments"]]
+    return {
+        **novel,
+        "literals": literals,
+        "effects": [str(e) for e in literals],
+        "tool": new,
+        "arguments": arguments,
+    }
 
 
 def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:

@@ -5,6 +5,11 @@ learn its primitives on the object (or take them as given), plan a tool
 motion into the region where the behaviour's effects hold, and run it closed
 loop. After every step the observed poses are compared with the plan's; when
 they drift past a threshold the generator replans from what was observed.
+
+When the tool is the object itself (a ramp: what the robot later climbs is
+what it must first move), the robot holds nothing and pushes the object
+with its open fingers, lowered to the floor; the "tip" is then the finger
+tips, and the primitives are learned by pushing the object with them.
 """
 
 from __future__ import annotations
@@ -19,21 +24,36 @@ from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.behaviours import LOW_OBJECT_M, Context, goto, pickup
 from toolwise.executor.drive import averaged, back_up, pose_of, run_primitive, steer_to
 from toolwise.executor.worldmodel import workspace
-from toolwise.manipulation.experiments import TOOL_LIFT, run_experiments, tip_pose
+from toolwise.manipulation.experiments import (
+    FINGER_TIP_X,
+    TOOL_LIFT,
+    run_experiments,
+    tip_pose,
+    tool_tip,
+)
 from toolwise.manipulation.learner import learn_tool_primitives
+from toolwise.manipulation.steering import tip_along
 from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
 from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
-from toolwise.motion.primitives import Displacement, Pose, Primitive, relative, wrap
+from toolwise.motion.primitives import Displacement, Pose, Primitive, relative
+from toolwise.motion.pushes import straight_travel
 from toolwise.motion.rrt import PoseGoal, RRTConfig
 from toolwise.motion.tools import ToolPrimitive, contacts
 from toolwise.perception.regions import object_region
+from toolwise.world.objects import ObjectSpec
+from toolwise.world.robot import FINGER_REACH, FINGER_Y
 
 ROBOT_DRIFT_M = 0.06  # m off the planned tip position, the tool at work
 OBJECT_DRIFT_M = 0.04  # m off the planned object pose
 SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to grasp it
-MAX_REPLANS = 6
+MAX_REPLANS = 10  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
+# The open fingers as a tool: they reach FINGER_REACH ahead of the lift and
+# span the gap between them (a square of that size, for the discs that cover it).
+FINGERS = HeldTool(
+    Displacement(FINGER_TIP_X, 0.0, 0.0), FINGER_REACH, min(FINGER_REACH, 2 * FINGER_Y)
+)
 
 
 @dataclass
@@ -58,18 +78,24 @@ def attempt(
     seed: int = 0,
     config: GeneratorConfig | None = None,
 ) -> AttemptResult:
-    """Try to make ``effects`` true by moving ``obj`` with the held ``tool``."""
+    """Try to make ``effects`` true by moving ``obj`` with the held ``tool``
+    (or, when ``tool`` is ``obj``, with the robot's own fingers)."""
     started = time.perf_counter()
     config = config or GeneratorConfig()
     result = AttemptResult(False, tool)
-    if ctx.robot.observe().gripper.held != tool:
+    pushing = tool == obj  # nothing is held: the robot moves the object itself
+    if pushing and ctx.robot.observe().gripper.held is not None:
+        result.reason = "the robot must have its gripper free to push with its fingers"
+        return _done(result, started)
+    if not pushing and ctx.robot.observe().gripper.held != tool:
         got = pickup(ctx, tool)
         if not got.success:
             result.reason = f"could not pick up {tool}: {got.reason}"
             return _done(result, started)
-    ctx.robot.set_lift(TOOL_LIFT)
+    ctx.robot.set_lift(0.0 if pushing else TOOL_LIFT)
     ctx.robot.advance(0.5)
-    tool_spec, obj_spec = ctx.scene.object(tool), ctx.scene.object(obj)
+    obj_spec = ctx.scene.object(obj)
+    tool_spec = None if pushing else ctx.scene.object(tool)
     half = (obj_spec.length / 2, obj_spec.width / 2)
     if primitives is None:
         trials = run_experiments(tool_spec, obj_spec, contacts(*half), seed=seed)
@@ -77,7 +103,9 @@ def attempt(
     result.primitives = primitives
     state = averaged(ctx.robot)
     reached = object_region(ctx.scene, state, obj, effects)
-    aim = object_region(ctx.scene, state, obj, effects, settle_m=SETTLE_M)
+    # A held tool's object is left with room to spare, to be picked up; a pushed
+    # one (a ramp against a platform) is where it must be as soon as it is there.
+    aim = reached if pushing else object_region(ctx.scene, state, obj, effects, settle_m=SETTLE_M)
     by_name = {p.name: p.primitive for p in ctx.primitives}
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
@@ -87,11 +115,9 @@ def attempt(
         # The plan treats the tool as held straight ahead (``ideal``), with the
         # robot where that would put the tip that is observed; executing, the
         # controller steers the real tip (a grip is never quite straight).
-        real = _held(state, ctx.scene.robot.name, tool, tool_spec.length, tool_spec.width)
+        real = _held(state, ctx.scene.robot.name, tool_spec)
         held = HeldTool(
-            Displacement(math.hypot(real.tip.dx, real.tip.dy), 0.0, 0.0),
-            tool_spec.length,
-            tool_spec.width,
+            Displacement(math.hypot(real.tip.dx, real.tip.dy), 0.0, 0.0), real.length, real.width
         )
         robot = held.robot_for_tip(real.tip_pose(robot))
         # The robot's body may drive off things lying flat, as goto's escapes do.
@@ -104,7 +130,7 @@ def attempt(
         # Held low, the tool shoves light things lying about aside: only fixed
         # obstacles stop it.
         movable = tuple(o.name for o in ctx.scene.objects if o.kind.movable)
-        low = workspace(ctx.scene, state, ignore=movable, below=TOOL_LIFT + tool_spec.height)
+        low = workspace(ctx.scene, state, ignore=movable, below=TOOL_LIFT + _height(tool_spec))
         raised = workspace(ctx.scene, state, ignore=(obj,), above=CARRY_LIFT)
         try:
             plan = plan_tool_motion(
@@ -125,7 +151,8 @@ def attempt(
             result.reason = str(exc)
             break
         result.planning_s.append(plan.planning_s)
-        if not _execute(ctx, plan.steps, obj, tool, real, held, by_name):
+        learned = {p.name: p for p in primitives}
+        if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned):
             result.replans += 1
     else:
         result.reason = f"the object is not there after {MAX_REPLANS} replans"
@@ -140,23 +167,30 @@ def attempt(
     return _done(result, started)
 
 
-def _held(
-    state: PrimitiveState, robot_name: str, tool: str, length: float, width: float
-) -> HeldTool:
-    """The tool as it really sits in the gripper: its tip in the robot's frame."""
+def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> HeldTool:
+    """The tool as it really sits in the gripper: its tip in the robot's frame (with
+    no tool, the fingers)."""
+    if tool is None:
+        return FINGERS
     robot = pose_of(state, robot_name)
-    tip = tip_pose(pose_of(state, tool), robot, length)
-    return HeldTool(relative(robot, tip), length, width)
+    tip = tip_pose(pose_of(state, tool.name), robot, tool.length)
+    return HeldTool(relative(robot, tip), tool.length, tool.width)
+
+
+def _height(tool: ObjectSpec | None) -> float:
+    """How high the pushing tool stands: the fingers' tips are lowered to the floor."""
+    return 0.03 if tool is None else tool.height
 
 
 def _execute(
     ctx: Context,
     steps: list[Step],
     obj: str,
-    tool: str,
+    tool: ObjectSpec | None,
     real: HeldTool,
     ideal: HeldTool,
     by_name: dict[str, Primitive],
+    learned: dict[str, ToolPrimitive],
 ) -> bool:
     """Run the plan's steps; return False as soon as the world drifts from it.
 
@@ -172,7 +206,7 @@ def _execute(
             # its own way to where the run ends (the tool carried high).
             if index + 1 < len(steps) and steps[index + 1].kind == "free":
                 continue
-            ctx.robot.set_lift(CARRY_LIFT)
+            ctx.robot.set_lift(CARRY_LIFT if tool is not None else 0.0)
             roomy = Context(
                 ctx.robot,
                 ctx.scene,
@@ -192,19 +226,25 @@ def _execute(
             line = ideal.tip_pose(step.via)
             start = real.robot_for_tip(line)
             steer_to(ctx.robot, start, tolerance_m=0.01, tolerance_rad=0.02, timeout_s=8.0)
-            ctx.robot.set_lift(TOOL_LIFT)
+            ctx.robot.set_lift(TOOL_LIFT if tool is not None else 0.0)
             ctx.robot.advance(0.6)
-            _tip_along(ctx, tool, real.length, line, math.dist(step.via[:2], step.robot[:2]))
-        elif step.kind == "tool" and line is not None and by_name[step.primitive].omega == 0.0:
+            _tip_along(ctx, tool, line, math.dist(step.via[:2], step.robot[:2]))
+        elif step.kind == "tool" and _steered(by_name[step.primitive]):
             prim = by_name[step.primitive]
-            travel = prim.v * prim.duration * step.scale
-            _tip_along(ctx, tool, real.length, line, travel, speed=abs(prim.v) / 2)
+            if line is None:
+                # A plan made at the contact (a replan part-way through a push)
+                # pushes on along the line from where the tip is, at the planned heading.
+                state = averaged(ctx.robot)
+                tip = tool_tip(state, pose_of(state, ctx.scene.robot.name), tool)
+                line = (tip[0], tip[1], ideal.tip_pose(step.robot)[2])
+            travel = straight_travel(learned[step.name]) * step.scale
+            _tip_along(ctx, tool, line, travel, speed=abs(prim.v) / 2)
         else:
             run_primitive(ctx.robot, by_name[step.primitive or step.name])
             line = None
         state = averaged(ctx.robot)
         robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
-        tip = tip_pose(pose_of(state, tool), robot, real.length)
+        tip = tool_tip(state, robot, tool)
         # With the tool at work, where its tip is matters, not where the robot is.
         if math.dist(tip[:2], ideal.tip_pose(step.robot)[:2]) > ROBOT_DRIFT_M:
             return False
@@ -213,39 +253,21 @@ def _execute(
     return True
 
 
+def _steered(primitive: Primitive) -> bool:
+    """Whether a tool step with this primitive is a straight push, steered along its line."""
+    return primitive.omega == 0.0 and primitive.v > 0.0
+
+
 def _tip_along(
     ctx: Context,
-    tool: str,
-    length: float,
+    tool: ObjectSpec | None,
     line: Pose,
     distance: float,
     speed: float = 0.12,
-    control_dt: float = 0.05,
 ) -> None:
-    """Drive the tool's tip ``distance`` further along ``line`` (a point and a heading),
-    steering it onto the line: a small turn of the robot swings a long tool's tip a
-    long way, so the tip is what is steered."""
-    state = averaged(ctx.robot)
-    robot = pose_of(state, ctx.scene.robot.name)
-    c, s = math.cos(line[2]), math.sin(line[2])
-    tip = tip_pose(pose_of(state, tool), robot, length)
-    start = (tip[0] - line[0]) * c + (tip[1] - line[1]) * s
-    waited, limit = 0.0, abs(distance) / speed + 3.0
-    while waited < limit:
-        state = averaged(ctx.robot)
-        robot = pose_of(state, ctx.scene.robot.name)
-        tip = tip_pose(pose_of(state, tool), robot, length)
-        along = (tip[0] - line[0]) * c + (tip[1] - line[1]) * s
-        if along - start >= distance:
-            break
-        lateral = -(tip[0] - line[0]) * s + (tip[1] - line[1]) * c
-        turn = wrap(tip[2] - line[2])
-        omega = max(-0.6, min(0.6, -2.0 * lateral - 1.5 * turn))
-        ctx.robot.drive(speed, omega)
-        ctx.robot.advance(control_dt)
-        waited += control_dt
-    ctx.robot.drive(0.0, 0.0)
-    ctx.robot.advance(0.2)
+    """Drive the tool's tip ``distance`` further along ``line``, steering it onto it."""
+    name = ctx.scene.robot.name
+    tip_along(ctx.robot, lambda st: tool_tip(st, pose_of(st, name), tool), line, distance, speed)
 
 
 def _done(result: AttemptResult, started: float) -> AttemptResult:

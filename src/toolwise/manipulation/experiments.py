@@ -5,6 +5,13 @@ in its gripper, and the object, nothing else, so that a tube or a wall does
 not get in the way. One simulator is built per (tool, object); every trial
 starts from the same snapshot, with the object placed at the contact (with a
 few millimetres of seeded jitter, which is where the spread comes from).
+A straight forward primitive is run as the attempt runs it, its tip steered
+along its line (:mod:`.steering`); the others run open loop.
+
+With no tool (``tool=None``) the robot pushes with its own open fingers,
+lowered to the floor: the tip is then the finger tips, ``FINGER_TIP_X`` ahead
+of the robot, and the experiments learn how the robot moves the object
+itself (a ramp, pushed by the lugs at its toe).
 """
 
 from __future__ import annotations
@@ -15,11 +22,20 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.drive import pose_of, run_primitive
-from toolwise.motion.primitives import ROBOT_PRIMITIVES, Displacement, Pose, Primitive, relative
+from toolwise.manipulation.steering import tip_along
+from toolwise.motion.primitives import (
+    ROBOT_PRIMITIVES,
+    Displacement,
+    Pose,
+    Primitive,
+    compose,
+    relative,
+)
 from toolwise.motion.tools import Contact
 from toolwise.world.objects import ObjectSpec
-from toolwise.world.robot import GRIPPER_X, RobotSpec
+from toolwise.world.robot import FINGER_REACH, GRIPPER_X, RobotSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import Simulator
 
@@ -29,6 +45,7 @@ GAP = 0.004  # m between the tool's tip and the face at the start
 JITTER_M = 0.003  # m of seeded jitter of the object's start, along and across the face
 JITTER_RAD = 0.02
 FAR = 3.0  # m ahead where the object waits while the tool is grasped
+FINGER_TIP_X = GRIPPER_X + FINGER_REACH  # m ahead of the robot: the tips of its fingers
 
 
 class ExperimentError(RuntimeError):
@@ -46,12 +63,29 @@ class Trial:
     contact_in_robot: Pose  # the contact frame at the start, in the robot's frame
 
 
-def tool_scene(tool: ObjectSpec, obj: ObjectSpec, name: str = "robot") -> SceneSpec:
-    """Return the free-space scene: the robot with ``tool`` ahead in its gripper, and ``obj``."""
+def tool_scene(tool: ObjectSpec | None, obj: ObjectSpec, name: str = "robot") -> SceneSpec:
+    """Return the free-space scene: the robot with ``tool`` ahead in its gripper (or
+    nothing in it), and ``obj``."""
+    length = 0.0 if tool is None else tool.length
+    reach = FAR + length + max(obj.length, obj.width)
+    away = replace(obj, x=reach, y=0.0, yaw=0.0, on=None, z=0.0)
+    if tool is None:
+        return SceneSpec("experiment", (away,), RobotSpec(name), arena=reach + 2.0)
     rear = GRIPPER_X + GRIP_DEPTH
     held = replace(tool, x=rear + tool.length / 2, y=0.0, yaw=0.0, on=None, z=0.0)
-    away = replace(obj, x=FAR + tool.length, y=0.0, yaw=0.0, on=None, z=0.0)
-    return SceneSpec("experiment", (held, away), RobotSpec(name), arena=FAR + tool.length + 2.0)
+    return SceneSpec("experiment", (held, away), RobotSpec(name), arena=reach + 2.0)
+
+
+def finger_tip(robot: Pose) -> Pose:
+    """Return the pose of the robot's finger tips, heading along the robot."""
+    return compose(robot, Displacement(FINGER_TIP_X, 0.0, 0.0))
+
+
+def tool_tip(state: PrimitiveState, robot: Pose, tool: ObjectSpec | None) -> Pose:
+    """Return the pushing tip: the held tool's far end, or the finger tips with no tool."""
+    if tool is None:
+        return finger_tip(robot)
+    return tip_pose(pose_of(state, tool.name), robot, tool.length)
 
 
 def tip_pose(state_pose: Pose, robot: Pose, length: float) -> Pose:
@@ -66,7 +100,7 @@ def tip_pose(state_pose: Pose, robot: Pose, length: float) -> Pose:
 
 
 def run_experiments(
-    tool: ObjectSpec,
+    tool: ObjectSpec | None,
     obj: ObjectSpec,
     to_try: Iterable[Contact],
     primitives: tuple[Primitive, ...] = ROBOT_PRIMITIVES,
@@ -74,16 +108,20 @@ def run_experiments(
     seed: int = 0,
     progress: Callable[[int, int], None] | None = None,
 ) -> list[Trial]:
-    """Run every primitive ``repeats`` times at every contact; return the trials."""
+    """Run every primitive ``repeats`` times at every contact; return the trials.
+
+    With ``tool=None`` the robot pushes with its open fingers, lowered.
+    """
     rng = np.random.default_rng(seed)
     scene = tool_scene(tool, obj)
     sim = Simulator(scene)
     sim.set_lift(0.0)
-    sim.set_gripper(closed=True)
-    sim.advance(0.5)
-    if sim.observe().gripper.held != tool.name:
-        raise ExperimentError(f"{tool.name} does not stay in the gripper")
-    sim.set_lift(TOOL_LIFT)
+    if tool is not None:
+        sim.set_gripper(closed=True)
+        sim.advance(0.5)
+        if sim.observe().gripper.held != tool.name:
+            raise ExperimentError(f"{tool.name} does not stay in the gripper")
+        sim.set_lift(TOOL_LIFT)
     sim.advance(0.5)
     base = sim.snapshot()
     contacts = list(to_try)
@@ -103,7 +141,7 @@ def run_experiments(
 def _trial(
     sim: Simulator,
     scene: SceneSpec,
-    tool: ObjectSpec,
+    tool: ObjectSpec | None,
     obj: ObjectSpec,
     contact: Contact,
     primitive: Primitive,
@@ -111,7 +149,7 @@ def _trial(
 ) -> Trial:
     state = sim.observe()
     robot = pose_of(state, scene.robot.name)
-    tip = tip_pose(pose_of(state, tool.name), robot, tool.length)
+    tip = tool_tip(state, robot, tool)
     heading = tip[2] - contact.angle
     jitter_along, jitter_across = rng.uniform(-JITTER_M, JITTER_M, 2)
     ahead = GAP + jitter_across
@@ -124,10 +162,21 @@ def _trial(
     sim.place(obj.name, *start, z=0.0)
     begin = sim.observe()
     obj_start = pose_of(begin, obj.name)
-    tip_start = tip_pose(pose_of(begin, tool.name), robot, tool.length)
-    end = run_primitive(sim, primitive)
+    tip_start = tool_tip(begin, robot, tool)
+    if primitive.omega == 0.0 and primitive.v > 0.0:
+        # A straight push is steered along its line, as the attempt carries it out.
+        name = scene.robot.name
+        end = tip_along(
+            sim,
+            lambda st: tool_tip(st, pose_of(st, name), tool),
+            tip_start,
+            primitive.v * primitive.duration,
+            speed=primitive.v / 2,
+        )
+    else:
+        end = run_primitive(sim, primitive)
     robot_end = pose_of(end, scene.robot.name)
-    tip_end = tip_pose(pose_of(end, tool.name), robot_end, tool.length)
+    tip_end = tool_tip(end, robot_end, tool)
     return Trial(
         contact,
         primitive.name,

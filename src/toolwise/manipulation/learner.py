@@ -14,8 +14,10 @@ tool and object displacements with the spread of the object's.
   least ``STRONG`` of the furthest any does), and among them the simplest
   contact first (the tool square to the face, then at its middle), then the
   furthest; one similar to a kept primitive is dropped, until
-  ``max_kept`` are kept. Keeping faces apart lets the Motion Generator push
-  from whichever side is free.
+  ``max_kept`` are kept. The first candidate of each face in that order is
+  taken before all the others, so every face that moves the object keeps a
+  primitive, strong or not. Keeping faces apart lets the Motion Generator
+  push from whichever side is free, and in whichever direction it must.
 
 Ties are broken by name, so the same trials always give the same primitives.
 """
@@ -69,6 +71,11 @@ def learn_tool_primitives(
             c.name,
         )
     )
+    # The first candidate of each face comes first, so that every face the object
+    # can be pushed by is kept (a heavy ramp moves furthest pushed at its sides,
+    # but only a push at its toe takes it where it is wanted).
+    firsts = [next(c for c in candidates if c.contact.face == f) for f in _faces(candidates)]
+    candidates = firsts + [c for c in candidates if c not in firsts]
     kept: list[ToolPrimitive] = []
     for candidate in candidates:
         if len(kept) >= max_kept:
@@ -85,6 +92,11 @@ def learn_tool_primitives(
         ToolPrimitive(f"T{i + 1}", p.primitive, p.contact, p.tool, p.object, p.spread, p.trials)
         for i, p in enumerate(kept)
     )
+
+
+def _faces(candidates: list[ToolPrimitive]) -> list[int]:
+    """The faces the candidates push, in the order of their first candidate."""
+    return list(dict.fromkeys(c.contact.face for c in candidates))
 
 
 def _close(a: Displacement, b: Displacement, metres: float, radians: float) -> bool:
