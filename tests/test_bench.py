@@ -79,6 +79,19 @@ def test_attempt_benchmark_reports_rates_and_planning_times():
     assert set(report["target"]) >= {"min_success_rate", "min_correct_failure_rate", "met"}
 
 
+def test_ramp_benchmark_reports_rates_for_clear_and_other_ramps():
+    from toolwise.bench.ramp import render_table
+    from toolwise.bench.ramp import run_benchmark as run_ramp
+
+    report = run_ramp(instances=1, first_seed=4003)
+    assert report["demonstrated"]  # the rival manages instance 4003
+    assert report["clear"]["attempts"] + report["other"]["attempts"] == 3
+    assert report["clear"]["attempts"] >= 1  # graded clear: a straight push would do
+    assert 0.0 <= report["clear"]["success_rate"] <= 1.0
+    assert report["median_planning_s"] > 0.0
+    assert "clear straight push" in render_table(report)
+
+
 def test_ilp_benchmark_reports_accuracy_time_and_the_peer():
     from toolwise.bench.ilp import render_table
     from toolwise.bench.ilp import run_benchmark as run_ilp

@@ -42,6 +42,11 @@ from toolwise.world.robot import FINGER_HALF_GAP, FINGER_TRAVEL, LIFT_RANGE, whe
 from toolwise.world.scene import SceneSpec
 
 MAX_SPEED = 50.0  # m/s or rad/s; anything faster is a numerical blow-up
+_BAD_STATE = (
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADQACC,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -116,7 +121,7 @@ class Simulator:
         self._slips_left = config.slipping_grasps
         self._slipping = False
         self._clock = 0.0
-        self._bad_qacc = 0
+        self._bad = 0  # MuJoCo's count of bad-state warnings, seen so far
         self.held: str | None = None
         mujoco.mj_forward(self.model, self.data)
 
@@ -163,12 +168,11 @@ class Simulator:
         target = self._clock + duration
         steps = max(1, round(target / dt) - round(self._clock / dt))
         self._clock = target
-        warnings = self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC]
         for i in range(steps):
             before = float(self.data.time)
             mujoco.mj_step(self.model, self.data)
-            if warnings.number != self._bad_qacc:
-                self._diverged(before, int(warnings.lastinfo), "accelerations not finite")
+            if self._bad_warnings() != self._bad:
+                self._diverged(before, self._bad_dof(), "state not finite")
             if self._closed and self.held is None and i % 3 == 0:
                 self._try_grasp()
         self._check_divergence()
@@ -273,6 +277,15 @@ class Simulator:
         d.eq_active[weld] = 1
         self.held = obj
 
+    def _bad_warnings(self) -> int:
+        """How many times MuJoCo has found positions, velocities or accelerations bad."""
+        return sum(int(self.data.warning[w].number) for w in _BAD_STATE)
+
+    def _bad_dof(self) -> int:
+        """The degree of freedom of the latest bad-state warning."""
+        latest = [self.data.warning[w] for w in _BAD_STATE if self.data.warning[w].number]
+        return int(latest[-1].lastinfo) if latest else 0
+
     def _check_divergence(self) -> None:
         """Raise SimulationError on non-finite state or impossible speeds."""
         d = self.data
@@ -286,9 +299,10 @@ class Simulator:
     def _diverged(self, when: float, dof: int, why: str) -> None:
         """Raise the SimulationError for a blow-up at ``when`` in degree of freedom ``dof``.
 
-        MuJoCo, left to itself, resets the state when accelerations go bad and
-        only counts a warning; toolwise checks that count after every step so
-        that a blow-up is never silent.
+        MuJoCo, left to itself, resets the state when positions, velocities or
+        accelerations go bad and only counts a warning (which of them it
+        checks first depends on its version); toolwise checks those counts
+        after every step so that a blow-up is never silent.
         """
         body = (
             mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_BODY, int(self.model.dof_bodyid[dof]))
@@ -315,7 +329,7 @@ class Simulator:
         self.model.eq_data[:] = snap.welds
         self.held, self._closed, self._clock = snap.held, snap.closed, snap.clock
         # The warning counter is not part of the state: count from where it is.
-        self._bad_qacc = int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number)
+        self._bad = self._bad_warnings()
         self._slipping = False
         mujoco.mj_forward(self.model, self.data)
 

@@ -45,12 +45,12 @@ def suitable_ramp(scene: SceneSpec, platform: ObjectSpec) -> ObjectSpec | None:
         if r.width >= MIN_WIDTH
         and r.slope <= MAX_SLOPE
         and platform.height <= r.height <= platform.height + MAX_DROP
-        and _clear_push(scene, r, platform) is not None
+        and clear_push(scene, r, platform) is not None
     ]
-    return min(fits, key=lambda r: (_clear_push(scene, r, platform) or 0.0, r.name), default=None)
+    return min(fits, key=lambda r: (clear_push(scene, r, platform) or 0.0, r.name), default=None)
 
 
-def _clear_push(scene: SceneSpec, ramp: ObjectSpec, platform: ObjectSpec) -> float | None:
+def clear_push(scene: SceneSpec, ramp: ObjectSpec, platform: ObjectSpec) -> float | None:
     """Return how far ``ramp`` travels pushed straight into ``platform``, or None.
 
     None when the straight line misses the platform's face, or sweeps the ramp

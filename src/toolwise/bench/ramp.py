@@ -1,0 +1,158 @@
+"""``toolwise bench ramp``: pushing ramps against the platform with the robot's fingers.
+
+The novel behaviour comes from the rival's first successful demonstration
+among the instances (``against(ramp, platform)``, the ramp being what the
+rival moved itself). Then, on every instance, the robot attempts it with
+every ramp, learning each ramp's primitives by pushing it in free space.
+The ramps are graded, for the report only: a ramp is "clear" when the
+rival's own test finds a straight push to the platform that sweeps nothing,
+and the ramp would then be against the platform (facing it, within 45
+degrees of its middle). With a clear ramp the robot should succeed; with
+another the way is blocked by another ramp, or the push would have to turn
+the ramp on the way.
+Reported: the success rate with clear ramps and with the others, the median
+planning time of the tool motion, the replans and the wall time per
+attempt. The peer is the rival on the same instances (it only ever pushes a
+clear ramp, and then climbs it): its success rate and wall time.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+from typing import Any
+
+FIRST_SEED = 4000
+
+
+def run_benchmark(
+    instances: int = 12,
+    progress: Callable[[str], None] = lambda _: None,
+    first_seed: int = FIRST_SEED,
+) -> dict[str, Any]:
+    """Return the success rates, planning times and wall times of ramp pushes."""
+    import numpy as np
+
+    from toolwise.core.errors import SimulationError
+    from toolwise.core.logic import Atom, Const, Literal
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.manipulation.attempt import AttemptResult, attempt
+    from toolwise.observer.explain import explain
+    from toolwise.observer.traces import parse_trace
+    from toolwise.problems import apriori_domain, make_scene
+    from toolwise.problems.demonstration import demonstrate
+    from toolwise.problems.ramp.rival import clear_push
+    from toolwise.world.objects import Kind
+    from toolwise.world.sim import SimConfig, Simulator
+
+    seeds = range(first_seed, first_seed + instances)
+    predicate, rival_rows = None, []
+    for seed in seeds:
+        progress(f"rival {seed - first_seed + 1}/{instances}")
+        began = time.perf_counter()
+        try:
+            shown = demonstrate("ramp", seed)
+        except SimulationError:
+            rival_rows.append((False, time.perf_counter() - began))
+            continue
+        rival_rows.append((shown.outcome.success, time.perf_counter() - began))
+        if shown.outcome.success and predicate is None:
+            explained = explain(parse_trace(shown.trace), apriori_domain("ramp"))
+            predicate = explained.novel[0].effects[0].atom.predicate
+    demonstrated = predicate is not None
+    predicate = predicate or "against"  # reported below: no demonstration
+    primitives = default_primitives()
+    rows: list[dict[str, Any]] = []
+    for k, seed in enumerate(seeds):
+        scene = make_scene("ramp", seed)
+        platform = scene.of_kind(Kind.PLATFORM)[0]
+        for ramp in scene.of_kind(Kind.RAMP):
+            progress(f"attempt {k + 1}/{instances} {ramp.name}")
+            effects = (Literal(Atom(predicate, (Const(ramp.name), Const(platform.name)))),)
+            sim = Simulator(scene, SimConfig(seed=seed))
+            ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
+            try:
+                result = attempt(ctx, ramp.name, ramp.name, effects, seed=seed)
+            except SimulationError as exc:
+                result = AttemptResult(False, ramp.name, f"the simulation diverged: {exc}")
+            rows.append(
+                {
+                    "seed": seed,
+                    "tool": ramp.name,
+                    "clear": _clear(scene, ramp, platform, effects, clear_push),
+                    "success": result.success,
+                    "reason": result.reason,
+                    "replans": result.replans,
+                    "planning_s": result.planning_s,
+                    "wall_time_s": result.wall_time_s,
+                    "sim_time_s": sim.time,
+                }
+            )
+    clear = [r for r in rows if r["clear"]]
+    other = [r for r in rows if not r["clear"]]
+    plans = [t for r in rows for t in r["planning_s"]]
+    rival_rate = _rate([ok for ok, _ in rival_rows])
+    rival_wall = statistics.fmean(w for _, w in rival_rows)
+    wall = statistics.fmean(r["wall_time_s"] for r in rows) if rows else float("nan")
+    clear_rate = _rate([r["success"] for r in clear])
+    return {
+        "benchmark": "ramp",
+        "instances": instances,
+        "first_seed": first_seed,
+        "demonstrated": demonstrated,
+        "clear": {"attempts": len(clear), "success_rate": clear_rate},
+        "other": {"attempts": len(other), "success_rate": _rate([r["success"] for r in other])},
+        "median_planning_s": statistics.median(plans) if plans else float("nan"),
+        "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else float("nan"),
+        "mean_wall_time_per_attempt_s": wall,
+        "peer": {
+            "name": "rival (scripted, knows the trick; pushes and climbs)",
+            "success_rate": rival_rate,
+            "mean_wall_time_s": rival_wall,
+            "success_ratio": clear_rate / rival_rate if rival_rate else float("nan"),
+        },
+        "failures": [f"{r['seed']} {r['tool']}: {r['reason']}" for r in clear if not r["success"]],
+    }
+
+
+def _clear(scene: Any, ramp: Any, platform: Any, effects: Any, clear_push: Any) -> bool:
+    """Whether a straight push sweeps nothing and leaves the ramp against the platform."""
+    import math
+
+    from toolwise.executor.drive import averaged
+    from toolwise.perception.regions import object_region
+    from toolwise.world.sim import Simulator
+
+    distance = clear_push(scene, ramp, platform)
+    if distance is None:
+        return False
+    region = object_region(scene, averaged(Simulator(scene)), ramp.name, effects)
+    c, s = math.cos(ramp.yaw), math.sin(ramp.yaw)
+    return bool(region((ramp.x + distance * c, ramp.y + distance * s, ramp.yaw)))
+
+
+def _rate(flags: list[bool]) -> float:
+    return sum(flags) / len(flags) if flags else float("nan")
+
+
+def render_table(report: dict[str, Any]) -> str:
+    c, o, p = report["clear"], report["other"], report["peer"]
+    last = report["first_seed"] + report["instances"] - 1
+    lines = [
+        f"ramp instances {report['first_seed']}..{last}: the robot pushes each ramp "
+        "against the platform with its fingers"
+        + ("" if report["demonstrated"] else " (no demonstration succeeded: given)"),
+        f"{'':<34}{'attempts':>9}{'success':>9}",
+        f"{'a clear straight push':<34}{c['attempts']:>9}{c['success_rate']:>9.2f}",
+        f"{'blocked, or would have to turn':<34}{o['attempts']:>9}{o['success_rate']:>9.2f}",
+        f"median tool-motion planning: {report['median_planning_s'] * 1000:.0f} ms; "
+        f"replans per attempt: {report['mean_replans']:.1f}; "
+        f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
+        f"peer, the rival: success {p['success_rate']:.2f} "
+        f"(learner with clear ramps/rival {p['success_ratio']:.2f}), "
+        f"wall time {p['mean_wall_time_s']:.1f} s",
+    ]
+    lines.extend(f"    failed: {f}" for f in report["failures"][:8])
+    return "\n".join(lines)
