@@ -405,15 +405,18 @@ def _push_on(
 ) -> int:
     """From a node at a contact, apply tool primitives greedily; return the last node.
 
-    A straight push is executed with the tool's tip steered along its line,
-    so the robot is modelled as going straight along its heading, by
+    Of the primitives at the contact that make progress (each at the largest
+    of ``SCALES`` that collides with nothing), the one that leaves the object
+    nearest a target is taken; without targets, the first. A straight push is
+    executed with the tool's tip steered along its line, so the robot is
+    modelled as going straight along its heading, by
     :func:`straight_travel`; other primitives move it by their measured mean.
     """
     obj_space = low.with_footprint(object_discs(half))
     current = index
     for _ in range(depth):
         node = search.nodes[current]
-        moved = None
+        moves = []
         for tool in tools:
             if not _at_contact(node.robot, node.obj, tool, held, half):
                 continue
@@ -431,13 +434,11 @@ def _push_on(
                     and with_tool.clearance_ok(*robot)
                     and obj_space.clearance_ok(*obj)
                 ):
-                    moved = (tool, robot, obj, scale)
+                    moves.append((search.targets.cost(obj), len(moves), tool, robot, obj, scale))
                     break
-            if moved is not None:
-                break
-        if moved is None:
+        if not moves:
             return current
-        tool, robot, obj, scale = moved
+        _, _, tool, robot, obj, scale = min(moves)
         step = Step("tool", tool.name, robot, obj, primitive=tool.primitive, scale=scale)
         search.nodes.append(_Node(robot, obj, current, step))
         current = len(search.nodes) - 1

@@ -40,6 +40,7 @@ SPREAD = 1.25  # targets at most this many times as far as the nearest are kept
 PROGRESS = 0.7  # of a push's travel that must be toward a target
 DEPTH_M = 0.3  # m into the region along a ray that a target lies, at most
 BAND_SLACK_RAD = 0.05  # out of a target's heading band that still counts as in it
+HEADING_M_PER_RAD = 1.0  # what a radian out of a heading band costs, in metres
 PROBE_RAD = 0.6  # the heading offsets probed at a target, either way
 PROBE_STEP_RAD = 0.05
 _OFFSETS = np.linspace(-PROBE_RAD, PROBE_RAD, int(round(2 * PROBE_RAD / PROBE_STEP_RAD)) + 1)
@@ -72,6 +73,18 @@ class Targets:
                     continue
             return True
         return False
+
+    def cost(self, obj: Pose) -> float:
+        """How far the object is from the nearest target, counting each radian its
+        heading lies out of that target's band as ``HEADING_M_PER_RAD`` metres."""
+        return min(
+            (
+                math.dist(obj[:2], t[:2])
+                + (0.0 if band is None else HEADING_M_PER_RAD * _outside(wrap(obj[2] - t[2]), band))
+                for t, band in zip(self.poses, self.bands, strict=True)
+            ),
+            default=0.0,
+        )
 
     def distance(self, obj: Pose) -> float:
         """How far the object is from the nearest target (0 with no targets)."""
