@@ -68,9 +68,10 @@ class ILPConfig:
             than a relation between two objects costs: a threshold can be
             placed to fit any sample, so it must earn its place.
         margin_cost: the cost of a comparison of two numbers with a margin
-            (``Ls > Lt + c``): a relation with a constant placed to fit, and
-            more than a threshold, since there are many more pairs of numbers
-            than numbers to fit a constant to.
+            (``Ls > Lt + c``): a relation with a constant placed to fit, as
+            much as a threshold. Margins only compare numbers of the same
+            kind of the two objects, so there are no more of them to fit a
+            constant to than there are thresholds.
         depth: layers of the bottom clause.
         max_clauses: clauses in the theory at most.
         seeds_per_clause: seeds tried for each clause; the best clause wins.
@@ -85,7 +86,7 @@ class ILPConfig:
     negative_weight: float = 2.0
     test_cost: float = 0.5
     threshold_cost: float = 1.5
-    margin_cost: float = 2.5
+    margin_cost: float = 1.5
     depth: int = 3
     max_clauses: int = 4
     seeds_per_clause: int = 3
