@@ -416,7 +416,7 @@ def _push_on(
     current = index
     for _ in range(depth):
         node = search.nodes[current]
-        moves = []
+        moves: list[tuple[float, int, ToolPrimitive, Pose, Pose, float]] = []
         for tool in tools:
             if not _at_contact(node.robot, node.obj, tool, held, half):
                 continue
