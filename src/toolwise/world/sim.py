@@ -121,7 +121,7 @@ class Simulator:
         self._slips_left = config.slipping_grasps
         self._slipping = False
         self._clock = 0.0
-        self._bad = 0  # MuJoCo's count of bad-state warnings, seen so far
+        self._bad = self._bad_counts()  # MuJoCo's counts of bad-state warnings, seen so far
         self.held: str | None = None
         mujoco.mj_forward(self.model, self.data)
 
@@ -168,11 +168,13 @@ class Simulator:
         target = self._clock + duration
         steps = max(1, round(target / dt) - round(self._clock / dt))
         self._clock = target
+        warnings = [self.data.warning[w] for w in _BAD_STATE]
         for i in range(steps):
             before = float(self.data.time)
             mujoco.mj_step(self.model, self.data)
-            if self._bad_warnings() != self._bad:
-                self._diverged(before, self._bad_dof(), "state not finite")
+            for warning, seen in zip(warnings, self._bad, strict=True):
+                if warning.number != seen:
+                    self._diverged(before, int(warning.lastinfo), "state not finite")
             if self._closed and self.held is None and i % 3 == 0:
                 self._try_grasp()
         self._check_divergence()
@@ -277,14 +279,9 @@ class Simulator:
         d.eq_active[weld] = 1
         self.held = obj
 
-    def _bad_warnings(self) -> int:
-        """How many times MuJoCo has found positions, velocities or accelerations bad."""
-        return sum(int(self.data.warning[w].number) for w in _BAD_STATE)
-
-    def _bad_dof(self) -> int:
-        """The degree of freedom of the latest bad-state warning."""
-        latest = [self.data.warning[w] for w in _BAD_STATE if self.data.warning[w].number]
-        return int(latest[-1].lastinfo) if latest else 0
+    def _bad_counts(self) -> tuple[int, ...]:
+        """How many times MuJoCo has found positions, velocities and accelerations bad."""
+        return tuple(int(self.data.warning[w].number) for w in _BAD_STATE)
 
     def _check_divergence(self) -> None:
         """Raise SimulationError on non-finite state or impossible speeds."""
@@ -329,7 +326,7 @@ class Simulator:
         self.model.eq_data[:] = snap.welds
         self.held, self._closed, self._clock = snap.held, snap.closed, snap.clock
         # The warning counter is not part of the state: count from where it is.
-        self._bad = self._bad_warnings()
+        self._bad = self._bad_counts()
         self._slipping = False
         mujoco.mj_forward(self.model, self.data)
 
