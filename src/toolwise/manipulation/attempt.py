@@ -32,7 +32,7 @@ from toolwise.manipulation.experiments import (
     tool_tip,
 )
 from toolwise.manipulation.learner import learn_tool_primitives
-from toolwise.manipulation.steering import tip_along
+from toolwise.manipulation.steering import steered, tip_along
 from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
 from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
@@ -49,6 +49,7 @@ OBJECT_DRIFT_M = 0.04  # m off the planned object pose
 SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to grasp it
 MAX_REPLANS = 10  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
+FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet
 # The open fingers as a tool: they reach FINGER_REACH ahead of the lift and
 # span the gap between them (a square of that size, for the discs that cover it).
 FINGERS = HeldTool(
@@ -107,6 +108,7 @@ def attempt(
     # one (a ramp against a platform) is where it must be as soon as it is there.
     aim = reached if pushing else object_region(ctx.scene, state, obj, effects, settle_m=SETTLE_M)
     by_name = {p.name: p.primitive for p in ctx.primitives}
+    learned = {p.name: p for p in primitives}
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
         robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
@@ -151,7 +153,6 @@ def attempt(
             result.reason = str(exc)
             break
         result.planning_s.append(plan.planning_s)
-        learned = {p.name: p for p in primitives}
         if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned):
             result.replans += 1
     else:
@@ -179,7 +180,7 @@ def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> He
 
 def _height(tool: ObjectSpec | None) -> float:
     """How high the pushing tool stands: the fingers' tips are lowered to the floor."""
-    return 0.03 if tool is None else tool.height
+    return FINGER_TIP_HEIGHT if tool is None else tool.height
 
 
 def _execute(
@@ -229,7 +230,7 @@ def _execute(
             ctx.robot.set_lift(TOOL_LIFT if tool is not None else 0.0)
             ctx.robot.advance(0.6)
             _tip_along(ctx, tool, line, math.dist(step.via[:2], step.robot[:2]))
-        elif step.kind == "tool" and _steered(by_name[step.primitive]):
+        elif step.kind == "tool" and steered(by_name[step.primitive]):
             prim = by_name[step.primitive]
             if line is None:
                 # A plan made at the contact (a replan part-way through a push)
@@ -251,11 +252,6 @@ def _execute(
         if math.dist(now[:2], step.object[:2]) > OBJECT_DRIFT_M:
             return False
     return True
-
-
-def _steered(primitive: Primitive) -> bool:
-    """Whether a tool step with this primitive is a straight push, steered along its line."""
-    return primitive.omega == 0.0 and primitive.v > 0.0
 
 
 def _tip_along(

@@ -24,7 +24,7 @@ import numpy as np
 
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.drive import pose_of, run_primitive
-from toolwise.manipulation.steering import tip_along
+from toolwise.manipulation.steering import steered, tip_along
 from toolwise.motion.primitives import (
     ROBOT_PRIMITIVES,
     Displacement,
@@ -163,7 +163,7 @@ def _trial(
     begin = sim.observe()
     obj_start = pose_of(begin, obj.name)
     tip_start = tool_tip(begin, robot, tool)
-    if primitive.omega == 0.0 and primitive.v > 0.0:
+    if steered(primitive):
         # A straight push is steered along its line, as the attempt carries it out.
         name = scene.robot.name
         end = tip_along(

@@ -15,13 +15,18 @@ from collections.abc import Callable
 
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.drive import averaged
-from toolwise.motion.primitives import Pose, wrap
+from toolwise.motion.primitives import Pose, Primitive, wrap
 from toolwise.world.interface import RobotInterface
 
 MAX_OMEGA = 0.6  # rad/s
 LATERAL_GAIN = 2.0  # rad/s per m off the line
 HEADING_GAIN = 1.5  # rad/s per rad off the line's heading
 SETTLE_S = 0.2
+
+
+def steered(primitive: Primitive) -> bool:
+    """Whether the primitive is a straight push forward, carried out by :func:`tip_along`."""
+    return primitive.omega == 0.0 and primitive.v > 0.0
 
 
 def tip_along(
