@@ -15,7 +15,6 @@ rate and wall time, which the learner's are divided by.
 from __future__ import annotations
 
 import statistics
-import time
 from collections.abc import Callable
 from typing import Any
 
@@ -29,38 +28,18 @@ def run_benchmark(
     instances: int = 30, progress: Callable[[str], None] = lambda _: None
 ) -> dict[str, Any]:
     """Return the attempt's success and failure rates, planning times and wall times."""
-    import numpy as np
-
-    from toolwise.core.errors import SimulationError
+    from toolwise.bench.runs import attempt_row, rate, watch_rival
     from toolwise.core.syntax import parse_literal
-    from toolwise.executor.behaviours import Context
     from toolwise.executor.calibration import default_primitives
-    from toolwise.manipulation.attempt import AttemptResult, attempt
-    from toolwise.observer.explain import explain
-    from toolwise.observer.traces import parse_trace
-    from toolwise.problems import apriori_domain, make_scene
-    from toolwise.problems.demonstration import demonstrate
+    from toolwise.problems import make_scene
     from toolwise.problems.stick_tube.rival import suitable_stick
     from toolwise.world.objects import Kind
-    from toolwise.world.sim import SimConfig, Simulator
 
     seeds = range(FIRST_SEED, FIRST_SEED + instances)
-    effects, rival_rows = None, []
-    for seed in seeds:
-        progress(f"rival {seed - FIRST_SEED + 1}/{instances}")
-        began = time.perf_counter()
-        try:
-            shown = demonstrate("stick-tube", seed)
-        except SimulationError:
-            rival_rows.append((False, time.perf_counter() - began))
-            continue
-        rival_rows.append((shown.outcome.success, time.perf_counter() - began))
-        if shown.outcome.success and effects is None:
-            explained = explain(parse_trace(shown.trace), apriori_domain("stick-tube"))
-            effects = explained.novel[0].effects
-    demonstrated = effects is not None
-    if effects is None:
-        effects = (parse_literal("not in(reward,tube1)"),)  # reported below: no demonstration
+    rival_rows, novel = watch_rival("stick-tube", seeds, progress)
+    demonstrated = novel is not None
+    # Without a demonstration the effects are given, and the report says so.
+    effects = novel.effects if novel is not None else (parse_literal("not in(reward,tube1)"),)
     primitives = default_primitives()
     suitable: list[dict[str, Any]] = []
     unsuitable: list[dict[str, Any]] = []
@@ -75,29 +54,12 @@ def run_benchmark(
             if stick is None:
                 continue
             progress(f"attempt {k + 1}/{instances} {stick.name}")
-            sim = Simulator(scene, SimConfig(seed=seed))
-            ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
-            try:
-                result = attempt(ctx, stick.name, "reward", tuple(effects), seed=seed)
-            except SimulationError as exc:
-                result = AttemptResult(False, stick.name, f"the simulation diverged: {exc}")
-            rows.append(
-                {
-                    "seed": seed,
-                    "tool": stick.name,
-                    "success": result.success,
-                    "reason": result.reason,
-                    "replans": result.replans,
-                    "planning_s": result.planning_s,
-                    "wall_time_s": result.wall_time_s,
-                    "sim_time_s": sim.time,
-                }
-            )
-    success_rate = _rate([r["success"] for r in suitable])
-    correct_failures = _rate([not r["success"] for r in unsuitable])
+            rows.append(attempt_row(scene, seed, stick.name, "reward", tuple(effects), primitives))
+    success_rate = rate([r["success"] for r in suitable])
+    correct_failures = rate([not r["success"] for r in unsuitable])
     plans = [t for r in suitable + unsuitable for t in r["planning_s"]]
     median_planning = statistics.median(plans) if plans else float("nan")
-    rival_rate = _rate([ok for ok, _ in rival_rows])
+    rival_rate = rate([ok for ok, _ in rival_rows])
     rival_wall = statistics.fmean(w for _, w in rival_rows)
     attempt_wall = statistics.fmean(r["wall_time_s"] for r in suitable + unsuitable)
     return {
@@ -134,10 +96,6 @@ def run_benchmark(
             and median_planning <= TARGET_PLANNING_S,
         },
     }
-
-
-def _rate(flags: list[bool]) -> float:
-    return sum(flags) / len(flags) if flags else float("nan")
 
 
 def render_table(report: dict[str, Any]) -> str:

@@ -19,7 +19,6 @@ clear ramp, and then climbs it): its success rate and wall time.
 from __future__ import annotations
 
 import statistics
-import time
 from collections.abc import Callable
 from typing import Any
 
@@ -32,78 +31,43 @@ def run_benchmark(
     first_seed: int = FIRST_SEED,
 ) -> dict[str, Any]:
     """Return the success rates, planning times and wall times of ramp pushes."""
-    import numpy as np
-
-    from toolwise.core.errors import SimulationError
+    from toolwise.bench.runs import attempt_row, rate, watch_rival
     from toolwise.core.logic import Atom, Const, Literal
-    from toolwise.executor.behaviours import Context
     from toolwise.executor.calibration import default_primitives
-    from toolwise.manipulation.attempt import AttemptResult, attempt
-    from toolwise.observer.explain import explain
-    from toolwise.observer.traces import parse_trace
-    from toolwise.problems import apriori_domain, make_scene
-    from toolwise.problems.demonstration import demonstrate
-    from toolwise.problems.ramp.rival import clear_push
+    from toolwise.problems import make_scene
     from toolwise.world.objects import Kind
-    from toolwise.world.sim import SimConfig, Simulator
+    from toolwise.world.sim import Simulator
 
     seeds = range(first_seed, first_seed + instances)
-    predicate, rival_rows = None, []
-    for seed in seeds:
-        progress(f"rival {seed - first_seed + 1}/{instances}")
-        began = time.perf_counter()
-        try:
-            shown = demonstrate("ramp", seed)
-        except SimulationError:
-            rival_rows.append((False, time.perf_counter() - began))
-            continue
-        rival_rows.append((shown.outcome.success, time.perf_counter() - began))
-        if shown.outcome.success and predicate is None:
-            explained = explain(parse_trace(shown.trace), apriori_domain("ramp"))
-            predicate = explained.novel[0].effects[0].atom.predicate
-    demonstrated = predicate is not None
-    predicate = predicate or "against"  # reported below: no demonstration
+    rival_rows, novel = watch_rival("ramp", seeds, progress)
+    demonstrated = novel is not None
+    # Without a demonstration the predicate is given, and the report says so.
+    predicate = novel.effects[0].atom.predicate if novel is not None else "against"
     primitives = default_primitives()
     rows: list[dict[str, Any]] = []
     for k, seed in enumerate(seeds):
         scene = make_scene("ramp", seed)
         platform = scene.of_kind(Kind.PLATFORM)[0]
+        start = Simulator(scene).observe()
         for ramp in scene.of_kind(Kind.RAMP):
             progress(f"attempt {k + 1}/{instances} {ramp.name}")
             effects = (Literal(Atom(predicate, (Const(ramp.name), Const(platform.name)))),)
-            sim = Simulator(scene, SimConfig(seed=seed))
-            ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
-            try:
-                result = attempt(ctx, ramp.name, ramp.name, effects, seed=seed)
-            except SimulationError as exc:
-                result = AttemptResult(False, ramp.name, f"the simulation diverged: {exc}")
-            rows.append(
-                {
-                    "seed": seed,
-                    "tool": ramp.name,
-                    "clear": _clear(scene, ramp, platform, effects, clear_push),
-                    "success": result.success,
-                    "reason": result.reason,
-                    "replans": result.replans,
-                    "planning_s": result.planning_s,
-                    "wall_time_s": result.wall_time_s,
-                    "sim_time_s": sim.time,
-                }
-            )
+            row = attempt_row(scene, seed, ramp.name, ramp.name, effects, primitives)
+            rows.append({**row, "clear": _clear(scene, start, ramp, platform, effects)})
     clear = [r for r in rows if r["clear"]]
     other = [r for r in rows if not r["clear"]]
     plans = [t for r in rows for t in r["planning_s"]]
-    rival_rate = _rate([ok for ok, _ in rival_rows])
+    rival_rate = rate([ok for ok, _ in rival_rows])
     rival_wall = statistics.fmean(w for _, w in rival_rows)
     wall = statistics.fmean(r["wall_time_s"] for r in rows) if rows else float("nan")
-    clear_rate = _rate([r["success"] for r in clear])
+    clear_rate = rate([r["success"] for r in clear])
     return {
         "benchmark": "ramp",
         "instances": instances,
         "first_seed": first_seed,
         "demonstrated": demonstrated,
         "clear": {"attempts": len(clear), "success_rate": clear_rate},
-        "other": {"attempts": len(other), "success_rate": _rate([r["success"] for r in other])},
+        "other": {"attempts": len(other), "success_rate": rate([r["success"] for r in other])},
         "median_planning_s": statistics.median(plans) if plans else float("nan"),
         "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else float("nan"),
         "mean_wall_time_per_attempt_s": wall,
@@ -117,24 +81,20 @@ def run_benchmark(
     }
 
 
-def _clear(scene: Any, ramp: Any, platform: Any, effects: Any, clear_push: Any) -> bool:
-    """Whether a straight push sweeps nothing and leaves the ramp against the platform."""
+def _clear(scene: Any, start: Any, ramp: Any, platform: Any, effects: Any) -> bool:
+    """Whether a straight push sweeps nothing and leaves the ramp against the platform
+    (``start`` is the instance's state before anything moves)."""
     import math
 
-    from toolwise.executor.drive import averaged
     from toolwise.perception.regions import object_region
-    from toolwise.world.sim import Simulator
+    from toolwise.problems.ramp.rival import clear_push
 
     distance = clear_push(scene, ramp, platform)
     if distance is None:
         return False
-    region = object_region(scene, averaged(Simulator(scene)), ramp.name, effects)
+    region = object_region(scene, start, ramp.name, effects)
     c, s = math.cos(ramp.yaw), math.sin(ramp.yaw)
     return bool(region((ramp.x + distance * c, ramp.y + distance * s, ramp.yaw)))
-
-
-def _rate(flags: list[bool]) -> float:
-    return sum(flags) / len(flags) if flags else float("nan")
 
 
 def render_table(report: dict[str, Any]) -> str:

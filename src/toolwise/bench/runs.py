@@ -1,0 +1,75 @@
+"""What the attempt benchmarks share: the rival watched, one attempt, and rates.
+
+``bench attempt`` (a held stick) and ``bench ramp`` (a ramp pushed with the
+fingers) both run the rival over their instances, taking the novel
+behaviour from its first successful demonstration, then time the robot's
+attempts in fresh simulators. Modules are imported inside the functions,
+so that ``toolwise bench --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+
+def watch_rival(
+    problem: str, seeds: Sequence[int], progress: Callable[[str], None]
+) -> tuple[list[tuple[bool, float]], Any]:
+    """Run the rival on every seed; return (success, wall time) per seed, and the
+    first novel behaviour explained from a successful demonstration (or None)."""
+    from toolwise.core.errors import SimulationError
+    from toolwise.observer.explain import explain
+    from toolwise.observer.traces import parse_trace
+    from toolwise.problems import apriori_domain
+    from toolwise.problems.demonstration import demonstrate
+
+    rows, novel = [], None
+    for k, seed in enumerate(seeds):
+        progress(f"rival {k + 1}/{len(seeds)}")
+        began = time.perf_counter()
+        try:
+            shown = demonstrate(problem, seed)
+        except SimulationError:
+            rows.append((False, time.perf_counter() - began))
+            continue
+        rows.append((shown.outcome.success, time.perf_counter() - began))
+        if shown.outcome.success and novel is None:
+            novel = explain(parse_trace(shown.trace), apriori_domain(problem)).novel[0]
+    return rows, novel
+
+
+def attempt_row(
+    scene: Any, seed: int, tool: str, obj: str, effects: tuple[Any, ...], primitives: Any
+) -> dict[str, Any]:
+    """Attempt ``effects`` with ``tool`` on ``obj`` in a fresh simulator of ``scene``;
+    return what the benchmarks report of it (a blow-up is a failure)."""
+    import numpy as np
+
+    from toolwise.core.errors import SimulationError
+    from toolwise.executor.behaviours import Context
+    from toolwise.manipulation.attempt import AttemptResult, attempt
+    from toolwise.world.sim import SimConfig, Simulator
+
+    sim = Simulator(scene, SimConfig(seed=seed))
+    ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
+    try:
+        result = attempt(ctx, tool, obj, effects, seed=seed)
+    except SimulationError as exc:
+        result = AttemptResult(False, tool, f"the simulation diverged: {exc}")
+    return {
+        "seed": seed,
+        "tool": tool,
+        "success": result.success,
+        "reason": result.reason,
+        "replans": result.replans,
+        "planning_s": result.planning_s,
+        "wall_time_s": result.wall_time_s,
+        "sim_time_s": sim.time,
+    }
+
+
+def rate(flags: list[bool]) -> float:
+    """The share of true flags, or NaN for none."""
+    return sum(flags) / len(flags) if flags else float("nan")
