@@ -58,8 +58,8 @@ def run(args: argparse.Namespace) -> int:
             print(text, file=sys.stderr)
 
     scene = make_scene(args.problem, args.seed)
-    names = {o.name for o in scene.objects}
-    if args.tool not in names:
+    kinds = {o.name: o.kind for o in scene.objects}
+    if args.tool not in kinds:
         raise InputError(f"--tool {args.tool}: no such object in instance {args.seed}")
     say("explaining the rival's demonstration ...")
     novel = _novel_behaviour(args)
@@ -67,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     if novel["tool"] in novel["arguments"]:
         # The demonstrated tool was itself moved (a ramp pushed against the
         # platform): the robot moves the tool tried in its place with its fingers.
-        if tool_spec.kind is not scene_kind(novel["tool"], scene):
+        if tool_spec.kind is not kinds.get(novel["tool"]):
             raise InputError(
                 f"--tool {args.tool}: the rival moved {novel['tool']} itself; "
                 f"try an object of its kind"
@@ -79,9 +79,9 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
         # The object is what the effects are about (the demonstration's tool is not).
         about = [
-            a for a in novel["arguments"] if a in names and a not in (args.tool, novel["tool"])
+            a for a in novel["arguments"] if a in kinds and a not in (args.tool, novel["tool"])
         ]
-        targets = [a for a in about if scene.object(a).kind.movable]
+        targets = [a for a in about if kinds[a].movable]
         if not targets:
             raise InputError("the novel behaviour moves no object this tool could push")
         obj = targets[0]
@@ -125,12 +125,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"toolwise attempt: {args.tool} did not do it: {result.reason}", file=sys.stderr)
         return 1
     return 0
-
-
-def scene_kind(name: str, scene: Any) -> Any:
-    """The kind of the scene's object ``name``, or None where the scene has none by that name."""
-    names = {o.name for o in scene.objects}
-    return scene.object(name).kind if name in names else None
 
 
 def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:
