@@ -22,9 +22,9 @@ pushes stall short of the goal it goes on from there (the object has moved)
 for up to ``max_stages`` stages. The goal is a region of object poses, given
 as a function (the caller builds it from a novel behaviour's effects through
 the predicate definitions); :mod:`.targets` gives it a direction, and only
-pushes that make progress toward it are taken. It is seeded, bounded in time, and says why it
-failed: no approach is free (the tool does not fit), or the object could not
-be brought into the goal region.
+pushes that make progress toward it are taken. It is seeded, bounded in
+time, and says why it failed: no approach is free (the tool does not fit),
+or the object could not be brought into the goal region.
 """
 
 from __future__ import annotations

@@ -94,8 +94,9 @@ def clear_of_object(
 
 
 class AvoidingObject:
-    """A space that also keeps the robot's body (with what it holds) off the object,
-    where the object lies now: moving freely, the robot goes round it."""
+    """A space that also keeps the robot's body off the object, where the object
+    lies now: moving freely, the robot goes round it (a tool carried high passes
+    over it, and ``space`` checks the tool)."""
 
     def __init__(self, space: Both, obj: Pose, half: tuple[float, float], body: Footprint) -> None:
         self.space, self.obj, self.half, self.bounds = space, obj, half, space.bounds

@@ -12,11 +12,11 @@ object nearer to it by at least ``PROGRESS`` of the distance it moves it
 nearer to it at all while moving it within about 45 degrees of the target's
 ray: toward the end of a tube, or toward the face of a platform, not along
 it. The second way is for the last pushes into the region, which may enter
-it anywhere along its edge, not just at the target. Where the goal also depends on the
-object's heading at a target (a ramp must face the platform; a box out of a
-tube may lie any way round), a push must also keep the object's heading in
-the band of headings in which the goal holds at the target, or not turn it
-further out of that band than it was.
+it anywhere along its edge, not just at the target. Where the goal also
+depends on the object's heading at a target (a ramp must face the platform;
+a box out of a tube may lie any way round), a push must also keep the
+object's heading in the band of headings in which the goal holds at the
+target, or not turn it further out of that band than it was.
 
 When no ray reaches the goal (every way out is blocked, or the goal is
 further than ``reach``), there are no targets and every push counts.
