@@ -13,6 +13,7 @@ from dataclasses import replace
 import numpy as np
 
 from toolwise.core.errors import InputError
+from toolwise.problems.sampling import spread
 from toolwise.world.objects import COLOURS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -36,28 +37,21 @@ def experiment_pool(
     """Objects at hand for the robot's own experiments: sticks and tubes of varied sizes.
 
     They vary more than an instance's do, as odds and ends lying about would:
-    some sticks are wider than some tubes' openings, and some shorter. Each
-    size is spread over its range (one draw in each of ``n`` equal slices,
-    the slices shuffled), so that a pool is never all long or all narrow.
+    some sticks are wider than some tubes' openings, and some shorter. Lengths
+    and widths are spread over their ranges jointly
+    (:func:`toolwise.problems.sampling.spread`), so that a pool is never all
+    long or all narrow, nor has its wide sticks all short.
     """
     rng = np.random.default_rng(seed)
-    tube_lengths, tube_widths = _spread(rng, 0.35, 0.7, n_tubes), _spread(rng, 0.075, 0.13, n_tubes)
     tubes = [
         replace(_tube(rng, f"tube_{chr(97 + i)}"), length=length, width=width)
-        for i, (length, width) in enumerate(zip(tube_lengths, tube_widths, strict=True))
+        for i, (length, width) in enumerate(spread(rng, [(0.35, 0.7), (0.075, 0.13)], n_tubes))
     ]
-    lengths, widths = _spread(rng, 0.25, 1.0, n_sticks), _spread(rng, 0.02, 0.12, n_sticks)
     sticks = [
         replace(_stick(rng, f"stick_{chr(97 + i)}"), length=length, width=width)
-        for i, (length, width) in enumerate(zip(lengths, widths, strict=True))
+        for i, (length, width) in enumerate(spread(rng, [(0.25, 1.0), (0.02, 0.12)], n_sticks))
     ]
     return {"tube": tubes, "stick": sticks}
-
-
-def _spread(rng: np.random.Generator, low: float, high: float, n: int) -> list[float]:
-    """``n`` values, one uniform in each of ``n`` equal slices of ``[low, high)``, shuffled."""
-    slices = rng.permutation(n) + rng.uniform(size=n)
-    return [round(low + (high - low) * float(v) / n, 3) for v in slices]
 
 
 def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
