@@ -102,7 +102,7 @@ def test_where_the_committee_agrees_a_theory_alone_on_a_candidate_asks_for_it():
         return Example(ident, label, facts)
 
     examples = [thing("p1", 0.5, 1), thing("p2", 0.6, 1), thing("n1", 0.1)]
-    left = [Candidate("low", thing("low", 0.2).facts), Candidate("mid", thing("mid", 0.55).facts)]
+    left = [Candidate("low", thing("low", 0.05).facts), Candidate("mid", thing("mid", 0.55).facts)]
     rng = np.random.default_rng(0)
     assert _most_informative(left, examples, ExperimentConfig(), "useful", rng)[1] == 0.0
     # A theory that tolerated the mid sizes as noise disagrees with all of them on "mid".
@@ -128,3 +128,23 @@ def test_the_committee_loosens_each_end_of_a_range_halfway_to_the_nearest_negati
     loose = boundary.widened([thing("n1", 0.1, 0)])
     ends = {op: c for _, op, c in loose.tests if op is not None}
     assert ends == {CompOp.GE: 0.3, CompOp.LE: 0.6}  # no negative above: that end stays
+
+
+def test_among_equal_splits_the_middle_of_a_gap_is_tried():
+    import numpy as np
+
+    from toolwise.generaliser.examples import Example
+    from toolwise.generaliser.experiments import _most_informative
+
+    def thing(ident: str, size: float, label: int = 0) -> Example:
+        facts = (("thing", (ident, f"{ident}_o")), ("size", (f"{ident}_o", size)))
+        return Example(ident, label, facts)
+
+    examples = [thing("p1", 0.9, 1), thing("p2", 1.0, 1), thing("n1", 0.1)]
+    sizes = (0.15, 0.3, 0.5, 0.7, 0.85)  # all in the gap between the negative and the positives
+    left = [Candidate(str(size), thing(str(size), size).facts) for size in sizes]
+    for seed in range(5):
+        index, split = _most_informative(
+            left, examples, ExperimentConfig(), "useful", np.random.default_rng(seed)
+        )
+        assert left[index].id == "0.5"

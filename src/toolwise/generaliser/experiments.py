@@ -18,11 +18,17 @@ The choice is made with a committee, in the spirit of a version space:
   allow, halfway to the nearest one beyond it, as the learner would place it.
 
 The next experiment is the candidate on which the committee's votes are
-most evenly split (among equals, a seeded random one). When the committee
-agrees on every candidate left, the learner's current theory, which
-tolerates noise and so may say what no consistent hypothesis does, is asked
-too: a candidate it alone disagrees on is tried next. Experiments stop when
-nobody disagrees on any candidate left, or when the budget is spent.
+most evenly split. Among equals, the committee is asked again with each end
+placed a quarter, a half and three quarters of the way across its gap (the
+placements the examples leave open): the candidate that splits that larger
+committee most evenly lies nearest the middle of the gaps, and trying it
+halves them. Among equals still, a seeded random one is taken.
+
+When the committee agrees on every candidate left, the learner's current
+theory, which tolerates noise and so may say what no consistent hypothesis
+does, is asked too: a candidate it alone disagrees on is tried next.
+Experiments stop when nobody disagrees on any candidate left, or when the
+budget is spent.
 ``strategy="random"`` picks uniformly instead, as a baseline.
 """
 
@@ -46,6 +52,7 @@ from toolwise.generaliser.modes import infer_modes
 
 STRATEGIES = ("informative", "random")
 ALONE = 0.1  # the split of a candidate only the learner's theory disagrees on
+PLACEMENTS = (0.25, 0.5, 0.75)  # where in a gap the tie-breaking committee puts an end
 MARGIN_SLACK = 1e-9
 
 
@@ -203,10 +210,11 @@ class _Boundary:
                 tests.append((test.index, None, None))
         return cls(bottom, tests)
 
-    def widened(self, negatives: Sequence[Example]) -> _Boundary:
-        """The boundary with each end of a range as loose as the negatives allow:
-        halfway to the nearest negative value beyond it, where the ILP learner
-        would place it (an end with no negative beyond it stays as it is).
+    def widened(self, negatives: Sequence[Example], at: float = 0.5) -> _Boundary:
+        """The boundary with each end of a range loosened toward the negatives:
+        the fraction ``at`` of the way to the nearest negative value beyond it
+        (an end with no negative beyond it stays as it is). Halfway, the end is
+        placed as the ILP learner would place it, rounded.
 
         The most specific ends would never accept a candidate outside the range
         the positives span, so two hypotheses such as ``Ls > 0.7`` and
@@ -226,8 +234,10 @@ class _Boundary:
             beyond = values[values < end] if op is CompOp.GE else values[values > end]
             if beyond.size:
                 nearest = float(beyond.max() if op is CompOp.GE else beyond.min())
-                low, high = sorted((nearest, end))
-                end = round_between(low, high)
+                if at == 0.5:
+                    end = round_between(*sorted((nearest, end)))
+                else:
+                    end = end + at * (nearest - end)
             tests.append((index, op, end))
         return _Boundary(self.bottom, tests)
 
@@ -266,20 +276,33 @@ def _most_informative(
     if not positives:
         return int(rng.integers(len(left))), 0.5
     negatives = [e for e in examples if e.label == 0]
-    boundary = _Boundary.of(positives, target).widened(negatives)
-    on_left = boundary.holds([c.example(0) for c in left])
-    on_negatives = boundary.holds(negatives)
-    accepts = _hypotheses(on_left, on_negatives, config.max_size)
+    specific = _Boundary.of(positives, target)
+    votes = {
+        at: _votes(specific.widened(negatives, at), left, negatives, config) for at in PLACEMENTS
+    }
+    accepts = votes[0.5]
     if accepts is None:
         return int(rng.integers(len(left))), 0.0
     share = accepts.mean(axis=0)
     split = np.minimum(share, 1 - share)
     if not split.any() and theory is not None and theory.clauses:
-        votes = np.asarray([theory.covers(c.example(0)) for c in left])
-        split = np.where(votes != (share > 0.5), ALONE, 0.0)
-    order = np.lexsort((rng.random(len(left)), -split))
+        said = np.asarray([theory.covers(c.example(0)) for c in left])
+        split = np.where(said != (share > 0.5), ALONE, 0.0)
+    wider = np.concatenate([v for v in votes.values() if v is not None]).mean(axis=0)
+    order = np.lexsort((rng.random(len(left)), -np.minimum(wider, 1 - wider), -split))
     best = int(order[0])
     return best, float(split[best])
+
+
+def _votes(
+    boundary: _Boundary,
+    left: Sequence[Candidate],
+    negatives: Sequence[Example],
+    config: ExperimentConfig,
+) -> npt.NDArray[np.bool_] | None:
+    """Hypotheses x candidates for the short conjunctions of ``boundary``'s tests."""
+    on_left = boundary.holds([c.example(0) for c in left])
+    return _hypotheses(on_left, boundary.holds(negatives), config.max_size)
 
 
 def _hypotheses(
