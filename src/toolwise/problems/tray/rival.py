@@ -20,6 +20,7 @@ from toolwise.executor.behaviours import (
     pickup,
 )
 from toolwise.executor.drive import averaged, back_up, behind, pose_of, steer_to
+from toolwise.executor.handles import grip_handle
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import uniform_sampler
 from toolwise.motion.primitives import Displacement, Pose, compose
@@ -33,7 +34,6 @@ MIN_RIM = 0.01  # m: the loads stay on while it is dragged
 HELD_X = 0.21  # m ahead of the robot's origin, a load's centre in the grip
 SLOT_IN = 0.07  # m in from the tray's side, where a load is put down
 DOOR_CLEAR = 0.9  # m from the wall, where the robot lines up with the doorway
-GRIP_TRIES = 3
 DRAG_TRIES = 4
 
 
@@ -112,13 +112,7 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
     The robot stops with the tray and its load in the other room while it
     is still in the doorway, lets go, and backs out.
     """
-    ctx.robot.set_lift(0.0)
-    for _ in range(GRIP_TRIES):
-        gripped = _grip_handle(ctx, tray)
-        if gripped.success or "cannot get" in gripped.reason:
-            break
-        ctx.robot.set_gripper(closed=False)
-        back_up(ctx.robot, 0.3, name=ctx.scene.robot.name)
+    gripped = grip_handle(ctx, tray.name)
     if not gripped.success:
         return gripped
     door = _doorway(ctx.scene)
@@ -138,27 +132,6 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
     ctx.robot.set_gripper(closed=False)
     ctx.robot.advance(0.5)
     back_up(ctx.robot, 0.4, name=ctx.scene.robot.name)
-    return Outcome(True)
-
-
-def _grip_handle(ctx: Context, tray: ObjectSpec) -> Outcome:
-    """Come straight at the tray's handle along its axis and close the gripper on it."""
-    body = averaged(ctx.robot).body(tray.name)
-    end = tray.length / 2 + TRAY_HANDLE[0]
-    tip = (body.x + end * math.cos(body.yaw), body.y + end * math.sin(body.yaw))
-    grip = _back(tip[0], tip[1], body.yaw + math.pi, STICK_END_X)
-    grip = (grip[0], grip[1], body.yaw + math.pi)
-    behind = _back(grip[0], grip[1], grip[2], 0.3)
-    moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
-    if not moved.success:
-        return Outcome(False, f"cannot get to {tray.name}'s handle: {moved.reason}")
-    steer_to(ctx.robot, behind, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=8.0)
-    if not steer_to(ctx.robot, grip, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
-        return Outcome(False, f"cannot line up with {tray.name}'s handle")
-    ctx.robot.set_gripper(closed=True)
-    ctx.robot.advance(0.5)
-    if ctx.robot.observe().gripper.held != tray.name:
-        return Outcome(False, f"the grip on {tray.name}'s handle did not hold")
     return Outcome(True)
 
 
