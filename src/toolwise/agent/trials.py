@@ -30,6 +30,7 @@ from toolwise.generaliser.examples import Example, Fact
 from toolwise.generaliser.experiments import Candidate, Outcome
 from toolwise.manipulation.attempt import AttemptResult, attempt
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
+from toolwise.motion.tools import ToolPrimitive
 from toolwise.world.objects import ObjectSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
@@ -171,7 +172,7 @@ def attempt_with(
     obj: str,
     effects: tuple[Literal, ...],
     seed: int,
-) -> AttemptResult:
+) -> AttemptResult[ToolPrimitive]:
     """Attempt with the tool primitives known for these shapes among ``primitives``;
     when there are none the attempt learns them, and they are added (in place)."""
     tool_spec, obj_spec = ctx.scene.object(tool), ctx.scene.object(obj)

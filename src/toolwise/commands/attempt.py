@@ -5,6 +5,12 @@ a-priori actions: its effects (``not in(reward,tube1)``) and the object they
 are about. The robot picks up the tool, learns its primitives on the object
 (or loads them from ``--knowledge``), plans a tool motion into the region
 where the effects hold, and runs it closed loop.
+
+How the tool is used follows from what the rival did with the demonstrated
+one: a stick pushes the object; a tool that was itself moved (a ramp) is
+pushed with the fingers; a tray carries what the effects are about, so the
+attempt starts with the loads on the tray, as putting them there (a-priori
+pickups and drops) would leave them.
 """
 
 from __future__ import annotations
@@ -38,7 +44,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    import statistics
     from contextlib import ExitStack
 
     import numpy as np
@@ -74,6 +79,12 @@ def run(args: argparse.Namespace) -> int:
             )
         obj = args.tool
         novel = _renamed(novel, novel["tool"], args.tool)
+    elif kinds.get(novel["tool"]) is Kind.TRAY:
+        if tool_spec.kind is not Kind.TRAY:
+            raise InputError(
+                f"--tool {args.tool}: the rival carried the load on a tray; try a tray"
+            )
+        return _carry(args, scene, novel, say)
     else:
         if tool_spec.kind is not Kind.STICK:
             raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
@@ -101,6 +112,19 @@ def run(args: argparse.Namespace) -> int:
         result = attempt(ctx, args.tool, obj, novel["literals"], primitives, seed=args.seed)
     if args.knowledge and primitives is None and result.primitives:
         save_primitives(args.knowledge, tool_spec, scene.object(obj), result.primitives)
+    return _report(args, novel, result, sim.time, obj=obj)
+
+
+def _report(
+    args: argparse.Namespace,
+    novel: dict[str, Any],
+    result: Any,
+    sim_time: float,
+    obj: str | None = None,
+    carrying: bool = False,
+) -> int:
+    import statistics
+
     summary = {
         "success": result.success,
         "tool": args.tool,
@@ -111,20 +135,54 @@ def run(args: argparse.Namespace) -> int:
         "replans": result.replans,
         "planning_s": result.planning_s,
         "median_planning_s": statistics.median(result.planning_s) if result.planning_s else None,
-        "sim_time_s": sim.time,
+        "sim_time_s": sim_time,
         "wall_time_s": result.wall_time_s,
     }
+    if carrying:
+        from toolwise.manipulation.carrying import kept
+
+        summary["carrying_primitives"] = [p.name for p in kept(result.primitives)]
     if args.json:
         print(json.dumps(summary))
     elif result.success:
         print(
-            f"{args.tool} did it: {', '.join(novel['effects'])} in {sim.time:.1f} s simulated, "
+            f"{args.tool} did it: {', '.join(novel['effects'])} in {sim_time:.1f} s simulated, "
             f"{result.replans} replans, {len(result.primitives)} tool primitives"
         )
     if not result.success:
         print(f"toolwise attempt: {args.tool} did not do it: {result.reason}", file=sys.stderr)
         return 1
     return 0
+
+
+def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any) -> int:
+    """Carry what the effects are about on the tray ``--tool``, loaded first."""
+    from contextlib import ExitStack
+
+    import numpy as np
+
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.executor.recorder import RecordingRobot
+    from toolwise.manipulation.carrying import attempt_carry
+    from toolwise.problems import loaded_scene
+    from toolwise.world.sim import SimConfig, Simulator
+
+    if args.knowledge:
+        say("carrying primitives are measured anew: --knowledge is not read for a tray yet")
+    scene = loaded_scene(args.problem, scene, args.tool)
+    sim = Simulator(scene, SimConfig(seed=args.seed))
+    with ExitStack() as stack:
+        on_frame = None
+        if args.video:
+            from toolwise.world.render import record_video
+
+            on_frame = record_video(stack, sim, args.video)
+        robot = RecordingRobot(sim, 0.1, on_frame)
+        ctx = Context(robot, scene, default_primitives(), np.random.default_rng(args.seed))
+        say(f"carrying the loads on {args.tool} for {', '.join(novel['effects'])} ...")
+        result = attempt_carry(ctx, args.tool, novel["literals"], seed=args.seed)
+    return _report(args, novel, result, sim.time, carrying=True)
 
 
 def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:

@@ -29,12 +29,15 @@ def workspace(
     footprint: Footprint = ROBOT_FOOTPRINT,
     below: float = CLEAR_HEIGHT,
     above: float = 0.0,
+    over_flat: bool = True,
 ) -> Workspace:
     """Return the obstacles of ``scene`` as observed in ``state``, minus ``ignore``.
 
     Parts wholly above ``below`` (m) are left out: what passes under them
     (a tool held low, under a tube's roof) is not blocked by them. So are
     parts wholly below ``above``: a tool carried high passes over them.
+    A tray with no rim is a plate the robot drives over, unless ``over_flat``
+    is False (dragging a loaded tray, it would stick on the plate).
     """
     skip = set(ignore)
     if state.gripper.held is not None:
@@ -42,7 +45,7 @@ def workspace(
         skip |= carried(scene, state, state.gripper.held)
     rects = []
     for obj in scene.objects:
-        if obj.name in skip or obj.kind is Kind.TRAY and obj.rim == 0:
+        if obj.name in skip or (over_flat and obj.kind is Kind.TRAY and obj.rim == 0):
             continue
         body = state.body(obj.name)
         c, s = math.cos(body.yaw), math.sin(body.yaw)
@@ -83,8 +86,9 @@ def carried(scene: SceneSpec, state: PrimitiveState, holder: str) -> set[str]:
     }
 
 
-def holding_footprint(scene: SceneSpec, state: PrimitiveState) -> Footprint:
-    """Return the robot's footprint with whatever it holds, held straight ahead."""
+def holding_footprint(scene: SceneSpec, state: PrimitiveState, plate: bool = False) -> Footprint:
+    """Return the robot's footprint with whatever it holds, held straight ahead:
+    as a row of discs along it, or with ``plate`` as its whole rectangle (a tray)."""
     held = state.gripper.held
     if held is None:
         return ROBOT_FOOTPRINT
@@ -92,4 +96,6 @@ def holding_footprint(scene: SceneSpec, state: PrimitiveState) -> Footprint:
     robot, obj = state.body(scene.robot.name), state.body(held)
     reach = math.hypot(obj.x - robot.x, obj.y - robot.y) + spec.length / 2
     start = max(GRIPPER_X, reach - spec.length)
+    if plate:
+        return ROBOT_FOOTPRINT.with_plate(spec.length, spec.width, start)
     return ROBOT_FOOTPRINT.with_tool(spec.length, spec.width, start)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
+from typing import Generic, TypeVar
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Literal
@@ -33,6 +34,7 @@ from toolwise.manipulation.experiments import (
 )
 from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.manipulation.steering import steered, tip_along
+from toolwise.motion.carrying import CarryPrimitive
 from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
 from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
@@ -57,17 +59,26 @@ FINGERS = HeldTool(
 )
 
 
+P = TypeVar("P", ToolPrimitive, CarryPrimitive)
+
+
 @dataclass
-class AttemptResult:
-    """How an attempt went, with what it learned and what it took."""
+class AttemptResult(Generic[P]):
+    """How an attempt went, with what it learned (its tool or carrying primitives)
+    and what it took."""
 
     success: bool
     tool: str
     reason: str = ""
-    primitives: tuple[ToolPrimitive, ...] = ()
+    primitives: tuple[P, ...] = ()
     replans: int = 0
     planning_s: list[float] = field(default_factory=list)
     wall_time_s: float = 0.0
+
+    def timed(self, started: float) -> AttemptResult[P]:
+        """This result, with the wall time since ``started`` (a ``perf_counter``)."""
+        self.wall_time_s = time.perf_counter() - started
+        return self
 
 
 def attempt(
@@ -78,21 +89,21 @@ def attempt(
     primitives: tuple[ToolPrimitive, ...] | None = None,
     seed: int = 0,
     config: GeneratorConfig | None = None,
-) -> AttemptResult:
+) -> AttemptResult[ToolPrimitive]:
     """Try to make ``effects`` true by moving ``obj`` with the held ``tool``
     (or, when ``tool`` is ``obj``, with the robot's own fingers)."""
     started = time.perf_counter()
     config = config or GeneratorConfig()
-    result = AttemptResult(False, tool)
+    result: AttemptResult[ToolPrimitive] = AttemptResult(False, tool)
     pushing = tool == obj  # nothing is held: the robot moves the object itself
     if pushing and ctx.robot.observe().gripper.held is not None:
         result.reason = "the robot must have its gripper free to push with its fingers"
-        return _done(result, started)
+        return result.timed(started)
     if not pushing and ctx.robot.observe().gripper.held != tool:
         got = pickup(ctx, tool)
         if not got.success:
             result.reason = f"could not pick up {tool}: {got.reason}"
-            return _done(result, started)
+            return result.timed(started)
     ctx.robot.set_lift(0.0 if pushing else TOOL_LIFT)
     ctx.robot.advance(0.5)
     obj_spec = ctx.scene.object(obj)
@@ -165,7 +176,7 @@ def attempt(
         result.reason = ""
     elif not result.reason:
         result.reason = "the object did not reach the goal region"
-    return _done(result, started)
+    return result.timed(started)
 
 
 def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> HeldTool:
@@ -264,8 +275,3 @@ def _tip_along(
     """Drive the tool's tip ``distance`` further along ``line``, steering it onto it."""
     name = ctx.scene.robot.name
     tip_along(ctx.robot, lambda st: tool_tip(st, pose_of(st, name), tool), line, distance, speed)
-
-
-def _done(result: AttemptResult, started: float) -> AttemptResult:
-    result.wall_time_s = time.perf_counter() - started
-    return result

@@ -46,6 +46,28 @@ class Footprint:
         xs = np.linspace(start + radius, start + length - radius, count)
         return Footprint(self.discs + tuple((float(x), 0.0, radius) for x in xs))
 
+    def with_plate(
+        self, length: float, width: float, start: float, cell: float = 0.08
+    ) -> Footprint:
+        """Return this footprint plus a held plate (a tray): the whole rectangle from
+        ``start`` along +x, covered by one disc per square cell of at most ``cell``.
+
+        Discs along the axis alone leave a wide plate's edges between them
+        uncovered, by a third of its half width: enough to catch a doorway's
+        jamb. Each disc covers its cell's corners, so it reaches a little past
+        the plate's edge: at most ``(sqrt(2) - 1) / 2`` of a cell.
+        """
+        along = max(1, int(np.ceil(length / cell)))
+        across = max(1, int(np.ceil(width / cell)))
+        dx, dy = length / along, width / across
+        radius = float(np.hypot(dx, dy) / 2)
+        discs = tuple(
+            (start + (i + 0.5) * dx, -width / 2 + (j + 0.5) * dy, radius)
+            for i in range(along)
+            for j in range(across)
+        )
+        return Footprint(self.discs + discs)
+
 
 # Chassis, wheels and gripper of toolwise's robot (world/robot.py), with 2 cm to spare.
 ROBOT_FOOTPRINT = Footprint(((-0.2, 0.0, 0.21), (0.02, 0.0, 0.21), (0.2, 0.0, 0.13)))

@@ -70,6 +70,11 @@ def experiment_scene(problem: str, objects: Mapping[str, ObjectSpec], seed: int 
     return _scene_module(problem, "experiment_scene")(objects, seed)  # type: ignore[no-any-return]
 
 
+def loaded_scene(problem: str, scene: SceneSpec, carrier: str) -> SceneSpec:
+    """Return ``scene`` with the problem's loads already on ``carrier`` (a tray)."""
+    return _scene_module(problem, "loaded")(scene, carrier)  # type: ignore[no-any-return]
+
+
 def _scene_module(problem: str, function: str) -> Any:
     get_problem(problem)
     module = importlib.import_module(PROBLEMS[problem] + ".scene")

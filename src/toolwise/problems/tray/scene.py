@@ -7,15 +7,20 @@ positions are drawn from the seeded generator.
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
+
 import numpy as np
 
-from toolwise.world.objects import WALL_THICKNESS, Kind, ObjectSpec
+from toolwise.core.errors import InputError
+from toolwise.world.objects import TRAY_RIM, WALL_THICKNESS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import Room, SceneSpec
 
 ARENA = 4.0
 LOAD_COLOURS = ("red", "green", "blue", "yellow", "purple")
+LOAD_GAP = 0.01  # m kept between loads on a tray, and between a load and the rim
 
 
 def make_scene(seed: int = 0, n_trays: int = 3) -> SceneSpec:
@@ -73,3 +78,35 @@ def make_scene(seed: int = 0, n_trays: int = 3) -> SceneSpec:
         )
 
     return place_all(rng, make, (wall,), [*trays, *loads], (-3.0, -0.5, -2.5, 2.5))
+
+
+def loaded(scene: SceneSpec, tray: str) -> SceneSpec:
+    """The instance with every load already on ``tray``, as putting them there leaves them.
+
+    The loads sit in rows across the tray's plate (inside its rim), evenly
+    spaced. A tray too small to hold them all apart is an input error.
+    """
+    spec = scene.object(tray)
+    if spec.kind is not Kind.TRAY:
+        raise InputError(f"{tray} is a {spec.kind.value}, not a tray")
+    loads = [o for o in scene.objects if o.kind is Kind.BOX]
+    rim = TRAY_RIM if spec.rim > 0 and not spec.upside_down else 0.0
+    inner = (spec.length - 2 * rim - 2 * LOAD_GAP, spec.width - 2 * rim - 2 * LOAD_GAP)
+    side = max((max(o.length, o.width) for o in loads), default=0.0) + LOAD_GAP
+    for rows in range(1, len(loads) + 1):
+        columns = -(-len(loads) // rows)
+        if inner[0] / columns >= side and inner[1] / rows >= side:
+            break
+    else:
+        raise InputError(f"{tray} is too small to hold the {len(loads)} loads apart")
+    c, s = math.cos(spec.yaw), math.sin(spec.yaw)
+    placed = {}
+    for k, load in enumerate(loads):
+        row, column = divmod(k, columns)
+        in_row = min(columns, len(loads) - row * columns)
+        dx = (column - (in_row - 1) / 2) * inner[0] / columns
+        dy = (row - (rows - 1) / 2) * inner[1] / rows
+        x, y = spec.x + c * dx - s * dy, spec.y + s * dx + c * dy
+        placed[load.name] = replace(load, x=x, y=y, yaw=spec.yaw, on=tray, z=0.0)
+    objects = tuple(placed.get(o.name, o) for o in scene.objects)
+    return replace(scene, objects=objects)
