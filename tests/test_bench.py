@@ -92,6 +92,20 @@ def test_ramp_benchmark_reports_rates_for_clear_and_other_ramps():
     assert "clear straight push" in render_table(report)
 
 
+def test_tray_benchmark_grades_rimmed_trays_and_the_others():
+    from toolwise.bench.tray import render_table
+    from toolwise.bench.tray import run_benchmark as run_tray
+
+    report = run_tray(instances=1, first_seed=2)
+    assert report["demonstrated"]  # the rival manages instance 2
+    # tray3 (the rival's own) is rimmed; tray1 has no rim, tray2 lies upside down.
+    assert report["rimmed"]["attempts"] == 1 and report["other"]["attempts"] == 2
+    assert report["rimmed"]["success_rate"] == 1.0
+    assert report["other"]["correct_failure_rate"] == 1.0
+    assert report["median_planning_s"] > 0.0
+    assert "upright, rimmed" in render_table(report)
+
+
 def test_ilp_benchmark_reports_accuracy_time_and_the_peer():
     from toolwise.bench.ilp import render_table
     from toolwise.bench.ilp import run_benchmark as run_ilp

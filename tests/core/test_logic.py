@@ -115,3 +115,13 @@ def test_a_margin_is_a_finite_number_and_never_shifts_a_symbol():
         Comparison(CompOp.GT, X, Y, True)  # type: ignore[arg-type]
     assert not Comparison(CompOp.EQ, X, Y, 0.1).holds_between("red", "red")
     assert Comparison(CompOp.EQ, X, Y).holds_between("red", "red")
+
+
+def test_renamed_replaces_a_constant_wherever_it_is_an_argument():
+    from toolwise.core.logic import renamed
+    from toolwise.core.syntax import parse_literal
+
+    effects = (parse_literal("at(tray3,room2)"), parse_literal("not holding(robot,tray3)"))
+    out = renamed(effects, "tray3", "tray1")
+    assert [str(e) for e in out] == ["at(tray1,room2)", "not holding(robot,tray1)"]
+    assert renamed(effects, "tray9", "tray1") == effects

@@ -1,7 +1,8 @@
 """What the attempt benchmarks share: the rival watched, one attempt, and rates.
 
-``bench attempt`` (a held stick) and ``bench ramp`` (a ramp pushed with the
-fingers) both run the rival over their instances, taking the novel
+``bench attempt`` (a held stick), ``bench ramp`` (a ramp pushed with the
+fingers) and ``bench tray`` (loads carried on a tray) all run the rival over
+their instances, taking the novel
 behaviour from its first successful demonstration, then time the robot's
 attempts in fresh simulators. Modules are imported inside the functions,
 so that ``toolwise bench --help`` stays fast.
@@ -41,21 +42,32 @@ def watch_rival(
 
 
 def attempt_row(
-    scene: Any, seed: int, tool: str, obj: str, effects: tuple[Any, ...], primitives: Any
+    scene: Any,
+    seed: int,
+    tool: str,
+    obj: str | None,
+    effects: tuple[Any, ...],
+    primitives: Any,
 ) -> dict[str, Any]:
-    """Attempt ``effects`` with ``tool`` on ``obj`` in a fresh simulator of ``scene``;
-    return what the benchmarks report of it (a blow-up is a failure)."""
+    """Attempt ``effects`` with ``tool`` on ``obj`` in a fresh simulator of ``scene``
+    (with ``obj`` None, by carrying what the effects are about on ``tool``); return
+    what the benchmarks report of it (a blow-up is a failure)."""
     import numpy as np
 
     from toolwise.core.errors import SimulationError
     from toolwise.executor.behaviours import Context
     from toolwise.manipulation.attempt import AttemptResult, attempt
+    from toolwise.manipulation.carrying import attempt_carry
     from toolwise.world.sim import SimConfig, Simulator
 
     sim = Simulator(scene, SimConfig(seed=seed))
     ctx = Context(sim, scene, primitives, np.random.default_rng(seed))
+    result: AttemptResult[Any]
     try:
-        result = attempt(ctx, tool, obj, effects, seed=seed)
+        if obj is None:
+            result = attempt_carry(ctx, tool, effects, seed=seed)
+        else:
+            result = attempt(ctx, tool, obj, effects, seed=seed)
     except SimulationError as exc:
         result = AttemptResult(False, tool, f"the simulation diverged: {exc}")
     return {

@@ -69,6 +69,14 @@ def run(args: argparse.Namespace) -> int:
     say("explaining the rival's demonstration ...")
     novel = _novel_behaviour(args)
     tool_spec = scene.object(args.tool)
+    if kinds.get(novel["tool"]) is Kind.TRAY:
+        # A tray carries what rides on it (even when the effects name the tray too).
+        if tool_spec.kind is not Kind.TRAY:
+            raise InputError(
+                f"--tool {args.tool}: the rival carried the load on a tray; try a tray"
+            )
+        # Effects said of the demonstrated tray itself are said of this one.
+        return _carry(args, scene, _renamed(novel, novel["tool"], args.tool), say)
     if novel["tool"] in novel["arguments"]:
         # The demonstrated tool was itself moved (a ramp pushed against the
         # platform): the robot moves the tool tried in its place with its fingers.
@@ -79,12 +87,6 @@ def run(args: argparse.Namespace) -> int:
             )
         obj = args.tool
         novel = _renamed(novel, novel["tool"], args.tool)
-    elif kinds.get(novel["tool"]) is Kind.TRAY:
-        if tool_spec.kind is not Kind.TRAY:
-            raise InputError(
-                f"--tool {args.tool}: the rival carried the load on a tray; try a tray"
-            )
-        return _carry(args, scene, novel, say)
     else:
         if tool_spec.kind is not Kind.STICK:
             raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
@@ -187,15 +189,9 @@ def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any
 
 def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:
     """The novel behaviour with object ``old`` replaced by ``new`` in its effects."""
-    from toolwise.core.logic import Atom, Const, Literal
+    from toolwise.core.logic import renamed
 
-    def swap(arg: Any) -> Any:
-        return Const(new) if isinstance(arg, Const) and str(arg.value) == old else arg
-
-    literals = tuple(
-        Literal(Atom(lit.atom.predicate, tuple(swap(a) for a in lit.atom.args)), lit.positive)
-        for lit in novel["literals"]
-    )
+    literals = renamed(novel["literals"], old, new)
     arguments = [new if a == old else a for a in novel["arguments"]]
     return {
         **novel,

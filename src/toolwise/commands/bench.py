@@ -10,7 +10,7 @@ from typing import Any
 
 from toolwise.core.errors import InputError
 
-BENCHMARKS = ("plan", "sim", "rrt", "executor", "attempt", "ramp", "ilp", "experiments")
+BENCHMARKS = ("plan", "sim", "rrt", "executor", "attempt", "ramp", "tray", "ilp", "experiments")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -52,7 +52,14 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
     if name not in BENCHMARKS:
         raise InputError(f"unknown benchmark {name!r}")
     module = importlib.import_module(f"toolwise.bench.{name}")
-    total = {"executor": 100, "attempt": 90, "ramp": 48, "ilp": 6, "experiments": 6}.get(name, 3)
+    total = {
+        "executor": 100,
+        "attempt": 90,
+        "ramp": 48,
+        "tray": 32,
+        "ilp": 6,
+        "experiments": 6,
+    }.get(name, 3)
     report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
     if not args.json:
         print(module.render_table(report))

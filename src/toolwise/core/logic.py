@@ -14,7 +14,7 @@ The one text syntax for all of them lives in :mod:`toolwise.core.syntax`;
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from enum import Enum
 from typing import TYPE_CHECKING
@@ -295,6 +295,19 @@ class Substitution(Mapping[Var, "Var | Const"]):
 
 
 EMPTY = Substitution()
+
+
+def renamed(literals: Sequence[Literal], old: str, new: str) -> tuple[Literal, ...]:
+    """``literals`` with the constant ``old`` replaced by ``new`` wherever it is an argument
+    (the demonstrated tool's effects, said of another tool)."""
+
+    def swap(arg: Var | Const) -> Var | Const:
+        return Const(new) if isinstance(arg, Const) and str(arg.value) == old else arg
+
+    return tuple(
+        Literal(Atom(lit.atom.predicate, tuple(swap(a) for a in lit.atom.args)), lit.positive)
+        for lit in literals
+    )
 
 
 def substitute_term(term: Term, theta: Mapping[Var, Var | Const]) -> Term:

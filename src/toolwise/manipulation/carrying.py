@@ -66,6 +66,7 @@ FELL = 1.0  # m of slip recorded for a load that is no longer on the tool
 STRAY_M = 0.1  # m off the planned pose, following it, that calls for a new plan
 STEP_TIMEOUT_S = 2.5  # s to reach the next pose of a plan (one primitive away), or replan
 MAX_REPLANS = 6
+SETTLE_M = 0.1  # m past the edge of its goal region a plan takes each load
 
 
 def carry_scene(
@@ -157,20 +158,21 @@ def attempt_carry(
     primitives: tuple[CarryPrimitive, ...] | None = None,
     seed: int = 0,
 ) -> AttemptResult[CarryPrimitive]:
-    """Make ``effects`` true by carrying what they are about on ``tool``, held by its handle."""
+    """Make ``effects`` true by carrying what they are about on ``tool``, held by its handle.
+
+    The effects may be about the loads, the tool itself and the robot: held
+    and carried, all move with the robot, each where it is relative to it.
+    """
     started = time.perf_counter()
     result: AttemptResult[CarryPrimitive] = AttemptResult(False, tool)
     state = averaged(ctx.robot)
     riders = riders_on(ctx, tool, state)
     about = _about(effects)
-    missing = sorted(about - {spec.name for spec, _ in riders})
+    moving = {tool, ctx.scene.robot.name}
+    missing = sorted(about - moving - {spec.name for spec, _ in riders})
     if missing:
         result.reason = f"{', '.join(missing)} must be on {tool} first"
         return result.timed(started)
-    regions = {
-        name: object_region(ctx.scene, state, name, [e for e in effects if name in _names(e)])
-        for name in about
-    }
     if primitives is None:
         primitives = run_carry_experiments(ctx.scene.object(tool), riders, seed=seed)
     result.primitives = primitives
@@ -178,12 +180,25 @@ def attempt_carry(
     if not gripped.success:
         result.reason = gripped.reason
         return result.timed(started)
+    # Regions are judged with the tray in the grip: an effect may be that it is held.
+    state = averaged(ctx.robot)
+
+    def region_of(name: str, settle_m: float = 0.0) -> Callable[[Pose], bool]:
+        said = [e for e in effects if name in _names(e)]
+        return object_region(ctx.scene, state, name, said, settle_m=settle_m)
+
+    # The plan aims past the edge of each region: letting go, the loads shift a little.
+    regions = {name: region_of(name) for name in about}
+    aims = {name: region_of(name, SETTLE_M) for name in about}
+    keep_hold = any(
+        lit.positive and lit.atom.predicate == "holding" and tool in _names(lit) for lit in effects
+    )
     usable = kept(primitives)
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
-        if all(regions[n](pose_of(state, n)) for n in about):
+        if all(aims[n](pose_of(state, n)) for n in about):
             break
-        lost = about - carried(ctx.scene, state, tool)
+        lost = about - moving - carried(ctx.scene, state, tool)
         if lost:
             result.reason = f"{', '.join(sorted(lost))} fell off {tool}"
             break
@@ -203,7 +218,7 @@ def attempt_carry(
         in_robot = [relative(robot, pose_of(state, n)) for n in sorted(about)]
         try:
             plan = plan_carry(
-                robot, in_robot, [regions[n] for n in sorted(about)], usable, space, ctx.rng
+                robot, in_robot, [aims[n] for n in sorted(about)], usable, space, ctx.rng
             )
         except (PlanningFailure, PlanningTimeout) as exc:
             only = f" with {_listed(usable)} alone" if 0 < len(usable) < len(primitives) else ""
@@ -211,13 +226,15 @@ def attempt_carry(
             break
         result.planning_s.append(plan.time_s)
         steps = list(zip(plan.primitives, plan.poses[1:], strict=True))
-        if not _follow(ctx, steps, lambda st: all(regions[n](pose_of(st, n)) for n in about)):
+        if not _follow(ctx, steps, lambda st: all(aims[n](pose_of(st, n)) for n in about)):
             result.replans += 1
     else:
         result.reason = f"the load is not there after {MAX_REPLANS} replans"
-    ctx.robot.set_gripper(closed=False)
-    ctx.robot.advance(0.5)
-    back_up(ctx.robot, 0.4, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
+    if not keep_hold:  # the effects may be that the robot still holds the tray
+        ctx.robot.set_gripper(closed=False)
+        ctx.robot.advance(0.5)
+    if ctx.scene.robot.name not in about:  # else it stays where the effects want it
+        back_up(ctx.robot, 0.4, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
     state = averaged(ctx.robot)
     result.success = all(regions[n](pose_of(state, n)) for n in about)
     if result.success:
