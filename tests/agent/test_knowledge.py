@@ -84,3 +84,22 @@ def test_not_json_and_missing_files(tmp_path):
         KnowledgeBase.load(bad)
     with pytest.raises(KnowledgeError, match="no such knowledge file"):
         KnowledgeBase.load(tmp_path / "none.json")
+
+
+def test_carrying_primitives_survive_the_agents_knowledge_base(tmp_path, kb):
+    from toolwise.agent.knowledge import KnowledgeBase
+    from toolwise.manipulation.knowledge import load_carrying, save_carrying
+    from toolwise.motion.carrying import CarryPrimitive
+    from toolwise.motion.primitives import ROBOT_PRIMITIVES, Displacement
+    from toolwise.world.objects import Kind, ObjectSpec
+
+    path = tmp_path / "knowledge.json"
+    kb.save(path)
+    tray = ObjectSpec("tray1", Kind.TRAY, 0.0, 0.0, 0.4, 0.3, 0.05, rim=0.02)
+    load = ObjectSpec("item1", Kind.BOX, 0.0, 0.0, 0.05, 0.05, 0.05)
+    move = Displacement(0.14, 0.0, 0.0)
+    carry = (CarryPrimitive(ROBOT_PRIMITIVES[1], move, Displacement(0.0, 0.0, 0.0), 2, 0.03),)
+    save_carrying(path, tray, [load], carry)
+    KnowledgeBase.load(path).save(path)  # the agent loads and saves it: nothing is lost
+    assert load_carrying(path, tray, [load]) == carry
+    assert load_carrying(path, tray, []) is None  # other loads, another entry

@@ -99,11 +99,18 @@ def attempt(*args):
 
 
 @pytest.mark.slow
-def test_the_rivals_tray_carries_the_loads_to_the_other_room():
-    code, report, err = attempt("--seed", "2", "--tool", "tray3")
+def test_the_rivals_tray_carries_the_loads_to_the_other_room(tmp_path):
+    knowledge = tmp_path / "knowledge.json"
+    code, report, err = attempt("--seed", "2", "--tool", "tray3", "--knowledge", str(knowledge))
     assert code == 0, err
     assert report["success"] and report["effects"][0] == "at(item1,room2)"
     assert len(report["primitives"]) == 8 and "forward" in report["carrying_primitives"]
+    # What it measured is kept, and read back the next time instead of measured again.
+    (entry,) = json.loads(knowledge.read_text())["carry_primitives"]
+    assert entry["tool"] == "tray3" and len(entry["load_sizes_m"]) == 5
+    code, again, err = attempt("--seed", "2", "--tool", "tray3", "--knowledge", str(knowledge))
+    assert code == 0, err
+    assert again["primitives"] == report["primitives"]
 
 
 @pytest.mark.slow

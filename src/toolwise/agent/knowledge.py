@@ -9,7 +9,7 @@ too)::
      "learned_actions": [{"name", "problem", "tool_parameter", "object_parameter",
                           "clauses", "effects"}],
      "concepts": [{"action", "theory": {...}, "examples": {...}}],
-     "tool_primitives": [...]}
+     "tool_primitives": [...], "carry_primitives": [...]}
 
 It is written atomically (a temporary file, then a rename), so a crash never
 leaves half a file, and it is checked when it is read: a file that is not
@@ -81,6 +81,7 @@ class KnowledgeBase:
     learned: list[LearnedAction] = field(default_factory=list)
     concepts: list[Concept] = field(default_factory=list)
     tool_primitives: list[dict[str, Any]] = field(default_factory=list)
+    carry_primitives: list[dict[str, Any]] = field(default_factory=list)
 
     @property
     def problems(self) -> list[str]:
@@ -112,6 +113,7 @@ class KnowledgeBase:
             "learned_actions": [a.to_json() for a in self.learned],
             "concepts": [c.to_json() for c in self.concepts],
             "tool_primitives": self.tool_primitives,
+            "carry_primitives": self.carry_primitives,
         }
 
     def save(self, path: str | Path) -> None:
@@ -163,7 +165,8 @@ class KnowledgeBase:
         except (ToolwiseError, KeyError, TypeError, ValueError) as exc:
             raise KnowledgeError(f"its contents do not check out ({exc})") from None
         primitives = _list(data, "tool_primitives")
-        kb = cls(apriori, learned, concepts, primitives)
+        carrying = _list(data, "carry_primitives")
+        kb = cls(apriori, learned, concepts, primitives, carrying)
         try:
             for problem in kb.problems:
                 kb.domain(problem)

@@ -167,12 +167,14 @@ def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any
     from toolwise.executor.calibration import default_primitives
     from toolwise.executor.recorder import RecordingRobot
     from toolwise.manipulation.carrying import attempt_carry
+    from toolwise.manipulation.knowledge import load_carrying, save_carrying
     from toolwise.problems import loaded_scene
     from toolwise.world.sim import SimConfig, Simulator
 
-    if args.knowledge:
-        say("carrying primitives are measured anew: --knowledge is not read for a tray yet")
     scene = loaded_scene(args.problem, scene, args.tool)
+    tray = scene.object(args.tool)
+    loads = [o for o in scene.objects if o.on == args.tool]
+    primitives = load_carrying(args.knowledge, tray, loads) if args.knowledge else None
     sim = Simulator(scene, SimConfig(seed=args.seed))
     with ExitStack() as stack:
         on_frame = None
@@ -183,7 +185,9 @@ def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any
         robot = RecordingRobot(sim, 0.1, on_frame)
         ctx = Context(robot, scene, default_primitives(), np.random.default_rng(args.seed))
         say(f"carrying the loads on {args.tool} for {', '.join(novel['effects'])} ...")
-        result = attempt_carry(ctx, args.tool, novel["literals"], seed=args.seed)
+        result = attempt_carry(ctx, args.tool, novel["literals"], primitives, seed=args.seed)
+    if args.knowledge and primitives is None and result.primitives:
+        save_carrying(args.knowledge, tray, loads, result.primitives)
     return _report(args, novel, result, sim.time, carrying=True)
 
 

@@ -9,7 +9,9 @@
                           "primitives": [ToolPrimitive.to_json(), ...]}]}
 
 Primitives depend on the shapes, not the names, so an entry is found by the
-sizes of the tool and the object.
+sizes of the tool and the object. Carrying primitives (a tray and its loads,
+``CarryPrimitive.to_json()``) are kept under ``"carry_primitives"``, found by
+the tray's size, rim and orientation and the sizes of the loads on it.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import InputError
+from toolwise.motion.carrying import CarryPrimitive
 from toolwise.motion.tools import ToolPrimitive
 from toolwise.world.objects import ObjectSpec
 
@@ -87,6 +90,52 @@ def save_primitives(
     write_atomically(target, json.dumps(data, indent=1))
 
 
+def _carry_key(tool: ObjectSpec, loads: list[ObjectSpec]) -> dict[str, Any]:
+    return {
+        "tool_size_m": _size(tool),
+        "rim_m": round(tool.rim, 4),
+        "upside_down": tool.upside_down,
+        "load_sizes_m": sorted(_size(o) for o in loads),
+    }
+
+
+def find_carrying(
+    entries: list[dict[str, Any]], tool: ObjectSpec, loads: list[ObjectSpec]
+) -> tuple[CarryPrimitive, ...] | None:
+    """Return the carrying primitives among ``entries`` for this tray and its loads, if any."""
+    key = _carry_key(tool, loads)
+    for entry in entries:
+        if {k: entry.get(k) for k in key} == key:
+            return tuple(CarryPrimitive.from_json(p) for p in entry["primitives"])
+    return None
+
+
+def load_carrying(
+    path: str | Path, tool: ObjectSpec, loads: list[ObjectSpec]
+) -> tuple[CarryPrimitive, ...] | None:
+    """Return the carrying primitives stored for this tray and its loads, if any."""
+    try:
+        return find_carrying(_read(path)["carry_primitives"], tool, loads)
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputError(f"{path}: its carrying primitives do not check out ({exc})") from None
+
+
+def save_carrying(
+    path: str | Path,
+    tool: ObjectSpec,
+    loads: list[ObjectSpec],
+    primitives: tuple[CarryPrimitive, ...],
+) -> None:
+    """Add (or replace) the entry for this tray and its loads, keeping everything else."""
+    target = Path(path)
+    data = _read(target)
+    key = _carry_key(tool, loads)
+    entries = [e for e in data["carry_primitives"] if {k: e.get(k) for k in key} != key]
+    entries.append({"tool": tool.name, **key, "primitives": [p.to_json() for p in primitives]})
+    data["carry_primitives"] = entries
+    write_atomically(target, json.dumps(data, indent=1))
+
+
 def write_atomically(path: str | Path, text: str) -> None:
     """Write a knowledge file whole or not at all: a temporary file beside it, then a rename."""
     target = Path(path)
@@ -105,7 +154,7 @@ def _read(path: str | Path) -> dict[str, Any]:
     try:
         data = json.loads(Path(path).read_text())
     except FileNotFoundError:
-        return {"format": FORMAT, "version": VERSION, "tool_primitives": []}
+        return {"format": FORMAT, "version": VERSION, "tool_primitives": [], "carry_primitives": []}
     except (OSError, json.JSONDecodeError) as exc:
         raise InputError(f"{path}: not a knowledge file ({exc})") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
@@ -113,4 +162,5 @@ def _read(path: str | Path) -> dict[str, Any]:
     if data.get("version") != VERSION:
         raise InputError(f"{path}: knowledge version {data.get('version')!r}, expected {VERSION}")
     data.setdefault("tool_primitives", [])
+    data.setdefault("carry_primitives", [])
     return data

@@ -27,6 +27,7 @@ import numpy as np
 from toolwise.core.errors import PlanningFailure
 from toolwise.motion.geometry import Workspace
 from toolwise.motion.primitives import (
+    ROBOT_PRIMITIVES,
     CalibratedPrimitive,
     Displacement,
     Pose,
@@ -70,6 +71,23 @@ class CarryPrimitive:
             "samples": self.samples,
             "slip_m": self.slip_m,
         }
+
+    @staticmethod
+    def from_json(raw: dict[str, Any]) -> CarryPrimitive:
+        by_name = {p.name: p for p in ROBOT_PRIMITIVES}
+        if raw.get("name") not in by_name:
+            raise ValueError(f"no robot primitive named {raw.get('name')!r}")
+
+        def disp(d: dict[str, Any]) -> Displacement:
+            return Displacement(float(d["dx_m"]), float(d["dy_m"]), float(d["dtheta_rad"]))
+
+        return CarryPrimitive(
+            by_name[raw["name"]],
+            disp(raw["robot"]),
+            disp(raw["robot_std"]),
+            int(raw["samples"]),
+            float(raw["slip_m"]),
+        )
 
 
 def rider_poses(robot: Pose, riders: Sequence[Displacement]) -> list[Pose]:
