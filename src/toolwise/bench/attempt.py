@@ -28,7 +28,7 @@ def run_benchmark(
     instances: int = 30, progress: Callable[[str], None] = lambda _: None
 ) -> dict[str, Any]:
     """Return the attempt's success and failure rates, planning times and wall times."""
-    from toolwise.bench.runs import attempt_row, rate, watch_rival
+    from toolwise.bench.runs import attempt_row, rate, rival_peer, watch_rival
     from toolwise.core.syntax import parse_literal
     from toolwise.executor.calibration import default_primitives
     from toolwise.problems import make_scene
@@ -59,9 +59,8 @@ def run_benchmark(
     correct_failures = rate([not r["success"] for r in unsuitable])
     plans = [t for r in suitable + unsuitable for t in r["planning_s"]]
     median_planning = statistics.median(plans) if plans else float("nan")
-    rival_rate = rate([ok for ok, _ in rival_rows])
-    rival_wall = statistics.fmean(w for _, w in rival_rows)
     attempt_wall = statistics.fmean(r["wall_time_s"] for r in suitable + unsuitable)
+    peer = rival_peer("rival (scripted, knows the trick)", rival_rows, success_rate)
     return {
         "benchmark": "attempt",
         "instances": instances,
@@ -72,13 +71,7 @@ def run_benchmark(
         "unsuitable": {"attempts": len(unsuitable), "correct_failure_rate": correct_failures},
         "median_planning_s": median_planning,
         "mean_wall_time_per_attempt_s": attempt_wall,
-        "peer": {
-            "name": "rival (scripted, knows the trick)",
-            "success_rate": rival_rate,
-            "mean_wall_time_s": rival_wall,
-            "success_ratio": success_rate / rival_rate if rival_rate else float("nan"),
-            "wall_time_ratio": attempt_wall / rival_wall,
-        },
+        "peer": {**peer, "wall_time_ratio": attempt_wall / peer["mean_wall_time_s"]},
         "failures": [
             f"{r['seed']} {r['tool']}: {r['reason']}" for r in suitable if not r["success"]
         ]

@@ -18,7 +18,6 @@ clear ramp, and then climbs it): its success rate and wall time.
 
 from __future__ import annotations
 
-import statistics
 from collections.abc import Callable
 from typing import Any
 
@@ -31,7 +30,7 @@ def run_benchmark(
     first_seed: int = FIRST_SEED,
 ) -> dict[str, Any]:
     """Return the success rates, planning times and wall times of ramp pushes."""
-    from toolwise.bench.runs import attempt_row, rate, watch_rival
+    from toolwise.bench.runs import attempt_figures, attempt_row, rate, rival_peer, watch_rival
     from toolwise.core.logic import Atom, Const, Literal
     from toolwise.executor.calibration import default_primitives
     from toolwise.problems import make_scene
@@ -56,10 +55,6 @@ def run_benchmark(
             rows.append({**row, "clear": _clear(scene, start, ramp, platform, effects)})
     clear = [r for r in rows if r["clear"]]
     other = [r for r in rows if not r["clear"]]
-    plans = [t for r in rows for t in r["planning_s"]]
-    rival_rate = rate([ok for ok, _ in rival_rows])
-    rival_wall = statistics.fmean(w for _, w in rival_rows)
-    wall = statistics.fmean(r["wall_time_s"] for r in rows) if rows else float("nan")
     clear_rate = rate([r["success"] for r in clear])
     return {
         "benchmark": "ramp",
@@ -68,15 +63,10 @@ def run_benchmark(
         "demonstrated": demonstrated,
         "clear": {"attempts": len(clear), "success_rate": clear_rate},
         "other": {"attempts": len(other), "success_rate": rate([r["success"] for r in other])},
-        "median_planning_s": statistics.median(plans) if plans else float("nan"),
-        "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else float("nan"),
-        "mean_wall_time_per_attempt_s": wall,
-        "peer": {
-            "name": "rival (scripted, knows the trick; pushes and climbs)",
-            "success_rate": rival_rate,
-            "mean_wall_time_s": rival_wall,
-            "success_ratio": clear_rate / rival_rate if rival_rate else float("nan"),
-        },
+        **attempt_figures(rows),
+        "peer": rival_peer(
+            "rival (scripted, knows the trick; pushes and climbs)", rival_rows, clear_rate
+        ),
         "failures": [f"{r['seed']} {r['tool']}: {r['reason']}" for r in clear if not r["success"]],
     }
 

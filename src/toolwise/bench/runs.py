@@ -10,6 +10,7 @@ so that ``toolwise bench --help`` stays fast.
 
 from __future__ import annotations
 
+import statistics
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -70,15 +71,45 @@ def attempt_row(
             result = attempt(ctx, tool, obj, effects, seed=seed)
     except SimulationError as exc:
         result = AttemptResult(False, tool, f"the simulation diverged: {exc}")
+    return row_of(seed, result, sim.time)
+
+
+def row_of(seed: int, result: Any, sim_time_s: float) -> dict[str, Any]:
+    """What the benchmarks report of one attempt's result."""
     return {
         "seed": seed,
-        "tool": tool,
+        "tool": result.tool,
         "success": result.success,
         "reason": result.reason,
         "replans": result.replans,
         "planning_s": result.planning_s,
         "wall_time_s": result.wall_time_s,
-        "sim_time_s": sim.time,
+        "sim_time_s": sim_time_s,
+    }
+
+
+def attempt_figures(rows: list[dict[str, Any]]) -> dict[str, float]:
+    """The median planning time, and the mean replans and wall time, over attempt rows."""
+    plans = [t for r in rows for t in r["planning_s"]]
+    nan = float("nan")
+    return {
+        "median_planning_s": statistics.median(plans) if plans else nan,
+        "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else nan,
+        "mean_wall_time_per_attempt_s": (
+            statistics.fmean(r["wall_time_s"] for r in rows) if rows else nan
+        ),
+    }
+
+
+def rival_peer(name: str, rival_rows: list[tuple[bool, float]], success: float) -> dict[str, Any]:
+    """The rival as the peer: its success rate and wall time, and the robot's
+    ``success`` rate over its own."""
+    rival_rate = rate([ok for ok, _ in rival_rows])
+    return {
+        "name": name,
+        "success_rate": rival_rate,
+        "mean_wall_time_s": statistics.fmean(w for _, w in rival_rows),
+        "success_ratio": success / rival_rate if rival_rate else float("nan"),
     }
 
 

@@ -16,7 +16,6 @@ loads the tray itself first): its success rate and wall time.
 
 from __future__ import annotations
 
-import statistics
 from collections.abc import Callable
 from typing import Any
 
@@ -29,10 +28,18 @@ def run_benchmark(
     first_seed: int = FIRST_SEED,
 ) -> dict[str, Any]:
     """Return the success and failure rates, planning times and wall times of carries."""
-    from toolwise.bench.runs import attempt_row, rate, watch_rival
+    from toolwise.bench.runs import (
+        attempt_figures,
+        attempt_row,
+        rate,
+        rival_peer,
+        row_of,
+        watch_rival,
+    )
     from toolwise.core.errors import InputError
     from toolwise.core.logic import Atom, Const, Literal, renamed
     from toolwise.executor.calibration import default_primitives
+    from toolwise.manipulation.attempt import AttemptResult
     from toolwise.problems import loaded_scene, make_scene
     from toolwise.world.objects import Kind
 
@@ -56,17 +63,14 @@ def run_benchmark(
             try:
                 ready = loaded_scene("tray", scene, tray.name)
             except InputError as exc:  # too small to hold the loads apart
-                rows.append(_refused(seed, tray.name, has_rim, str(exc)))
+                refused = row_of(seed, AttemptResult(False, tray.name, str(exc)), 0.0)
+                rows.append({**refused, "rimmed": has_rim})
                 continue
             mine = renamed(effects, novel.tool, tray.name) if novel is not None else effects
             row = attempt_row(ready, seed, tray.name, None, mine, primitives)
             rows.append({**row, "rimmed": has_rim})
     rimmed = [r for r in rows if r["rimmed"]]
     other = [r for r in rows if not r["rimmed"]]
-    plans = [t for r in rows for t in r["planning_s"]]
-    rival_rate = rate([ok for ok, _ in rival_rows])
-    rival_wall = statistics.fmean(w for _, w in rival_rows)
-    wall = statistics.fmean(r["wall_time_s"] for r in rows) if rows else float("nan")
     rimmed_rate = rate([r["success"] for r in rimmed])
     return {
         "benchmark": "tray",
@@ -78,31 +82,14 @@ def run_benchmark(
             "attempts": len(other),
             "correct_failure_rate": rate([not r["success"] for r in other]),
         },
-        "median_planning_s": statistics.median(plans) if plans else float("nan"),
-        "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else float("nan"),
-        "mean_wall_time_per_attempt_s": wall,
-        "peer": {
-            "name": "rival (scripted, knows the trick; loads the tray, then drags it)",
-            "success_rate": rival_rate,
-            "mean_wall_time_s": rival_wall,
-            "success_ratio": rimmed_rate / rival_rate if rival_rate else float("nan"),
-        },
+        **attempt_figures(rows),
+        "peer": rival_peer(
+            "rival (scripted, knows the trick; loads the tray, then drags it)",
+            rival_rows,
+            rimmed_rate,
+        ),
         "failures": [f"{r['seed']} {r['tool']}: {r['reason']}" for r in rimmed if not r["success"]],
         "wrong_successes": [f"{r['seed']} {r['tool']}" for r in other if r["success"]],
-    }
-
-
-def _refused(seed: int, tray: str, rimmed: bool, reason: str) -> dict[str, Any]:
-    return {
-        "seed": seed,
-        "tool": tray,
-        "success": False,
-        "reason": reason,
-        "replans": 0,
-        "planning_s": [],
-        "wall_time_s": 0.0,
-        "sim_time_s": 0.0,
-        "rimmed": rimmed,
     }
 
 
