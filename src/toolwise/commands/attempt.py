@@ -44,19 +44,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from contextlib import ExitStack
-
-    import numpy as np
-
     from toolwise.core.errors import InputError
-    from toolwise.executor.behaviours import Context
-    from toolwise.executor.calibration import default_primitives
-    from toolwise.executor.recorder import RecordingRobot
     from toolwise.manipulation.attempt import attempt
     from toolwise.manipulation.knowledge import load_primitives, save_primitives
     from toolwise.problems import make_scene
     from toolwise.world.objects import Kind
-    from toolwise.world.sim import SimConfig, Simulator
 
     def say(text: str) -> None:
         if not (args.quiet or args.json):
@@ -101,6 +93,29 @@ def run(args: argparse.Namespace) -> int:
     primitives = None
     if args.knowledge:
         primitives = load_primitives(args.knowledge, tool_spec, scene.object(obj))
+    say(f"trying {args.tool} on {obj} for {', '.join(novel['effects'])} ...")
+    result, sim_time = _simulated(
+        args,
+        scene,
+        lambda ctx: attempt(ctx, args.tool, obj, novel["literals"], primitives, seed=args.seed),
+    )
+    if args.knowledge and primitives is None and result.primitives:
+        save_primitives(args.knowledge, tool_spec, scene.object(obj), result.primitives)
+    return _report(args, novel, result, sim_time, obj=obj)
+
+
+def _simulated(args: argparse.Namespace, scene: Any, act: Any) -> tuple[Any, float]:
+    """Run ``act(ctx)`` in a fresh simulator of ``scene`` (recording ``--video``);
+    return its result and the simulated time it took."""
+    from contextlib import ExitStack
+
+    import numpy as np
+
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.executor.recorder import RecordingRobot
+    from toolwise.world.sim import SimConfig, Simulator
+
     sim = Simulator(scene, SimConfig(seed=args.seed))
     with ExitStack() as stack:
         on_frame = None
@@ -110,11 +125,8 @@ def run(args: argparse.Namespace) -> int:
             on_frame = record_video(stack, sim, args.video)
         robot = RecordingRobot(sim, 0.1, on_frame)
         ctx = Context(robot, scene, default_primitives(), np.random.default_rng(args.seed))
-        say(f"trying {args.tool} on {obj} for {', '.join(novel['effects'])} ...")
-        result = attempt(ctx, args.tool, obj, novel["literals"], primitives, seed=args.seed)
-    if args.knowledge and primitives is None and result.primitives:
-        save_primitives(args.knowledge, tool_spec, scene.object(obj), result.primitives)
-    return _report(args, novel, result, sim.time, obj=obj)
+        result = act(ctx)
+    return result, sim.time
 
 
 def _report(
@@ -159,36 +171,23 @@ def _report(
 
 def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any) -> int:
     """Carry what the effects are about on the tray ``--tool``, loaded first."""
-    from contextlib import ExitStack
-
-    import numpy as np
-
-    from toolwise.executor.behaviours import Context
-    from toolwise.executor.calibration import default_primitives
-    from toolwise.executor.recorder import RecordingRobot
     from toolwise.manipulation.carrying import attempt_carry
     from toolwise.manipulation.knowledge import load_carrying, save_carrying
     from toolwise.problems import loaded_scene
-    from toolwise.world.sim import SimConfig, Simulator
 
     scene = loaded_scene(args.problem, scene, args.tool)
     tray = scene.object(args.tool)
     loads = [o for o in scene.objects if o.on == args.tool]
     primitives = load_carrying(args.knowledge, tray, loads) if args.knowledge else None
-    sim = Simulator(scene, SimConfig(seed=args.seed))
-    with ExitStack() as stack:
-        on_frame = None
-        if args.video:
-            from toolwise.world.render import record_video
-
-            on_frame = record_video(stack, sim, args.video)
-        robot = RecordingRobot(sim, 0.1, on_frame)
-        ctx = Context(robot, scene, default_primitives(), np.random.default_rng(args.seed))
-        say(f"carrying the loads on {args.tool} for {', '.join(novel['effects'])} ...")
-        result = attempt_carry(ctx, args.tool, novel["literals"], primitives, seed=args.seed)
+    say(f"carrying the loads on {args.tool} for {', '.join(novel['effects'])} ...")
+    result, sim_time = _simulated(
+        args,
+        scene,
+        lambda ctx: attempt_carry(ctx, args.tool, novel["literals"], primitives, seed=args.seed),
+    )
     if args.knowledge and primitives is None and result.primitives:
         save_carrying(args.knowledge, tray, loads, result.primitives)
-    return _report(args, novel, result, sim.time, carrying=True)
+    return _report(args, novel, result, sim_time, carrying=True)
 
 
 def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:
