@@ -5,6 +5,10 @@ enough back to line up, and closes the gripper on it. The tray then lies
 straight ahead of the robot, and moves with it: what the robot does with it
 then is for whoever asked (the tray rival drags it through a doorway; the
 learner finds out for itself what dragging it does).
+
+Coming straight at a pose from a line-up pose behind it
+(:func:`drive_straight_in`) is how the tray rival puts loads down on a tray
+too.
 """
 
 from __future__ import annotations
@@ -44,15 +48,27 @@ def handle_grip_pose(ctx: Context, tray: str) -> Pose:
     return (grip[0], grip[1], facing)
 
 
-def _grip_once(ctx: Context, tray: str) -> Outcome:
-    grip = handle_grip_pose(ctx, tray)
-    behind = compose(grip, Displacement(-LINE_UP_M, 0.0, 0.0))
+def drive_straight_in(ctx: Context, target: Pose, where: str, stuck: str) -> Outcome:
+    """Get ``LINE_UP_M`` behind ``target``, line up with it, and drive straight in to it.
+
+    It fails with ``"cannot get to {where}: ..."`` when there is no way to the
+    line-up pose, and with ``stuck`` when the last straight stretch falls short.
+    """
+    behind = compose(target, Displacement(-LINE_UP_M, 0.0, 0.0))
     moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
     if not moved.success:
-        return Outcome(False, f"cannot get to {tray}'s handle: {moved.reason}")
+        return Outcome(False, f"cannot get to {where}: {moved.reason}")
     steer_to(ctx.robot, behind, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=8.0)
-    if not steer_to(ctx.robot, grip, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
-        return Outcome(False, f"cannot line up with {tray}'s handle")
+    if not steer_to(ctx.robot, target, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
+        return Outcome(False, stuck)
+    return Outcome(True)
+
+
+def _grip_once(ctx: Context, tray: str) -> Outcome:
+    grip = handle_grip_pose(ctx, tray)
+    there = drive_straight_in(ctx, grip, f"{tray}'s handle", f"cannot line up with {tray}'s handle")
+    if not there.success:
+        return there
     ctx.robot.set_gripper(closed=True)
     ctx.robot.advance(0.5)
     if ctx.robot.observe().gripper.held != tray:

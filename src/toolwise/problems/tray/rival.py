@@ -16,11 +16,10 @@ from toolwise.executor.behaviours import (
     STICK_END_X,
     Context,
     Outcome,
-    goto,
     pickup,
 )
 from toolwise.executor.drive import averaged, back_up, behind, pose_of, steer_to
-from toolwise.executor.handles import grip_handle
+from toolwise.executor.handles import drive_straight_in, grip_handle
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import uniform_sampler
 from toolwise.motion.primitives import Displacement, Pose, compose
@@ -91,13 +90,9 @@ def place_on(
     sx, sy = body.x + c * slot[0] - s * slot[1], body.y + s * slot[0] + c * slot[1]
     heading = body.yaw + slot[2]
     over = _back(sx, sy, heading, HELD_X)
-    behind = _back(sx, sy, heading, HELD_X + 0.3)
-    moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
-    if not moved.success:
-        return Outcome(False, f"cannot get to {tray.name}: {moved.reason}")
-    steer_to(ctx.robot, behind, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=8.0)
-    if not steer_to(ctx.robot, over, tolerance_m=0.01, tolerance_rad=0.03, timeout_s=8.0)[0]:
-        return Outcome(False, f"cannot reach over {tray.name} with {load}")
+    there = drive_straight_in(ctx, over, tray.name, f"cannot reach over {tray.name} with {load}")
+    if not there.success:
+        return there
     ctx.robot.set_lift(tray.top + 0.005)
     ctx.robot.advance(0.6)
     ctx.robot.set_gripper(closed=False)
