@@ -277,10 +277,7 @@ def _most_informative(
         return int(rng.integers(len(left))), 0.5
     negatives = [e for e in examples if e.label == 0]
     specific = _Boundary.of(positives, target)
-    votes = {
-        at: _votes(specific.widened(negatives, at), left, negatives, config) for at in PLACEMENTS
-    }
-    accepts = votes[0.5]
+    accepts = _votes(specific.widened(negatives), left, negatives, config)
     if accepts is None:
         return int(rng.integers(len(left))), 0.0
     share = accepts.mean(axis=0)
@@ -288,8 +285,18 @@ def _most_informative(
     if not split.any() and theory is not None and theory.clauses:
         said = np.asarray([theory.covers(c.example(0)) for c in left])
         split = np.where(said != (share > 0.5), ALONE, 0.0)
-    wider = np.concatenate([v for v in votes.values() if v is not None]).mean(axis=0)
-    order = np.lexsort((rng.random(len(left)), -np.minimum(wider, 1 - wider), -split))
+    draws = rng.random(len(left))
+    wider = np.zeros(len(left))
+    if np.count_nonzero(split == split.max()) > 1:
+        # A tie at the top: the committee with every placement breaks it.
+        committee = [accepts]
+        for at in (p for p in PLACEMENTS if p != 0.5):  # the halfway committee is ``accepts``
+            found = _votes(specific.widened(negatives, at), left, negatives, config)
+            if found is not None:
+                committee.append(found)
+        placed = np.concatenate(committee).mean(axis=0)
+        wider = np.minimum(placed, 1 - placed)
+    order = np.lexsort((draws, -wider, -split))
     best = int(order[0])
     return best, float(split[best])
 
