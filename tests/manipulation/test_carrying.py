@@ -6,11 +6,10 @@ that keep them on. A tray with no rim loses its loads, and says so.
 """
 
 import json
-import subprocess
-import sys
 
 import pytest
 
+from tests.manipulation.test_attempt import attempt as attempt_problem
 from toolwise.core.errors import InputError
 from toolwise.core.logic import Atom, Const, Literal
 from toolwise.executor.behaviours import Context
@@ -89,13 +88,7 @@ def test_loads_not_on_the_tray_are_named():
 
 
 def attempt(*args):
-    done = subprocess.run(
-        [sys.executable, "-m", "toolwise", "attempt", "tray", *args, "--json"],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    return done.returncode, json.loads(done.stdout) if done.stdout else None, done.stderr
+    return attempt_problem(*args, problem="tray")
 
 
 @pytest.mark.slow
