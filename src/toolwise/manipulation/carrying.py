@@ -94,7 +94,7 @@ def run_carry_experiments(
     seed: int = 0,
 ) -> tuple[CarryPrimitive, ...]:
     """Measure every primitive ``repeats`` times with the loaded ``tool`` held; return
-    each with its mean displacement and worst slip (kept or not: see ``SLIP_M``)."""
+    each with its mean displacement and worst slip (kept or not: see :func:`kept`)."""
     rng = np.random.default_rng(seed)
     scene = carry_scene(tool, riders)
     sim = Simulator(scene)
