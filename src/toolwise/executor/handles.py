@@ -48,13 +48,13 @@ def handle_grip_pose(ctx: Context, tray: str) -> Pose:
     return (grip[0], grip[1], facing)
 
 
-def drive_straight_in(ctx: Context, target: Pose, where: str, stuck: str) -> Outcome:
-    """Get ``LINE_UP_M`` behind ``target``, line up with it, and drive straight in to it.
+def drive_straight_in(ctx: Context, behind: Pose, target: Pose, where: str, stuck: str) -> Outcome:
+    """Get to ``behind`` (straight behind ``target``), line up there, and drive
+    straight in to ``target``.
 
     It fails with ``"cannot get to {where}: ..."`` when there is no way to the
     line-up pose, and with ``stuck`` when the last straight stretch falls short.
     """
-    behind = compose(target, Displacement(-LINE_UP_M, 0.0, 0.0))
     moved = goto(ctx, PoseGoal(behind[0], behind[1], None, ctx.config.goal_tolerance_m))
     if not moved.success:
         return Outcome(False, f"cannot get to {where}: {moved.reason}")
@@ -66,7 +66,10 @@ def drive_straight_in(ctx: Context, target: Pose, where: str, stuck: str) -> Out
 
 def _grip_once(ctx: Context, tray: str) -> Outcome:
     grip = handle_grip_pose(ctx, tray)
-    there = drive_straight_in(ctx, grip, f"{tray}'s handle", f"cannot line up with {tray}'s handle")
+    behind = compose(grip, Displacement(-LINE_UP_M, 0.0, 0.0))
+    there = drive_straight_in(
+        ctx, behind, grip, f"{tray}'s handle", f"cannot line up with {tray}'s handle"
+    )
     if not there.success:
         return there
     ctx.robot.set_gripper(closed=True)

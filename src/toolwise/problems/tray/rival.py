@@ -90,7 +90,9 @@ def place_on(
     sx, sy = body.x + c * slot[0] - s * slot[1], body.y + s * slot[0] + c * slot[1]
     heading = body.yaw + slot[2]
     over = _back(sx, sy, heading, HELD_X)
-    there = drive_straight_in(ctx, over, tray.name, f"cannot reach over {tray.name} with {load}")
+    behind = _back(sx, sy, heading, HELD_X + 0.3)
+    stuck = f"cannot reach over {tray.name} with {load}"
+    there = drive_straight_in(ctx, behind, over, tray.name, stuck)
     if not there.success:
         return there
     ctx.robot.set_lift(tray.top + 0.005)
