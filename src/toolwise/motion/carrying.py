@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure
+from toolwise.motion.escape import uniform_sampler
 from toolwise.motion.geometry import Workspace
 from toolwise.motion.primitives import (
     ROBOT_PRIMITIVES,
@@ -116,14 +117,10 @@ def carry_goal(
         out = np.array([inside((float(p[0]), float(p[1]), float(p[2]))) for p in flat])
         return out.reshape(poses.shape[:-1])
 
-    low_x, high_x, low_y, high_y = space.bounds
+    draw = uniform_sampler(space.bounds)
     found: list[Pose] = []
     for _ in range(GOAL_SAMPLE_TRIES):
-        pose = (
-            float(rng.uniform(low_x, high_x)),
-            float(rng.uniform(low_y, high_y)),
-            float(rng.uniform(-np.pi, np.pi)),
-        )
+        pose = draw(rng)
         if inside(pose) and bool(space.valid(np.array([pose]))[0]):
             found.append(pose)
             if len(found) >= 32:
@@ -160,14 +157,6 @@ def plan_carry(
             "none of the robot's motions keeps the load on the tool", reason="no primitive"
         )
     goal = carry_goal(riders, regions, space, rng)
-    low_x, high_x, low_y, high_y = space.bounds
-
-    def sample_state(r: np.random.Generator) -> Pose:
-        return (
-            float(r.uniform(low_x, high_x)),
-            float(r.uniform(low_y, high_y)),
-            float(r.uniform(-np.pi, np.pi)),
-        )
-
     calibrated = [p.calibrated() for p in primitives]
+    sample_state = uniform_sampler(space.bounds)
     return plan_rrt(start, goal, calibrated, space.valid, sample_state, rng, config)
