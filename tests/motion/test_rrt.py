@@ -63,6 +63,19 @@ def test_failures_are_typed():
         plan(0, space=sealed, time_s=0.3)
 
 
+def test_a_boxed_in_tree_stops_at_its_sample_budget_whatever_the_clock():
+    # Sealed off, the tree grows a few nodes and then none: the node budget is
+    # never reached, and only the count of samples drawn can stop it the same
+    # way on a busy machine as on an idle one.
+    sealed = Workspace([Rect("wall", 0, 0, 0, 0.1, 3.0)], (-3, 3, -3, 3))
+    failures = []
+    for _ in range(2):
+        with pytest.raises(PlanningTimeout, match="sample budget of 2000") as caught:
+            plan(0, space=sealed, max_samples=2_000, time_s=1e6)
+        failures.append(caught.value.info["nodes"])
+    assert failures[0] == failures[1] < 20_000
+
+
 def test_the_kinematic_model_of_each_primitive():
     moves = {p.name: kinematic(p) for p in ROBOT_PRIMITIVES}
     assert moves["forward"].dx > 0 and moves["reverse"].dx < 0

@@ -67,7 +67,7 @@ class PlanningFailure(ToolwiseError):
 
 
 class PlanningTimeout(ToolwiseError):
-    """The planner ran out of its node or time budget before deciding."""
+    """The planner ran out of its budget (nodes, samples or time) before deciding."""
 
 
 class ExecutionFailure(ToolwiseError):

@@ -51,9 +51,9 @@ STRAIGHTEN_TRIES = 1  # comings-in again for a straighter grip (each may nudge t
 class BehaviourConfig:
     """Budgets and tolerances of the behaviours."""
 
-    # Bounded by nodes (about 1 s here), so that a run does not depend on the
-    # machine's load; the time is only a safety net.
-    rrt: RRTConfig = RRTConfig(max_nodes=2_500, time_s=5.0)
+    # Bounded by nodes (about 1 s here) and samples, so that a run does not
+    # depend on the machine's load; the time is only a safety net.
+    rrt: RRTConfig = RRTConfig(max_nodes=2_500, max_samples=30_000, time_s=30.0)
     replan_drift_m: float = 0.12
     max_replans: int = 8
     max_escapes: int = 40  # primitives run to back away from something too close

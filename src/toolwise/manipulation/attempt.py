@@ -224,7 +224,7 @@ def _execute(
                 ctx.scene,
                 ctx.primitives,
                 ctx.rng,
-                replace(ctx.config, rrt=RRTConfig(max_nodes=5_000, time_s=8.0)),
+                replace(ctx.config, rrt=RRTConfig(max_nodes=5_000)),
             )
             target = real.robot_for_tip(ideal.tip_pose(step.robot))
             # To the position; the approach turns the robot onto its line.

@@ -39,7 +39,9 @@ def free_path(
     """A free path to the line-up pose: to its position, when the robot can turn
     on the spot there to the line's heading (the approach lines up); otherwise to
     the pose itself, heading and all, which is much harder for the RRT to find."""
-    budget = RRTConfig(max_nodes=config.rrt_nodes, time_s=config.rrt_time_s)
+    budget = RRTConfig(
+        max_nodes=config.rrt_nodes, max_samples=config.rrt_samples, time_s=config.rrt_time_s
+    )
     to_position = PoseGoal(lineup[0], lineup[1], None, config.lineup_m)
     try:
         path = plan_rrt(start, to_position, free, space.valid, sample, rng, budget)

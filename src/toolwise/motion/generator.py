@@ -72,11 +72,13 @@ SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square
 
 @dataclass(frozen=True, slots=True)
 class GeneratorConfig:
-    # Budgets are counted in nodes, so that the same seed gives the same plan
-    # however loaded the machine is; the times are only safety nets.
-    time_s: float = 20.0  # for the whole plan
+    # Budgets are counted (stages, line-ups, nodes and samples), so that the
+    # same seed gives the same plan however loaded the machine is; the times
+    # are only safety nets, far above what the counts take.
+    time_s: float = 120.0  # for the whole plan
     rrt_nodes: int = 2_500  # for one free path to a line-up pose (about 1 s here)
-    rrt_time_s: float = 5.0
+    rrt_samples: int = 30_000  # for one free path (about 4 s here when boxed in)
+    rrt_time_s: float = 30.0
     max_lineups: int = 4  # tried per stage, nearest first
     max_stages: int = 6  # a heavy object drifts off the tip: a long push takes several
     lineup_m: float = 0.1  # m from a line-up pose that the free path must reach

@@ -105,10 +105,17 @@ class PoseGoal:
 
 @dataclass(frozen=True, slots=True)
 class RRTConfig:
-    """The RRT's budget and knobs."""
+    """The RRT's budget and knobs.
+
+    The budget is counted: nodes grown, and samples drawn (a tree boxed in
+    grows no nodes, however long it samples). So the same seed gives the same
+    plan, or the same failure, however loaded the machine is. The time is
+    only a safety net, far above what the counts take.
+    """
 
     max_nodes: int = 20_000
-    time_s: float = 2.0
+    max_samples: int = 50_000  # about 7 s of sampling with a tray in the grip, here
+    time_s: float = 60.0
     goal_bias: float = 0.3
     edge_samples: int = 4
     angle_weight: float = 0.3
@@ -149,7 +156,7 @@ def plan_rrt(
         return MotionPlan((), (start,), 1, time.perf_counter() - started)
     edges = _EdgeModel(primitives, config.edge_samples)
     deadline = started + config.time_s
-    while True:
+    for _ in range(config.max_samples):
         if tree.size >= config.max_nodes:
             raise PlanningTimeout(
                 f"RRT node budget of {config.max_nodes} exhausted", nodes=tree.size
@@ -177,6 +184,10 @@ def plan_rrt(
             if distance >= best:
                 break
             best = distance
+    raise PlanningTimeout(
+        f"RRT sample budget of {config.max_samples} exhausted ({tree.size} nodes grown)",
+        nodes=tree.size,
+    )
 
 
 class _Tree:

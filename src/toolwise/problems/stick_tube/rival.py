@@ -83,7 +83,7 @@ def push_out(ctx: Context, stick: ObjectSpec, tube: ObjectSpec, obj: str) -> Out
         ctx.scene,
         ctx.primitives,
         ctx.rng,
-        replace(ctx.config, rrt=RRTConfig(time_s=10.0)),
+        replace(ctx.config, rrt=RRTConfig()),
     )  # a long stick is unwieldy
     moved = goto(roomy, PoseGoal(start[0], start[1], start[2], 0.2, 0.6))
     if not moved.success:

@@ -153,7 +153,7 @@ def _drag_to(ctx: Context, target: Pose) -> Outcome:
                 space.valid,
                 uniform_sampler(space.bounds),
                 ctx.rng,
-                RRTConfig(time_s=10.0),
+                RRTConfig(),
             )
         except (PlanningFailure, PlanningTimeout) as exc:
             return Outcome(False, f"no path there: {exc}")
