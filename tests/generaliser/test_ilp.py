@@ -70,12 +70,25 @@ def test_tray_concept_is_area_against_load_and_a_rim_threshold():
     assert theory.accuracy(HELD_OUT["tray"]) >= 0.98
 
 
-def test_ten_percent_label_noise_still_generalises():
+def test_a_tenth_of_good_tools_failing_anyway_still_generalises():
+    # The robot's own noise: a tool that would do can fail, one that cannot
+    # does not succeed by chance. (0.90 when the learner wrote a success off
+    # as readily as a failure.)
+    accuracies = []
+    for seed in range(1, 6):
+        theory = learn(make_examples("stick-tube", 32, seed=seed, missed=0.1))
+        accuracies.append(theory.accuracy(HELD_OUT["stick-tube"]))
+    assert sum(accuracies) / len(accuracies) >= 0.93
+
+
+def test_ten_percent_label_noise_either_way_still_generalises():
+    # The learner trusts a success more than a failure, so a success that
+    # is really noise costs it a little: a margin may stretch to cover it.
     accuracies = []
     for seed in range(1, 6):
         theory = learn(make_examples("stick-tube", 32, seed=seed, noise=0.1))
         accuracies.append(theory.accuracy(HELD_OUT["stick-tube"]))
-    assert sum(accuracies) / len(accuracies) >= 0.95
+    assert sum(accuracies) / len(accuracies) >= 0.93
 
 
 def test_same_seed_same_clause():
@@ -168,6 +181,48 @@ def test_margins_are_learned_where_the_concept_needs_them():
         assert comps[Var("Ws")].right == Var("Wt") and -0.04 < comps[Var("Ws")].offset < 0.0
         accuracy.append(theory.accuracy(held_out))
     assert sum(accuracy) / len(accuracy) >= 0.95
+
+
+# The rival's demonstration and ten of the robot's experiments (learn
+# stick-tube, seed 6): (id, label, stick length, width, colour, tube length, width).
+TRIED = [
+    ("demo", 1, 0.76, 0.029, "purple", 0.561, 0.101),
+    ("x17", 0, 0.578, 0.054, "purple", 0.528, 0.076),
+    ("x3", 1, 0.948, 0.06, "brown", 0.654, 0.11),
+    ("x16", 1, 0.578, 0.054, "purple", 0.379, 0.129),
+    ("x0", 0, 0.506, 0.036, "red", 0.654, 0.11),
+    ("x20", 0, 0.688, 0.096, "red", 0.528, 0.076),
+    ("x11", 0, 0.874, 0.08, "green", 0.528, 0.076),
+    ("x12", 1, 0.759, 0.042, "blue", 0.654, 0.11),
+    ("x28", 1, 0.833, 0.106, "red", 0.379, 0.129),
+    ("x27", 0, 0.833, 0.106, "red", 0.654, 0.11),
+    ("x22", 0, 0.451, 0.08, "orange", 0.379, 0.129),
+]
+
+
+def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_off():
+    examples = []
+    for ident, label, ls, ws, colour, lt, wt in TRIED:
+        stick, tube = f"{ident}_stick", f"{ident}_tube"
+        facts = (
+            ("stick", (ident, stick)),
+            ("tube", (ident, tube)),
+            *((a, (stick, v)) for a, v in (("length", ls), ("width", ws), ("height", 0.03))),
+            ("mass", (stick, 0.3)),
+            ("colour", (stick, colour)),
+            *((a, (tube, v)) for a, v in (("length", lt), ("width", wt), ("height", 0.08))),
+            ("colour", (tube, "grey")),
+        )
+        examples.append(Example(ident, label, facts))
+    theory = learn(ExampleSet("useful", tuple(examples)))
+    # Before, ``Ls > Lt, Ws < Wt - 0.0495``: x28, a success 4.5 cm longer
+    # than needed, was written off as noise, and the robot then turned down
+    # most sticks that fit. The two margins cost no more and explain it.
+    assert theory.train_accuracy == 1.0, str(theory)
+    (learned,) = theory.clauses
+    comps = {c.left: c for c in learned.clause.body if isinstance(c, Comparison)}
+    assert comps[Var("Ls")].right == Var("Lt") and 0.07 < comps[Var("Ls")].offset < 0.11
+    assert comps[Var("Ws")].right == Var("Wt") and -0.023 <= comps[Var("Ws")].offset < -0.004
 
 
 def test_a_relation_is_preferred_to_a_margin_it_equals():

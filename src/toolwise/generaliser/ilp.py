@@ -68,10 +68,15 @@ class ILPConfig:
             than a relation between two objects costs: a threshold can be
             placed to fit any sample, so it must earn its place.
         margin_cost: the cost of a comparison of two numbers with a margin
-            (``Ls > Lt + c``): a relation with a constant placed to fit, as
-            much as a threshold. Margins only compare numbers of the same
-            kind of the two objects, so there are no more of them to fit a
-            constant to than there are thresholds.
+            (``Ls > Lt + c``): a relation with a constant placed to fit. It
+            is between the two: more than a relation, for the constant, and
+            less than a threshold, since margins only compare numbers of the
+            same kind of the two objects (there are fewer of them to fit by
+            chance), and a tool that works with an object in the world needs
+            a clearance, so that the relation it must satisfy is seldom
+            exact. At a threshold's cost, a length threshold (``Ls > 0.54``)
+            that fitted the robot's experiments as well as the margin did
+            tied with it, and could win.
         depth: layers of the bottom clause.
         max_clauses: clauses in the theory at most.
         seeds_per_clause: seeds tried for each clause; the best clause wins.
@@ -86,7 +91,7 @@ class ILPConfig:
     negative_weight: float = 2.0
     test_cost: float = 0.5
     threshold_cost: float = 1.5
-    margin_cost: float = 1.5
+    margin_cost: float = 1.0
     depth: int = 3
     max_clauses: int = 4
     seeds_per_clause: int = 3
@@ -211,7 +216,7 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
             found = _search(table, active, negative, s, config)
             if found is not None:
                 found = _refit(table, found, active, negative, s, config)
-            if found is not None and (best is None or found.score > best[0].score):
+            if found is not None and (best is None or _better(found, best[0])):
                 best = (found, bottom)
         if best is None or not _worth_keeping(best[0], first=not learned):
             continue
@@ -248,10 +253,16 @@ def _search(
                 children.append(child)
         if not children:
             break
-        children.sort(key=lambda c: (-c.score, c.cost, sorted(c.key)))
+        # The beam keeps the clauses whose refinements could score best: a
+        # refinement can shed negatives but never gain positives, so a clause
+        # is worth at most its positives less its cost. Ranked by the score
+        # as it stands, a test that keeps every positive but still lets
+        # through negatives that only a second test can shed (``Ls > Lt +
+        # c`` before ``Ws < Wt - c``) falls out of the beam at the first step.
+        children.sort(key=lambda c: (-(c.p - c.cost), -c.score, c.cost, sorted(c.key)))
         beam = children[: config.beam]
         for c in children:
-            if _acceptable(c, config) and (best is None or c.score > best.score):
+            if _acceptable(c, config) and (best is None or _better(c, best)):
                 best = c
     return best
 
@@ -356,6 +367,16 @@ def _scored(
     p = int(np.count_nonzero(covered & active))
     n = int(np.count_nonzero(covered & negative))
     return _Candidate(tuple(tests), rows, covered, p, n, cost, _score(p, n, cost, config))
+
+
+def _better(c: _Candidate, than: _Candidate) -> bool:
+    """A higher score wins; at equal scores, the clause that covers more positives.
+
+    A failed experiment may be bad luck, but a success is seldom an accident:
+    of two clauses that compress equally, the one that explains every
+    success is preferred to one that writes a success off as noise.
+    """
+    return (c.score, c.p) > (than.score, than.p)
 
 
 def _score(p: int, n: int, cost: float, config: ILPConfig) -> float:

@@ -163,11 +163,24 @@ def concept(name: str) -> Concept:
 
 
 def make_examples(
-    name: str, n: int, seed: int = 0, noise: float = 0.0, prefix: str = "e", balanced: bool = True
+    name: str,
+    n: int,
+    seed: int = 0,
+    noise: float = 0.0,
+    prefix: str = "e",
+    balanced: bool = True,
+    missed: float = 0.0,
 ) -> ExampleSet:
-    """Draw ``n`` labelled examples of concept ``name``; ``noise`` of the labels are flipped."""
+    """Draw ``n`` labelled examples of concept ``name``.
+
+    ``noise`` of the labels are flipped, either way. ``missed`` of the
+    positives are labelled failures: the noise of the robot's own trials,
+    where a tool that would do can still fail (a grip slips, a push strays),
+    but a tool that cannot do does not succeed by chance.
+    """
     c = concept(name)
     rng = np.random.default_rng(seed)
+    misses = np.random.default_rng((seed, 1))  # the same draws as without them
     examples = []
     for i in range(n):
         want = i % 2 == 0
@@ -178,6 +191,8 @@ def make_examples(
         label = int(c.rule(sample))
         if noise and rng.random() < noise:
             label = 1 - label
+        if missed and label == 1 and misses.random() < missed:
+            label = 0
         examples.append(_example(f"{prefix}{i}", label, sample))
     order = rng.permutation(n)
     return ExampleSet("useful", tuple(examples[int(k)] for k in order))
