@@ -64,6 +64,27 @@ def test_records_keep_what_the_report_needs():
     assert len(result.theories) == len(result.records)
 
 
+def test_an_inconclusive_trial_spends_the_budget_but_is_no_example():
+    drawn = make_examples("stick-tube", 40, seed=100, prefix="c", balanced=False)
+    truth = {e.id: e.label for e in drawn.examples}
+    known = [e for e in drawn.examples if e.label == 1][:1]
+    pool = [Candidate(e.id, e.facts) for e in drawn.examples if e not in known]
+    asked = []
+
+    def run(candidate):
+        asked.append(candidate.id)
+        if len(asked) == 2:  # say, the robot could not get hold of the tool
+            return Outcome(None, "inconclusive: could not pick it up")
+        return Outcome(truth[candidate.id], "by the true concept")
+
+    result = experiment(pool, run, ExperimentConfig(max_experiments=4), known)
+    assert [r.candidate.id for r in result.records] == asked and len(asked) == 4
+    assert result.records[1].outcome.verdict == "inconclusive"
+    assert asked[1] not in {e.id for e in result.examples}
+    assert len(result.examples) == len(known) + 3
+    assert len(result.theories) == 4 and result.theories[1] is result.theories[0]
+
+
 def test_the_most_specific_clause_covers_every_positive_and_keeps_ranges():
     positives = [e for e in make_examples("stick-tube", 12, seed=4).examples if e.label == 1]
     specific = most_specific(positives)

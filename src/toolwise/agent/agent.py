@@ -176,8 +176,9 @@ class Agent:
         def report(record: Record) -> None:
             done[0] += 1
             tool = record.candidate.about.get(setting.roles[setting.tool], {}).get("name", "?")
-            verdict = "worked" if record.outcome.label else f"failed ({record.outcome.reason})"
-            self.progress(f"experiment {done[0]}: {tool} {verdict}")
+            outcome = record.outcome
+            said = "worked" if outcome.label == 1 else f"{outcome.verdict} ({outcome.reason})"
+            self.progress(f"experiment {done[0]}: {tool} {said}")
 
         return experiment(
             trials.candidates(),

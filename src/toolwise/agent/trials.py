@@ -9,14 +9,15 @@ Generaliser by facts about the varied objects: a role fact per object
 ``colour(x3_stick,red)``). To run it, the problem sets up an instance with
 those objects under the demonstration's names, and the robot attempts the
 behaviour's effects with the tool: success is a positive example, failure a
-negative one, with the attempt's reason kept for the report.
+negative one, with the attempt's reason kept for the report. A trial in
+which the tool was never used is no example at all.
 """
 
 from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -138,7 +139,22 @@ class Trials:
         return candidates(self.setting, self.pool)
 
     def __call__(self, candidate: Candidate) -> Outcome:
-        """Attempt the behaviour with the candidate's objects; label it by the outcome."""
+        """Attempt the behaviour with the candidate's objects; label it by the outcome.
+
+        A trial in which the robot never got to use the tool (it could not
+        pick it up) or the physics diverged says nothing about the tool: it
+        is run once more in a fresh instance, and if that says nothing
+        either, the outcome has no label.
+        """
+        outcome = self._trial(candidate)
+        if outcome.label is not None:
+            return outcome
+        again = self._trial(candidate)
+        if again.label is not None:
+            return replace(again, details={**again.details, "retried": outcome.reason})
+        return again
+
+    def _trial(self, candidate: Candidate) -> Outcome:
         chosen = self.by_id[candidate.id]
         seed = self.seed + self.ran
         self.ran += 1
@@ -151,9 +167,10 @@ class Trials:
             result = attempt_with(
                 ctx, self.primitives, tool.name, obj.name, self.setting.effects, seed
             )
-            label, reason = int(result.success), result.reason
         except SimulationError as exc:
-            return Outcome(0, f"the simulation diverged: {exc}", {"seed": seed})
+            return Outcome(None, f"inconclusive: the simulation diverged: {exc}", {"seed": seed})
+        label = int(result.success) if result.used_tool else None
+        reason = result.reason if result.used_tool else f"inconclusive: {result.reason}"
         details: dict[str, Any] = {
             "seed": seed,
             "replans": result.replans,

@@ -231,6 +231,8 @@ def _report(out: Path, summary: dict[str, Any]) -> Path:
 
 
 def _print(summary: dict[str, Any]) -> None:
+    from toolwise.generaliser.experiments import verdict
+
     print(
         f"learned from the rival's demonstration on {summary['problem']} "
         f"instance {summary['seed']}:"
@@ -239,7 +241,7 @@ def _print(summary: dict[str, Any]) -> None:
         print(f"  {step['name']}")
     print(f"{summary['n_experiments']} experiments:")
     for e in summary["experiments"]:
-        print(f"  {e['tool']}: {'worked' if e['label'] else 'failed'} {e['reason']}")
+        print(f"  {e['tool']}: {verdict(e['label'])} {e['reason']}")
     for action in summary["novel_actions"]:
         print(f"\n{action['clause'][0]}.\n\n{action['pddl']}")
     for s in summary["solved"]:

@@ -3,8 +3,10 @@
 The robot has a pool of candidates at hand: a tool with what it would be
 used on (a stick and a tube), each described by facts as an example is. An
 experiment tries one and labels it: positive when the tool achieved the
-behaviour's effects, negative when not. The Generaliser does not know how the
-labels are made; ``run`` takes the experiment as a function.
+behaviour's effects, negative when not, or no label at all when the trial
+said nothing about the candidate (the robot never got to use the tool). The
+Generaliser does not know how the labels are made; ``run`` takes the
+experiment as a function.
 
 The choice is made with a committee, in the spirit of a version space:
 
@@ -70,11 +72,26 @@ class Candidate:
 
 @dataclass(frozen=True, slots=True)
 class Outcome:
-    """The result of one experiment: its label and what was seen."""
+    """The result of one experiment: its label and what was seen.
 
-    label: int
+    ``label`` is ``None`` when the trial was inconclusive: it is reported,
+    and it spends the budget, but it is no example.
+    """
+
+    label: int | None
     reason: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def verdict(self) -> str:
+        return verdict(self.label)
+
+
+def verdict(label: int | None) -> str:
+    """How an outcome reads in a report: worked, failed or inconclusive."""
+    if label is None:
+        return "inconclusive"
+    return "worked" if label else "failed"
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,8 +174,11 @@ def experiment(
         outcome = run(chosen)
         record = Record(chosen, outcome, split)
         campaign.records.append(record)
-        examples.append(chosen.example(outcome.label))
-        campaign.theories.append(_learn(examples, config.ilp, target))
+        if outcome.label is None:  # inconclusive: nothing learned, the theory stands
+            campaign.theories.append(campaign.theory or Theory(target, ()))
+        else:
+            examples.append(chosen.example(outcome.label))
+            campaign.theories.append(_learn(examples, config.ilp, target))
         if on_record is not None:
             on_record(record)
     if config.strategy == "informative" and not campaign.settled and left:

@@ -70,6 +70,7 @@ class AttemptResult(Generic[P]):
     success: bool
     tool: str
     reason: str = ""
+    used_tool: bool = False  # whether the tool was ever in use (held, or pushed)
     primitives: tuple[P, ...] = ()
     replans: int = 0
     planning_s: list[float] = field(default_factory=list)
@@ -104,6 +105,7 @@ def attempt(
         if not got.success:
             result.reason = f"could not pick up {tool}: {got.reason}"
             return result.timed(started)
+    result.used_tool = True
     ctx.robot.set_lift(0.0 if pushing else TOOL_LIFT)
     ctx.robot.advance(0.5)
     obj_spec = ctx.scene.object(obj)

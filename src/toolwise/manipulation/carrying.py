@@ -180,6 +180,7 @@ def attempt_carry(
     if not gripped.success:
         result.reason = gripped.reason
         return result.timed(started)
+    result.used_tool = True
     # Regions are judged with the tray in the grip: an effect may be that it is held.
     state = averaged(ctx.robot)
 

@@ -12,6 +12,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+_VERDICTS = {1: "worked", 0: "failed"}  # an experiment with no label was inconclusive
+
 
 def write_report(
     out_dir: str | Path, summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]
@@ -111,7 +113,7 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
             f"| {k} | {tool.get('name', '')}: {tool.get('length', 0):.3f}, "
             f"{tool.get('width', 0):.3f}, {tool.get('colour', '')} | "
             f"{tube.get('name', '')}: {tube.get('length', 0):.3f}, {tube.get('width', 0):.3f} | "
-            f"{'worked' if e['label'] else 'failed'} | {e['reason']} | "
+            f"{_VERDICTS.get(e['label'], 'inconclusive')} | {e['reason']} | "
             f"{e.get('disagreement', 0):.2f} | {picture} |"
         )
     lines.append("")

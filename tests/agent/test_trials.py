@@ -1,0 +1,65 @@
+"""The robot's own trials: what counts as evidence about the tool, and what does not."""
+
+import pytest
+
+import toolwise.agent.trials as trials
+from toolwise.agent.trials import Setting, Trials
+from toolwise.core.errors import SimulationError
+from toolwise.manipulation.attempt import AttemptResult
+from toolwise.problems.stick_tube.scene import experiment_pool, experiment_scene, make_scene
+
+
+def trials_with(monkeypatch, results):
+    """Trials whose attempts return ``results`` in turn (an exception is raised)."""
+    seeds = []
+
+    def fake(ctx, primitives, tool, obj, effects, seed):
+        seeds.append(seed)
+        result = results.pop(0)
+        if isinstance(result, Exception):
+            raise result
+        return result
+
+    monkeypatch.setattr(trials, "attempt_with", fake)
+    scene = make_scene(0)
+    setting = Setting(
+        "stick-tube",
+        scene,
+        {"stick1": "stick", "tube1": "tube", "reward": "box"},
+        "stick1",
+        "reward",
+        (),
+    )
+    run = Trials(setting, experiment_pool(0), experiment_scene, [], seed=100)
+    return run, run.candidates()[0], seeds
+
+
+def test_a_tool_that_was_used_and_failed_is_a_negative(monkeypatch):
+    run, candidate, seeds = trials_with(
+        monkeypatch, [AttemptResult(False, "stick1", "not there", used_tool=True)]
+    )
+    outcome = run(candidate)
+    assert outcome.label == 0 and outcome.reason == "not there" and seeds == [100]
+
+
+@pytest.mark.parametrize(
+    "first",
+    [
+        AttemptResult(False, "stick1", "could not pick up stick1: cannot reach it"),
+        SimulationError("the simulation diverged at t = 1 s"),
+    ],
+)
+def test_a_trial_that_never_used_the_tool_is_run_again_in_a_fresh_instance(monkeypatch, first):
+    worked = AttemptResult(True, "stick1", used_tool=True)
+    run, candidate, seeds = trials_with(monkeypatch, [first, worked])
+    outcome = run(candidate)
+    assert outcome.label == 1 and seeds == [100, 101]
+    assert "retried" in outcome.details
+
+
+def test_twice_without_using_the_tool_is_no_label(monkeypatch):
+    never = AttemptResult(False, "stick1", "could not pick up stick1: cannot reach it")
+    run, candidate, _ = trials_with(monkeypatch, [never, never])
+    outcome = run(candidate)
+    assert outcome.label is None and outcome.verdict == "inconclusive"
+    assert outcome.reason.startswith("inconclusive: could not pick up")
