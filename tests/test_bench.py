@@ -111,7 +111,8 @@ def test_ilp_benchmark_reports_accuracy_time_and_the_peer():
     from toolwise.bench.ilp import run_benchmark as run_ilp
 
     report = run_ilp(repeats=1)
-    assert len(report["rows"]) == 3 * 2 * 4
+    assert len(report["rows"]) == 3 * 3 * 4
+    assert {r["noise_kind"] for r in report["rows"]} == {"none", "flipped", "missed"}
     row = next(r for r in report["rows"] if r["concept"] == "stick-tube" and r["examples"] == 64)
     assert row["accuracy"] >= 0.9 and row["accuracy_ratio"] > 1
     assert report["max_time_64_s"] > 0 and isinstance(report["met"], bool)

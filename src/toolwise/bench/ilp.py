@@ -1,13 +1,16 @@
 """``toolwise bench ilp``: held-out accuracy and learning time of the ILP learner.
 
 For each of the three problems' concepts (``problems/concepts.py``: two
-objects, the attributes that matter and five distractors), with and without
-10% label noise, the learner is trained on 8, 16, 32 and 64 generated
-examples, several times with different draws, and tested on 1,000 held-out
-examples. The peer, measured on the same data in the same run, is a
-1-nearest-neighbour classifier over the examples' numeric attributes
-(scaled to unit range): ``accuracy_ratio`` is the learner's accuracy over the
-peer's. The target is at most 1 s to learn from 64 examples.
+objects, the attributes that matter and five distractors), without noise,
+with 10% of the labels flipped either way, and with 10% of the successes
+labelled failures (the robot's own kind of noise: a tool that would do can
+fail, one that cannot does not succeed by chance), the learner is trained
+on 8, 16, 32 and 64 generated examples, several times with different
+draws, and tested on 1,000 held-out examples. The peer, measured on the
+same data in the same run, is a 1-nearest-neighbour classifier over the
+examples' numeric attributes (scaled to unit range): ``accuracy_ratio`` is
+the learner's accuracy over the peer's. The target is at most 1 s to learn
+from 64 examples.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from typing import Any
 import numpy as np
 
 SIZES = (8, 16, 32, 64)
-NOISE = (0.0, 0.1)
+NOISE = (("none", 0.0), ("flipped", 0.1), ("missed", 0.1))  # kind, share
 TARGET_TIME_S = 1.0
 HELD_OUT = 1000
 
@@ -33,12 +36,13 @@ def run_benchmark(
     rows: list[dict[str, Any]] = []
     for name in CONCEPTS:
         test = make_examples(name, HELD_OUT, seed=10_000, prefix="t", balanced=False).examples
-        for noise in NOISE:
-            progress(f"{name}, noise {noise}")
+        for kind, noise in NOISE:
+            progress(f"{name}, noise {noise} ({kind})")
             for n in SIZES:
                 accuracy, peer, times, exact = [], [], [], 0
                 for r in range(repeats):
-                    train = make_examples(name, n, seed=1 + r, noise=noise)
+                    share = {"flipped": {"noise": noise}, "missed": {"missed": noise}}
+                    train = make_examples(name, n, seed=1 + r, **share.get(kind, {}))
                     theory = learn(train)
                     times.append(theory.time_s)
                     accuracy.append(theory.accuracy(test))
@@ -48,6 +52,7 @@ def run_benchmark(
                     {
                         "concept": name,
                         "noise": noise,
+                        "noise_kind": kind,
                         "examples": n,
                         "accuracy": statistics.mean(accuracy),
                         "min_accuracy": min(accuracy),
@@ -76,12 +81,13 @@ def render_table(report: dict[str, Any]) -> str:
     lines = [
         f"ILP learner, {report['repeats']} draws each, {report['held_out']} held-out examples; "
         f"peer: {report['peer']}",
-        f"{'concept':<11} {'noise':>5} {'n':>3} {'accuracy':>8} {'min':>6} {'peer':>6} "
+        f"{'concept':<11} {'noise':>13} {'n':>3} {'accuracy':>8} {'min':>6} {'peer':>6} "
         f"{'ratio':>6} {'exact':>6} {'median s':>9} {'max s':>7}",
     ]
     for r in report["rows"]:
         lines.append(
-            f"{r['concept']:<11} {r['noise']:>5.2f} {r['examples']:>3} {r['accuracy']:>8.3f} "
+            f"{r['concept']:<11} {r['noise_kind']:>7} {r['noise']:>5.2f} {r['examples']:>3} "
+            f"{r['accuracy']:>8.3f} "
             f"{r['min_accuracy']:>6.3f} {r['peer_accuracy']:>6.3f} {r['accuracy_ratio']:>6.2f} "
             f"{r['two_comparison_clauses']:>6.2f} {r['median_time_s']:>9.3f} "
             f"{r['max_time_s']:>7.3f}"
