@@ -41,8 +41,9 @@ def run_benchmark(
             for n in SIZES:
                 accuracy, peer, times, exact = [], [], [], 0
                 for r in range(repeats):
-                    share = {"flipped": {"noise": noise}, "missed": {"missed": noise}}
-                    train = make_examples(name, n, seed=1 + r, **share.get(kind, {}))
+                    flipped = noise if kind == "flipped" else 0.0
+                    missed = noise if kind == "missed" else 0.0
+                    train = make_examples(name, n, seed=1 + r, noise=flipped, missed=missed)
                     theory = learn(train)
                     times.append(theory.time_s)
                     accuracy.append(theory.accuracy(test))
