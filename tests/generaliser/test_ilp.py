@@ -215,9 +215,9 @@ def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_
         )
         examples.append(Example(ident, label, facts))
     theory = learn(ExampleSet("useful", tuple(examples)))
-    # Before, ``Ls > Lt, Ws < Wt - 0.0495``: x28, a success 4.5 cm longer
-    # than needed, was written off as noise, and the robot then turned down
-    # most sticks that fit. The two margins cost no more and explain it.
+    # Before, ``Ls > Lt, Ws < Wt - 0.0495``: x28, a success with 2.3 cm to
+    # spare in the width, was written off as noise, and the robot then turned
+    # down most sticks that fit. The two margins explain every success.
     assert theory.train_accuracy == 1.0, str(theory)
     (learned,) = theory.clauses
     comps = {c.left: c for c in learned.clause.body if isinstance(c, Comparison)}
