@@ -57,7 +57,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "attempt": 90,
         "ramp": 48,
         "tray": 32,
-        "ilp": 6,
+        "ilp": 9,
         "experiments": 6,
     }.get(name, 3)
     report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
