@@ -14,7 +14,6 @@ rate and wall time, which the learner's are divided by.
 
 from __future__ import annotations
 
-import statistics
 from collections.abc import Callable
 from typing import Any
 
@@ -28,7 +27,7 @@ def run_benchmark(
     instances: int = 30, progress: Callable[[str], None] = lambda _: None
 ) -> dict[str, Any]:
     """Return the attempt's success and failure rates, planning times and wall times."""
-    from toolwise.bench.runs import attempt_row, rate, rival_peer, watch_rival
+    from toolwise.bench.runs import attempt_figures, attempt_row, rate, rival_peer, watch_rival
     from toolwise.core.syntax import parse_literal
     from toolwise.executor.calibration import default_primitives
     from toolwise.problems import make_scene
@@ -57,9 +56,9 @@ def run_benchmark(
             rows.append(attempt_row(scene, seed, stick.name, "reward", tuple(effects), primitives))
     success_rate = rate([r["success"] for r in suitable])
     correct_failures = rate([not r["success"] for r in unsuitable])
-    plans = [t for r in suitable + unsuitable for t in r["planning_s"]]
-    median_planning = statistics.median(plans) if plans else float("nan")
-    attempt_wall = statistics.fmean(r["wall_time_s"] for r in suitable + unsuitable)
+    figures = attempt_figures(suitable + unsuitable)
+    median_planning = figures["median_planning_s"]
+    attempt_wall = figures["mean_wall_time_per_attempt_s"]
     peer = rival_peer("rival (scripted, knows the trick)", rival_rows, success_rate)
     return {
         "benchmark": "attempt",
@@ -69,8 +68,7 @@ def run_benchmark(
         "effects": [str(e) for e in effects],
         "suitable": {"attempts": len(suitable), "success_rate": success_rate},
         "unsuitable": {"attempts": len(unsuitable), "correct_failure_rate": correct_failures},
-        "median_planning_s": median_planning,
-        "mean_wall_time_per_attempt_s": attempt_wall,
+        **figures,
         "peer": {**peer, "wall_time_ratio": attempt_wall / peer["mean_wall_time_s"]},
         "failures": [
             f"{r['seed']} {r['tool']}: {r['reason']}" for r in suitable if not r["success"]

@@ -88,7 +88,9 @@ def _clear(scene: Any, start: Any, ramp: Any, platform: Any, effects: Any) -> bo
 
 
 def render_table(report: dict[str, Any]) -> str:
-    c, o, p = report["clear"], report["other"], report["peer"]
+    from toolwise.bench.runs import figure_lines
+
+    c, o = report["clear"], report["other"]
     last = report["first_seed"] + report["instances"] - 1
     lines = [
         f"ramp instances {report['first_seed']}..{last}: the robot pushes each ramp "
@@ -97,12 +99,7 @@ def render_table(report: dict[str, Any]) -> str:
         f"{'':<34}{'attempts':>9}{'success':>9}",
         f"{'a clear straight push':<34}{c['attempts']:>9}{c['success_rate']:>9.2f}",
         f"{'blocked, or would have to turn':<34}{o['attempts']:>9}{o['success_rate']:>9.2f}",
-        f"median tool-motion planning: {report['median_planning_s'] * 1000:.0f} ms; "
-        f"replans per attempt: {report['mean_replans']:.1f}; "
-        f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
-        f"peer, the rival: success {p['success_rate']:.2f} "
-        f"(learner with clear ramps/rival {p['success_ratio']:.2f}), "
-        f"wall time {p['mean_wall_time_s']:.1f} s",
+        *figure_lines(report, "tool-motion", "clear ramps"),
     ]
     lines.extend(f"    failed: {f}" for f in report["failures"][:8])
     return "\n".join(lines)

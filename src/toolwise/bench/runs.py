@@ -113,6 +113,20 @@ def rival_peer(name: str, rival_rows: list[tuple[bool, float]], success: float) 
     }
 
 
+def figure_lines(report: dict[str, Any], planning: str, learner: str) -> list[str]:
+    """The report's :func:`attempt_figures` and :func:`rival_peer` as two lines of text;
+    ``planning`` names what was planned, ``learner`` the attempts set against the rival."""
+    p = report["peer"]
+    return [
+        f"median {planning} planning: {report['median_planning_s'] * 1000:.0f} ms; "
+        f"replans per attempt: {report['mean_replans']:.1f}; "
+        f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
+        f"peer, the rival: success {p['success_rate']:.2f} "
+        f"(learner with {learner}/rival {p['success_ratio']:.2f}), "
+        f"wall time {p['mean_wall_time_s']:.1f} s",
+    ]
+
+
 def rate(flags: list[bool]) -> float:
     """The share of true flags, or NaN for none."""
     return sum(flags) / len(flags) if flags else float("nan")

@@ -94,7 +94,9 @@ def run_benchmark(
 
 
 def render_table(report: dict[str, Any]) -> str:
-    r, o, p = report["rimmed"], report["other"], report["peer"]
+    from toolwise.bench.runs import figure_lines
+
+    r, o = report["rimmed"], report["other"]
     last = report["first_seed"] + report["instances"] - 1
     lines = [
         f"tray instances {report['first_seed']}..{last}: the robot carries the five loads "
@@ -103,12 +105,7 @@ def render_table(report: dict[str, Any]) -> str:
         f"{'':<30}{'attempts':>9}{'rate':>9}",
         f"{'upright, rimmed: success':<30}{r['attempts']:>9}{r['success_rate']:>9.2f}",
         f"{'others: correct failure':<30}{o['attempts']:>9}{o['correct_failure_rate']:>9.2f}",
-        f"median carry planning: {report['median_planning_s'] * 1000:.0f} ms; "
-        f"replans per attempt: {report['mean_replans']:.1f}; "
-        f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
-        f"peer, the rival: success {p['success_rate']:.2f} "
-        f"(learner with rimmed trays/rival {p['success_ratio']:.2f}), "
-        f"wall time {p['mean_wall_time_s']:.1f} s",
+        *figure_lines(report, "carry", "rimmed trays"),
     ]
     lines.extend(f"    failed: {f}" for f in report["failures"][:8])
     lines.extend(f"    succeeded without a rim: {f}" for f in report["wrong_successes"][:8])
