@@ -226,8 +226,7 @@ def attempt_carry(
             result.reason = f"no way to carry the load there{only}: {exc}"
             break
         result.planning_s.append(plan.time_s)
-        steps = list(zip(plan.primitives, plan.poses[1:], strict=True))
-        if not _follow(ctx, steps, lambda st: all(aims[n](pose_of(st, n)) for n in about)):
+        if not _follow(ctx, plan.poses[1:], lambda st: all(aims[n](pose_of(st, n)) for n in about)):
             result.replans += 1
     else:
         result.reason = f"the load is not there after {MAX_REPLANS} replans"
@@ -247,7 +246,7 @@ def attempt_carry(
 
 def _follow(
     ctx: Context,
-    steps: Sequence[tuple[str, Pose]],
+    poses: Sequence[Pose],
     arrived: Callable[[PrimitiveState], bool],
 ) -> bool:
     """Drive through the plan's poses with feedback; False as soon as the robot strays.
@@ -258,7 +257,7 @@ def _follow(
     pose instead, forward or backward as the plan goes.
     """
     name = ctx.scene.robot.name
-    for _, planned in steps:
+    for planned in poses:
         here = pose_of(averaged(ctx.robot), name)
         steer_to(
             ctx.robot,

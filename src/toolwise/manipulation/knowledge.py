@@ -99,13 +99,18 @@ def _carry_key(tool: ObjectSpec, loads: list[ObjectSpec]) -> dict[str, Any]:
     }
 
 
+def _keyed(entry: dict[str, Any], key: dict[str, Any]) -> bool:
+    """Whether a stored entry is the one for ``key``."""
+    return {k: entry.get(k) for k in key} == key
+
+
 def find_carrying(
     entries: list[dict[str, Any]], tool: ObjectSpec, loads: list[ObjectSpec]
 ) -> tuple[CarryPrimitive, ...] | None:
     """Return the carrying primitives among ``entries`` for this tray and its loads, if any."""
     key = _carry_key(tool, loads)
     for entry in entries:
-        if {k: entry.get(k) for k in key} == key:
+        if _keyed(entry, key):
             return tuple(CarryPrimitive.from_json(p) for p in entry["primitives"])
     return None
 
@@ -130,7 +135,7 @@ def save_carrying(
     target = Path(path)
     data = _read(target)
     key = _carry_key(tool, loads)
-    entries = [e for e in data["carry_primitives"] if {k: e.get(k) for k in key} != key]
+    entries = [e for e in data["carry_primitives"] if not _keyed(e, key)]
     entries.append({"tool": tool.name, **key, "primitives": [p.to_json() for p in primitives]})
     data["carry_primitives"] = entries
     write_atomically(target, json.dumps(data, indent=1))

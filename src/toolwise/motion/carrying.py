@@ -38,7 +38,9 @@ from toolwise.motion.primitives import (
 from toolwise.motion.rrt import MotionPlan, RegionGoal, RRTConfig, plan_rrt
 
 GOAL_SAMPLE_TRIES = 4_000  # uniform draws to find one pose in the goal region
-CARRY_RRT = RRTConfig()  # dragging a tray through a doorway takes room
+# The full default budget, not the behaviours' smaller one: dragging a tray
+# through a doorway takes room.
+CARRY_RRT = RRTConfig()
 
 
 @dataclass(frozen=True, slots=True)
