@@ -70,25 +70,26 @@ def test_tray_concept_is_area_against_load_and_a_rim_threshold():
     assert theory.accuracy(HELD_OUT["tray"]) >= 0.98
 
 
+def noisy_accuracy(**noise):
+    """Mean held-out accuracy on stick-tube, learned from 32 noisy examples, five draws."""
+    accuracies = [
+        learn(make_examples("stick-tube", 32, seed=seed, **noise)).accuracy(HELD_OUT["stick-tube"])
+        for seed in range(1, 6)
+    ]
+    return sum(accuracies) / len(accuracies)
+
+
 def test_a_tenth_of_good_tools_failing_anyway_still_generalises():
     # The robot's own noise: a tool that would do can fail, one that cannot
     # does not succeed by chance. (0.90 when the learner wrote a success off
     # as readily as a failure.)
-    accuracies = []
-    for seed in range(1, 6):
-        theory = learn(make_examples("stick-tube", 32, seed=seed, missed=0.1))
-        accuracies.append(theory.accuracy(HELD_OUT["stick-tube"]))
-    assert sum(accuracies) / len(accuracies) >= 0.93
+    assert noisy_accuracy(missed=0.1) >= 0.93
 
 
 def test_ten_percent_label_noise_either_way_still_generalises():
     # The learner trusts a success more than a failure, so a success that
     # is really noise costs it a little: a margin may stretch to cover it.
-    accuracies = []
-    for seed in range(1, 6):
-        theory = learn(make_examples("stick-tube", 32, seed=seed, noise=0.1))
-        accuracies.append(theory.accuracy(HELD_OUT["stick-tube"]))
-    assert sum(accuracies) / len(accuracies) >= 0.93
+    assert noisy_accuracy(noise=0.1) >= 0.93
 
 
 def test_same_seed_same_clause():
