@@ -12,7 +12,9 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-_VERDICTS = {1: "worked", 0: "failed"}  # an experiment with no label was inconclusive
+# An experiment with no label was inconclusive; as generaliser.experiments.verdict
+# says, which viz may not import (it draws finished results only).
+_VERDICTS = {1: "worked", 0: "failed"}
 
 
 def write_report(
