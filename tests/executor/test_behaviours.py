@@ -153,3 +153,20 @@ def test_the_reward_just_out_of_the_mouth_is_taken_where_the_body_fits(seed):
     ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
     outcome = pickup(ctx, "reward")
     assert outcome.success, outcome.reason
+
+
+def test_a_stick_lying_close_to_others_is_picked_up_without_shoving_them():
+    # Held-out instance 30: stick3 lies a hand's width from stick4, and stick2 is
+    # near the approach. Coming in askew swept stick3 off, and turning round to
+    # reach a pre-grasp pose just behind pushed the others into a heap.
+    from toolwise.problems.stick_tube.truth import evaluation_scene
+
+    scene = evaluation_scene(30, True)
+    sim = Simulator(scene, SimConfig(seed=30))
+    before = {b.name: (b.x, b.y) for b in sim.observe().bodies}
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(30))
+    outcome = pickup(ctx, "stick3")
+    assert outcome.success and outcome.retries == 0, outcome.reason
+    after = {b.name: (b.x, b.y) for b in sim.observe().bodies}
+    for other in ("stick2", "stick4"):
+        assert math.dist(before[other], after[other]) < 0.02, other

@@ -1,10 +1,11 @@
-"""The robot's hand-coded behaviours, each with its STRIPS model.
+"""The robot's hand-coded behaviours, each paired with its STRIPS model.
 
 * ``goto``: plan a path of primitives with the RRT, run it, and replan from
   the observed pose whenever the robot drifts from the plan.
-* ``pickup(Obj)``: go to a pose in front of the object's grip point, steer
-  the last centimetres with feedback, close the gripper and lift. A grasp
-  that does not hold is retried from a fresh approach, up to a bound.
+* ``pickup(Obj)``: go to a pose in front of the object's grip point, come
+  the last stretch straight in with feedback (to a stick along the line onto
+  it, so the fingers do not sweep it aside), close the gripper and lift. A
+  grasp that does not hold is retried from a fresh approach, up to a bound.
 * ``drop(Obj)``: lower the lift, open the gripper and back away.
 
 Behaviours are registered in :data:`BEHAVIOURS` by the name of the action
@@ -22,16 +23,22 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
-from toolwise.core.logic import Atom, Var
-from toolwise.core.syntax import parse_atom, parse_conditions
-from toolwise.executor.drive import averaged, pose_of, run_primitive, steer_to
+from toolwise.executor.drive import (
+    averaged,
+    behind,
+    drive_in,
+    pose_of,
+    run_primitive,
+    steer_to,
+)
+from toolwise.executor.models import DROP_MODEL, GOTO_MODEL, PICKUP_MODEL
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import escape_route, uniform_sampler
 from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
 from toolwise.perception.predicates import PREDICATES, View
-from toolwise.strips.model import ActionModel, Parameter
+from toolwise.strips.model import ActionModel
 from toolwise.world.interface import RobotInterface
 from toolwise.world.objects import Kind
 from toolwise.world.robot import GRIPPER_X
@@ -82,38 +89,6 @@ class Outcome:
     reason: str = ""
     replans: int = 0
     retries: int = 0
-
-
-def _model(name: str, params: str, pre: str, add: str, delete: str, free: str = "") -> ActionModel:
-    def typed(text: str) -> tuple[Parameter, ...]:
-        out = []
-        for item in filter(None, (p.strip() for p in text.split(","))):
-            var, _, typ = item.partition(" - ")
-            out.append(Parameter(Var(var.strip()), typ.strip() or "object"))
-        return tuple(out)
-
-    def atoms(text: str) -> tuple[Atom, ...]:
-        return tuple(parse_atom(a.strip()) for a in text.split(";") if a.strip())
-
-    return ActionModel(
-        name, typed(params), parse_conditions(pre), atoms(add), atoms(delete), typed(free)
-    )
-
-
-PICKUP_MODEL = _model(
-    "pickup",
-    "Obj - item",
-    "empty(gripper), not in(Obj,Tube)",
-    "holding(robot,Obj)",
-    "empty(gripper)",
-    free="Tube - tube",
-)
-GOTO_MODEL = _model(
-    "goto", "From - room, To - room", "at(robot,From)", "at(robot,To)", "at(robot,From)"
-)
-DROP_MODEL = _model(
-    "drop", "Obj - item", "holding(robot,Obj)", "empty(gripper)", "holding(robot,Obj)"
-)
 
 
 # -- goto --------------------------------------------------------------------
@@ -342,7 +317,13 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     taken = {c[0] for c in choices}
     choices += [c for c in free(over_low, lows, fits[:1])[:1] if c[0] not in taken]
     first %= max(len(choices), 1)
+    # A stick, gripped by its end with little to spare, is the one a careless
+    # approach sweeps aside, and the ones near it too (see _come_in).
+    careful = ctx.scene.object(obj).kind is Kind.STICK
+    unsteerable: set[Pose] = set()
     for grasp, back, _, ignore in choices[first:] + choices[:first]:
+        if grasp in unsteerable:  # another way to it is no second chance
+            continue
         # Plan to the position only: the controller turns and aligns the last
         # stretch (heading-constrained RRT goals cost ten times more to reach).
         moved = goto(
@@ -351,11 +332,13 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
         if not moved.success:
             reasons.append(moved.reason)
             continue
-        steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0)
-        arrived, _ = steer_to(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
+        arrived = _come_in(ctx, grasp, back, STEER_RAD, careful)
         if arrived and _settle_on(ctx, obj, grasp):
             return Outcome(True, replans=moved.replans)
         reasons.append("could not steer onto the grasp pose")
+        if careful:  # straight out: turning there would swing the fingers into it
+            unsteerable.add(grasp)
+            _back_off(ctx, APPROACH_M * 0.8)
     if not choices:
         reasons.append("no free approach")
     return Outcome(False, f"cannot reach {obj}: " + "; ".join(reasons))
@@ -436,22 +419,32 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
         if holds and (abs(error.dtheta) < straight or straightened == STRAIGHTEN_TRIES):
             return True
         straightened += holds
-        back = (
-            current[0] - APPROACH_M * math.cos(current[2]),
-            current[1] - APPROACH_M * math.sin(current[2]),
-            current[2],
-        )
         _back_off(ctx, APPROACH_M * 0.8)
-        steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0)
         # Coming in again to straighten a grip that would hold, steer finer.
         fine = STICK_STEER_RAD if holds else STEER_RAD
-        arrived, _ = steer_to(
-            ctx.robot, current, tolerance_m=0.01, tolerance_rad=fine, timeout_s=8.0
-        )
+        careful = ctx.scene.object(obj).kind is Kind.STICK
+        arrived = _come_in(ctx, current, _pre_grasps(current)[0], fine, careful)
         if not arrived and not holds:
             return False
         planned = current
     return holds
+
+
+def _come_in(ctx: Context, grasp: Pose, back: Pose, tolerance_rad: float, careful: bool) -> bool:
+    """Steer to the pre-grasp pose ``back``, then come straight in onto ``grasp``.
+
+    ``careful`` (a stick, taken by its end with a few centimetres to spare)
+    backs up to a pre-grasp pose behind the robot instead of turning round
+    beside the stick, and drives in along the line instead of heading for
+    the point, which comes in askew when the robot starts a little aside.
+    """
+    reverse = careful and behind(pose_of(ctx.robot.observe(), ctx.scene.robot.name), back, 0.02)
+    steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=6.0, reverse=reverse)
+    steer = drive_in if careful else steer_to
+    arrived, _ = steer(
+        ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=tolerance_rad, timeout_s=8.0
+    )
+    return arrived
 
 
 def _pre_grasps(grasp: Pose) -> list[Pose]:

@@ -115,6 +115,63 @@ def steer_to(
     return False, robot.advance(control_dt)
 
 
+LOOKAHEAD_M = 0.06  # m ahead on the line that drive_in aims for
+
+
+def drive_in(
+    robot: RobotInterface,
+    target: Pose,
+    *,
+    name: str = "robot",
+    tolerance_m: float = 0.01,
+    tolerance_rad: float = 0.03,
+    timeout_s: float = 8.0,
+    control_dt: float = 0.05,
+) -> tuple[bool, PrimitiveState]:
+    """Drive forward onto ``target`` along the line through it at its heading.
+
+    The last stretch of a grasp: the fingers close around an object only if
+    they arrive square to it. ``steer_to`` heads for the point, so a robot
+    that starts a little to one side comes in askew and sweeps the object
+    aside with a finger; this aims ``LOOKAHEAD_M`` ahead on the line instead,
+    so the robot is on the line and square to it well before the end, then
+    turns the last hundredths of a radian on the spot.
+    """
+    c, s = math.cos(target[2]), math.sin(target[2])
+    estimate = pose_of(averaged(robot), name)
+    waited = 0.0
+    while waited < timeout_s:
+        x, y, th = estimate
+        along = (target[0] - x) * c + (target[1] - y) * s  # still to go
+        if along < tolerance_m / 2:
+            break
+        base = along - LOOKAHEAD_M  # the aim point: LOOKAHEAD_M past the robot's foot on the line
+        aim = (target[0] - base * c, target[1] - base * s)
+        error = wrap(math.atan2(aim[1] - y, aim[0] - x) - th)
+        v = _clip(1.5 * along, MAX_V) if abs(error) < 0.6 else 0.0
+        omega = _clip(3.0 * error, MAX_OMEGA)
+        robot.drive(v, omega)
+        robot.advance(control_dt)
+        estimate = _fuse(estimate, v, omega, control_dt, pose_of(averaged(robot), name))
+        waited += control_dt
+    # On the spot, the last turn square to the line; it may drift the robot a
+    # little, so arrival allows what steer_to's turning phase allows.
+    while waited < timeout_s:
+        turn = wrap(target[2] - estimate[2])
+        if abs(turn) < tolerance_rad:
+            break
+        omega = _clip(2.5 * turn, MAX_OMEGA)
+        robot.drive(0.0, omega)
+        robot.advance(control_dt)
+        estimate = _fuse(estimate, 0.0, omega, control_dt, pose_of(averaged(robot), name))
+        waited += control_dt
+    robot.drive(0.0, 0.0)
+    state = robot.advance(control_dt)
+    x, y, th = estimate
+    on_pose = math.hypot(target[0] - x, target[1] - y) < REALIGN * tolerance_m
+    return on_pose and abs(wrap(target[2] - th)) < tolerance_rad, state
+
+
 def back_up(
     robot: RobotInterface,
     distance: float,

@@ -1,0 +1,48 @@
+"""The feedback controllers: driving in along a line onto a grasp pose."""
+
+import math
+
+from toolwise.executor.drive import drive_in, pose_of, steer_to
+from toolwise.motion.primitives import wrap
+from toolwise.problems import make_scene
+from toolwise.world.sim import Simulator
+
+
+class Track:
+    """A robot that records its floor pose after every control step."""
+
+    def __init__(self, sim):
+        self.sim, self.poses = sim, []
+
+    def __getattr__(self, name):
+        return getattr(self.sim, name)
+
+    def advance(self, duration):
+        state = self.sim.advance(duration)
+        self.poses.append(pose_of(state, "robot"))
+        return state
+
+
+def worst_heading_near(poses, target):
+    return max(abs(wrap(p[2] - target[2])) for p in poses)
+
+
+def test_driving_in_from_beside_the_line_arrives_square_before_the_fingers_reach():
+    # Start 2 cm to one side of the line into the grasp pose (as the steer onto
+    # a pre-grasp pose may leave it), 0.3 m back: over the last 8 cm, where the
+    # fingers pass around an object, the robot must be on the line and square.
+    target = (0.3, 0.02, 0.0)
+    runs = {}
+    for name, controller in (("line", drive_in), ("point", steer_to)):
+        sim = Simulator(make_scene("stick-tube", 0))
+        robot = Track(sim)
+        arrived, state = controller(robot, target, tolerance_m=0.01, tolerance_rad=0.04)
+        near = [p for p in robot.poses if target[0] - p[0] < 0.08]
+        off_line = max(abs(p[1] - target[1]) for p in near)
+        runs[name] = (arrived, pose_of(state, "robot"), worst_heading_near(near, target), off_line)
+    arrived, end, worst, off_line = runs["line"]
+    assert arrived
+    assert math.hypot(end[0] - target[0], end[1] - target[1]) < 0.01 and abs(wrap(end[2])) < 0.04
+    assert worst < 0.08 and off_line < 0.005
+    # Heading for the point instead comes in askew: what swept sticks aside.
+    assert runs["point"][2] > 1.5 * worst and runs["point"][3] > 1.5 * off_line
