@@ -201,9 +201,9 @@ TRIED = [
 ]
 
 
-def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_off():
+def _tried(rows):
     examples = []
-    for ident, label, ls, ws, colour, lt, wt in TRIED:
+    for ident, label, ls, ws, colour, lt, wt in rows:
         stick, tube = f"{ident}_stick", f"{ident}_tube"
         facts = (
             ("stick", (ident, stick)),
@@ -215,7 +215,11 @@ def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_
             ("colour", (tube, "grey")),
         )
         examples.append(Example(ident, label, facts))
-    theory = learn(ExampleSet("useful", tuple(examples)))
+    return ExampleSet("useful", tuple(examples))
+
+
+def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_off():
+    theory = learn(_tried(TRIED))
     # Before, ``Ls > Lt, Ws < Wt - 0.0495``: x28, a success with 2.3 cm to
     # spare in the width, was written off as noise, and the robot then turned
     # down most sticks that fit. The two margins explain every success.
@@ -224,6 +228,33 @@ def test_two_margins_that_explain_every_success_beat_a_relation_that_writes_one_
     comps = {c.left: c for c in learned.clause.body if isinstance(c, Comparison)}
     assert comps[Var("Ls")].right == Var("Lt") and 0.07 < comps[Var("Ls")].offset < 0.11
     assert comps[Var("Ws")].right == Var("Wt") and -0.023 <= comps[Var("Ws")].offset < -0.004
+
+
+# learn stick-tube, seed 2: x13, a stick 1 mm narrower than the tube's opening, failed.
+TRIED_2 = [
+    ("demo", 1, 0.796, 0.033, "purple", 0.478, 0.098),
+    ("x19", 1, 0.847, 0.029, "brown", 0.355, 0.094),
+    ("x0", 1, 0.661, 0.034, "green", 0.531, 0.126),
+    ("x3", 0, 0.316, 0.111, "green", 0.531, 0.126),
+    ("x17", 0, 0.881, 0.083, "blue", 0.618, 0.08),
+    ("x8", 1, 0.732, 0.055, "blue", 0.618, 0.08),
+    ("x15", 1, 0.881, 0.083, "blue", 0.531, 0.126),
+    ("x24", 0, 0.365, 0.041, "blue", 0.531, 0.126),
+    ("x13", 0, 0.472, 0.093, "blue", 0.355, 0.094),
+    ("x25", 0, 0.365, 0.041, "blue", 0.355, 0.094),
+    ("x23", 1, 0.983, 0.065, "blue", 0.618, 0.08),
+]
+
+
+def test_of_two_clauses_that_explain_the_same_the_one_without_a_threshold_wins():
+    theory = learn(_tried(TRIED_2))
+    # ``Ws < Wt, Ls > 0.6`` and ``Ws < Wt - 0.01, Ls > Lt + 0.1`` both explain
+    # every example at the same cost; the first fixes a length for every tube.
+    assert theory.train_accuracy == 1.0, str(theory)
+    (learned,) = theory.clauses
+    comps = {c.left: c for c in learned.clause.body if isinstance(c, Comparison)}
+    assert comps[Var("Ls")].right == Var("Lt"), str(theory)
+    assert comps[Var("Ws")].right == Var("Wt"), str(theory)
 
 
 def test_a_relation_is_preferred_to_a_margin_it_equals():

@@ -183,6 +183,7 @@ class _Candidate:
     n: int
     cost: float
     score: float = 0.0
+    thresholds: int = 0  # tests against a constant alone (Ls > 0.6)
 
     @property
     def key(self) -> frozenset[int]:
@@ -213,10 +214,10 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
         for s in seeds:
             bottom = bottom_clause(examples[s], modes, data.target, config.depth)
             table = build_table(bottom, examples)
-            found = _search(table, active, negative, s, config)
+            found = _search(table, active, negative, s, config, first=not learned)
             if found is not None:
                 found = _refit(table, found, active, negative, s, config)
-            if found is not None and (best is None or _better(found, best[0])):
+            if found is not None and (best is None or _better(found, best[0], not learned)):
                 best = (found, bottom)
         if best is None or not _worth_keeping(best[0], first=not learned):
             continue
@@ -228,7 +229,7 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
 
 
 def _search(
-    table: Table, active: Bool, negative: Bool, seed: int, config: ILPConfig
+    table: Table, active: Bool, negative: Bool, seed: int, config: ILPConfig, first: bool
 ) -> _Candidate | None:
     rows = np.ones(len(table.example_of_row), dtype=bool)
     covered = table.covered(rows)
@@ -262,7 +263,7 @@ def _search(
         children.sort(key=lambda c: (-(c.p - c.cost), -c.score, c.cost, sorted(c.key)))
         beam = children[: config.beam]
         for c in children:
-            if _acceptable(c, config) and (best is None or _better(c, best)):
+            if _acceptable(c, config) and (best is None or _better(c, best, first)):
                 best = c
     return best
 
@@ -296,7 +297,9 @@ def _refine(
     n = int(np.count_nonzero(covered & negative))
     cost += parent.cost
     score = _score(p, n, cost, config)
-    return _Candidate((*parent.tests, (index, threshold)), rows, covered, p, n, cost, score)
+    thresholds = parent.thresholds + (test.kind is TestKind.THRESHOLD)
+    tests = (*parent.tests, (index, threshold))
+    return _Candidate(tests, rows, covered, p, n, cost, score, thresholds)
 
 
 def _refit(
@@ -366,16 +369,27 @@ def _scored(
     covered = table.covered(rows)
     p = int(np.count_nonzero(covered & active))
     n = int(np.count_nonzero(covered & negative))
-    return _Candidate(tuple(tests), rows, covered, p, n, cost, _score(p, n, cost, config))
+    thresholds = sum(table.bottom.tests[i].kind is TestKind.THRESHOLD for i, _ in tests)
+    score = _score(p, n, cost, config)
+    return _Candidate(tuple(tests), rows, covered, p, n, cost, score, thresholds)
 
 
-def _better(c: _Candidate, than: _Candidate) -> bool:
-    """A higher score wins; at equal scores, the clause that covers more positives.
+def _better(c: _Candidate, than: _Candidate, first: bool) -> bool:
+    """A higher score wins; at equal scores, the clause that covers more positives;
+    then, for a theory's first clause, the one with fewer thresholds.
 
     A failed experiment may be bad luck, but a success is seldom an accident:
     of two clauses that compress equally, the one that explains every
-    success is preferred to one that writes a success off as noise.
+    success is preferred to one that writes a success off as noise. Of two
+    that explain the same, the first clause (the concept) is the one that
+    fixes fewer sizes absolutely: a threshold can be placed to fit any sample
+    (``Ws < Wt, Ls > 0.6`` against ``Ws < Wt - 0.01, Ls > Lt + 0.1``), while
+    a relation carries over to objects of other sizes. A later clause covers
+    the few positives the first leaves, often noise, and carrying that over
+    to other objects is what it must not do; there the order stays the search's.
     """
+    if first:
+        return (c.score, c.p, -c.thresholds) > (than.score, than.p, -than.thresholds)
     return (c.score, c.p) > (than.score, than.p)
 
 
