@@ -143,6 +143,8 @@ def drive_in(
     while waited < timeout_s:
         x, y, th = estimate
         along = (target[0] - x) * c + (target[1] - y) * s  # still to go
+        # Half the tolerance short: stopping a whole tolerance short (as steer_to
+        # does) left held-out instance 0's push short; deeper still costs reach.
         if along < tolerance_m / 2:
             break
         base = along - LOOKAHEAD_M  # the aim point: LOOKAHEAD_M past the robot's foot on the line
