@@ -400,7 +400,8 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
     opening as it goes in; so for a stick the robot tries to come in straighter,
     and settles for the usual grip when it cannot.
     """
-    straight = STICK_GRIP_RAD if ctx.scene.object(obj).kind is Kind.STICK else GRIP_RAD
+    careful = ctx.scene.object(obj).kind is Kind.STICK  # see _come_in
+    straight = STICK_GRIP_RAD if careful else GRIP_RAD
     holds, straightened = False, 0
     for _ in range(corrections + 1):
         current = min(
@@ -422,7 +423,6 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
         _back_off(ctx, APPROACH_M * 0.8)
         # Coming in again to straighten a grip that would hold, steer finer.
         fine = STICK_STEER_RAD if holds else STEER_RAD
-        careful = ctx.scene.object(obj).kind is Kind.STICK
         arrived = _come_in(ctx, current, _pre_grasps(current)[0], fine, careful)
         if not arrived and not holds:
             return False

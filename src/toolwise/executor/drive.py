@@ -106,10 +106,7 @@ def steer_to(
             ahead = distance * math.cos(error) * (-1 if reverse else 1)
             v = _clip(1.5 * ahead, MAX_V) if abs(error) < 0.6 else 0.0
             omega = _clip(3.0 * error, MAX_OMEGA)
-        robot.drive(v, omega)
-        robot.advance(control_dt)
-        state = averaged(robot)
-        estimate = _fuse(estimate, v, omega, control_dt, pose_of(state, name))
+        estimate = _step(robot, estimate, v, omega, control_dt, name)
         waited += control_dt
     robot.drive(0.0, 0.0)
     return False, robot.advance(control_dt)
@@ -152,9 +149,7 @@ def drive_in(
         error = wrap(math.atan2(aim[1] - y, aim[0] - x) - th)
         v = _clip(1.5 * along, MAX_V) if abs(error) < 0.6 else 0.0
         omega = _clip(3.0 * error, MAX_OMEGA)
-        robot.drive(v, omega)
-        robot.advance(control_dt)
-        estimate = _fuse(estimate, v, omega, control_dt, pose_of(averaged(robot), name))
+        estimate = _step(robot, estimate, v, omega, control_dt, name)
         waited += control_dt
     # On the spot, the last turn square to the line; it may drift the robot a
     # little, so arrival allows what steer_to's turning phase allows.
@@ -162,10 +157,7 @@ def drive_in(
         turn = wrap(target[2] - estimate[2])
         if abs(turn) < tolerance_rad:
             break
-        omega = _clip(2.5 * turn, MAX_OMEGA)
-        robot.drive(0.0, omega)
-        robot.advance(control_dt)
-        estimate = _fuse(estimate, 0.0, omega, control_dt, pose_of(averaged(robot), name))
+        estimate = _step(robot, estimate, 0.0, _clip(2.5 * turn, MAX_OMEGA), control_dt, name)
         waited += control_dt
     robot.drive(0.0, 0.0)
     state = robot.advance(control_dt)
@@ -200,6 +192,15 @@ def behind(robot: Pose, target: Pose, margin: float = 0.0) -> bool:
     """Return whether ``target`` lies more than ``margin`` behind the robot (back up to it)."""
     dx, dy = target[0] - robot[0], target[1] - robot[1]
     return dx * math.cos(robot[2]) + dy * math.sin(robot[2]) < -margin
+
+
+def _step(
+    robot: RobotInterface, estimate: Pose, v: float, omega: float, dt: float, name: str
+) -> Pose:
+    """Drive at (v, omega) for one control period; return the updated pose estimate."""
+    robot.drive(v, omega)
+    robot.advance(dt)
+    return _fuse(estimate, v, omega, dt, pose_of(averaged(robot), name))
 
 
 def _fuse(estimate: Pose, v: float, omega: float, dt: float, measured: Pose) -> Pose:
