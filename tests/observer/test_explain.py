@@ -8,6 +8,7 @@ import sys
 import pytest
 
 from toolwise.core.errors import InputError
+from toolwise.core.usage import ToolUse
 from toolwise.observer.explain import ExplanationFailure, StepKind, explain
 from toolwise.observer.traces import check_against, parse_trace
 from toolwise.problems import apriori_domain
@@ -54,6 +55,7 @@ def test_the_stick_tube_demonstration_is_explained_as_in_the_paper():
     novel = result.novel[0]
     assert [str(e) for e in novel.effects] == ["not in(reward,tube1)"]
     assert novel.tool == "stick1" and novel.objects == ("stick1", "reward", "tube1")
+    assert novel.use is ToolUse.HELD
     assert (novel.t_start, novel.t_end) == (2.0, 4.0)
     assert result.supported
 
@@ -112,6 +114,8 @@ def test_the_ramp_demonstration_has_two_novel_behaviours_in_order():
     assert [str(e) for e in first.effects] == ["against(ramp1,platform1)"]
     assert [str(e) for e in second.effects] == ["on(robot,platform1)"]
     assert first.tool == second.tool == "ramp1"
+    # The ramp is what the first behaviour moved; the second got the robot up it.
+    assert (first.use, second.use) == (ToolUse.MOVED, ToolUse.SUPPORT)
     assert first.t_end <= second.t_start
     assert result.steps[-1].name == "pickup(reward,platform1)"
     assert result.supported
@@ -147,6 +151,7 @@ def test_the_tray_demonstration_is_explained():
     assert names[:10] == [f"{verb}({i})" for i in ITEMS for verb in ("pickup", "drop")]
     novel = result.novel[0]
     assert novel.tool == "tray1"
+    assert novel.use is ToolUse.CARRIES  # the loads were on it before
     assert {str(e) for e in novel.effects} == {f"at({i},room2)" for i in ITEMS}
     assert names[-1] == "goto(room1,room2)"
 
@@ -233,6 +238,7 @@ def test_explain_command(tmp_path):
         "effects": ["not in(reward,tube1)"],
         "objects": ["stick1", "reward", "tube1"],
         "tool": "stick1",
+        "use": "held",
         "t_start": 2.0,
         "t_end": 4.0,
     }

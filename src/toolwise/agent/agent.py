@@ -7,6 +7,10 @@ each is timed. The agent never sees the rival's controller: it is handed a
 and the scene as it perceived it, and everything after that it works out
 from the trace and from its own experiments in the simulator.
 
+A demonstration may hold several novel behaviours (the ramp is pushed
+against the platform, then the robot drives up it): each is learned in turn,
+and becomes an action of its own.
+
 Learning adds to a :class:`KnowledgeBase`, which may already hold what was
 learned before, for this problem or another.
 """
@@ -16,7 +20,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -24,9 +28,10 @@ from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.agent.trials import Setting, Trials, demonstrated_example
 from toolwise.core.errors import InputError
 from toolwise.core.logic import Const
+from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import ExampleSet
 from toolwise.generaliser.experiments import Campaign, ExperimentConfig, Record, experiment
-from toolwise.generaliser.ilp import ILPConfig, Theory, learn
+from toolwise.generaliser.ilp import ILPConfig, Theory, learn, most_general
 from toolwise.generaliser.model import Behaviour, action_name, learned_actions
 from toolwise.manipulation.experiments import run_experiments
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
@@ -47,7 +52,8 @@ class LearnConfig:
 
     Attributes:
         strategy: ``informative`` or ``random`` choice of experiments.
-        max_experiments: the experiment budget.
+        max_experiments: the experiment budget, shared by the demonstration's
+            novel behaviours (None: :func:`default_budget`).
         seed: seeds the experiments' instances and their choice.
         pool_seed: which objects are at hand (default: ``seed``).
         frames: a folder for a picture of each experiment's end, or None.
@@ -55,27 +61,44 @@ class LearnConfig:
     """
 
     strategy: str = "informative"
-    max_experiments: int = 10
+    max_experiments: int | None = None
     seed: int = 0
     pool_seed: int | None = None
     frames: Path | None = None
     ilp: ILPConfig = ILPConfig()
 
 
-@dataclass
-class Lesson:
-    """What one run of learning found, stage by stage."""
+def default_budget(behaviours: int) -> int:
+    """Experiments for a demonstration with that many novel behaviours: 10 for one,
+    6 each for more (a later behaviour's trials redo the earlier ones first)."""
+    return 10 if behaviours <= 1 else 6 * behaviours
 
-    problem: str
-    scene: SceneSpec
-    explanation: Explanation
+
+@dataclass
+class Part:
+    """What was learned about one novel behaviour, stage by stage."""
+
     step: Step
     setting: Setting
     primitives: tuple[ToolPrimitive, ...] = ()
     campaign: Campaign | None = None
     theory: Theory | None = None
     actions: list[LearnedAction] = field(default_factory=list)
+
+
+@dataclass
+class Lesson:
+    """What one run of learning found: a part for each novel behaviour, in order."""
+
+    problem: str
+    scene: SceneSpec
+    explanation: Explanation
+    parts: list[Part] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def actions(self) -> list[LearnedAction]:
+        return [a for part in self.parts for a in part.actions]
 
 
 class Agent:
@@ -90,7 +113,12 @@ class Agent:
         self.progress = progress
 
     def learn(self, problem: str, watch: Watch, config: LearnConfig | None = None) -> Lesson:
-        """Run every stage once; the knowledge base gains the learned action."""
+        """Run every stage; the knowledge base gains an action per novel behaviour.
+
+        The demonstration's novel behaviours are learned in order, each with
+        its share of the experiment budget, and a trial of a later one first
+        does the earlier ones with the same objects.
+        """
         config = config or LearnConfig()
         timings: dict[str, float] = {}
         self.knowledge.apriori.setdefault(problem, apriori_domain(problem))
@@ -99,19 +127,28 @@ class Agent:
             demo, scene = self.observe(watch)
         with _timed(timings, "explain"):
             self.progress("explaining what it did")
-            explanation, step = self.explain(demo, problem)
-        setting = self.setting(problem, demo, scene, step)
-        lesson = Lesson(problem, scene, explanation, step, setting, timings=timings)
-        with _timed(timings, "learn_manipulation"):
-            self.progress(f"learning how {setting.tool} moves {setting.obj}")
-            lesson.primitives = self.learn_manipulation(setting)
-        with _timed(timings, "experiment"):
-            lesson.campaign = self.experiment(setting, config)
-        with _timed(timings, "generalise"):
-            self.progress("generalising")
-            lesson.theory = self.generalise(lesson.campaign, config)
-        with _timed(timings, "incorporate"):
-            lesson.actions = self.incorporate(lesson)
+            explanation = self.explain(demo, problem)
+        lesson = Lesson(problem, scene, explanation, timings=timings)
+        steps = explanation.novel
+        budget = config.max_experiments
+        left = default_budget(len(steps)) if budget is None else budget
+        prior: tuple[Setting, ...] = ()
+        for k, step in enumerate(steps):
+            setting = self.setting(problem, demo, scene, step, prior)
+            part = Part(step, setting)
+            lesson.parts.append(part)
+            with _timed(timings, "learn_manipulation"):
+                part.primitives = self.learn_manipulation(setting)
+            share = left // (len(steps) - k)
+            with _timed(timings, "experiment"):
+                part.campaign = self.experiment(setting, replace(config, max_experiments=share))
+            left -= len(part.campaign.records)
+            with _timed(timings, "generalise"):
+                self.progress(f"generalising what made {step.name} work")
+                part.theory = self.generalise(part.campaign, config)
+            with _timed(timings, "incorporate"):
+                part.actions = self.incorporate(lesson, part)
+            prior = (*prior, setting)
         return lesson
 
     def observe(self, watch: Watch) -> tuple[Demonstration, SceneSpec]:
@@ -119,38 +156,74 @@ class Agent:
         trace, scene = watch()
         return parse_trace(trace, "the demonstration"), scene
 
-    def explain(self, demo: Demonstration, problem: str) -> tuple[Explanation, Step]:
-        """Explain the demonstration with the robot's own actions; find the novel behaviour."""
+    def explain(self, demo: Demonstration, problem: str) -> Explanation:
+        """Explain the demonstration with the robot's own actions; find the novel behaviours."""
         explanation = explain(demo, self.knowledge.domain(problem))
         if not explanation.novel:
             raise InputError("the demonstration has no novel behaviour to learn")
-        return explanation, explanation.novel[0]
+        return explanation
 
-    def setting(self, problem: str, demo: Demonstration, scene: SceneSpec, step: Step) -> Setting:
-        """The behaviour's objects in their roles, its tool and the object it moved."""
+    def setting(
+        self,
+        problem: str,
+        demo: Demonstration,
+        scene: SceneSpec,
+        step: Step,
+        prior: tuple[Setting, ...] = (),
+    ) -> Setting:
+        """The behaviour's objects in their roles, its tool, how it was used and on what.
+
+        The object the tool works on is, by the use: the tool itself when it
+        is what moved; a movable object the effects are about when the tool
+        was held to move it; else the first object the effects are about
+        (where the robot got to over the tool, or what the tool carried).
+        """
         if step.tool is None:
             raise InputError(f"the novel behaviour {step.name} used no tool")
+        if step.use is None:
+            raise InputError(
+                f"the novel behaviour {step.name}: cannot tell how {step.tool} was used"
+            )
         roles = {
             name: demo.objects.get(name, scene.object(name).kind.value) for name in step.objects
         }
-        moved = [
+        about = [
             str(a.value)
             for lit in step.effects
             for a in lit.atom.args
             if isinstance(a, Const) and str(a.value) in roles and str(a.value) != step.tool
         ]
-        movable = [m for m in moved if scene.object(m).kind.movable]
-        if not movable:
-            raise InputError(f"the novel behaviour {step.name} moves nothing the tool could push")
-        return Setting(problem, scene, roles, step.tool, movable[0], step.effects)
+        if step.use is ToolUse.MOVED:
+            obj = step.tool
+        elif step.use is ToolUse.HELD:
+            movable = [m for m in about if scene.object(m).kind.movable]
+            if not movable:
+                raise InputError(
+                    f"the novel behaviour {step.name} moves nothing the tool could push"
+                )
+            obj = movable[0]
+        elif about:
+            obj = about[0]
+        else:
+            raise InputError(f"the novel behaviour {step.name} is about no object but its tool")
+        return Setting(problem, scene, roles, step.tool, obj, step.effects, step.use, prior)
 
     def learn_manipulation(self, setting: Setting) -> tuple[ToolPrimitive, ...]:
-        """The demonstrated tool's primitives on the object (Manipulation Learner)."""
+        """The demonstrated tool's primitives on the object (Manipulation Learner).
+
+        Only a tool that moves an object has them; one the robot drives over
+        has none.
+        """
+        if setting.use not in (ToolUse.HELD, ToolUse.MOVED):
+            return ()
+        self.progress(f"learning how {setting.tool} moves {setting.obj}")
         tool, obj = setting.scene.object(setting.tool), setting.scene.object(setting.obj)
         known = find_primitives(self.knowledge.tool_primitives, tool, obj)
         if known is not None:
             return known
-        trials = run_experiments(tool, obj, contacts(obj.length / 2, obj.width / 2))
+        # A tool that is itself what moves is pushed with the open fingers.
+        held = tool if setting.use is ToolUse.HELD else None
+        trials = run_experiments(held, obj, contacts(obj.length / 2, obj.width / 2))
         primitives = learn_tool_primitives(trials)
         self.knowledge.tool_primitives = with_primitives(
             self.knowledge.tool_primitives, tool, obj, primitives
@@ -158,19 +231,20 @@ class Agent:
         return primitives
 
     def experiment(self, setting: Setting, config: LearnConfig) -> Campaign:
-        """Try other tools (and tubes) on instances of its own, chosen to be informative."""
+        """Try other tools (and objects) on instances of its own, chosen to be informative."""
         pool_seed = config.seed if config.pool_seed is None else config.pool_seed
+        # Each behaviour's trials have instances of their own.
+        offset = 1_000 * len(setting.prior)
         trials = Trials(
             setting,
             experiment_pool(setting.problem, pool_seed),
             lambda objects, seed: experiment_scene(setting.problem, objects, seed),
             self.knowledge.tool_primitives,
-            seed=10_000 + 100 * config.seed,
+            seed=10_000 + 100 * config.seed + offset,
             frames=config.frames,
         )
-        chosen = ExperimentConfig(
-            config.strategy, config.max_experiments, seed=config.seed, ilp=config.ilp
-        )
+        budget = default_budget(1) if config.max_experiments is None else config.max_experiments
+        chosen = ExperimentConfig(config.strategy, budget, seed=config.seed, ilp=config.ilp)
         done = [0]
 
         def report(record: Record) -> None:
@@ -178,7 +252,9 @@ class Agent:
             tool = record.candidate.about.get(setting.roles[setting.tool], {}).get("name", "?")
             outcome = record.outcome
             said = "worked" if outcome.label == 1 else f"{outcome.verdict} ({outcome.reason})"
-            self.progress(f"experiment {done[0]}: {tool} {said}")
+            self.progress(
+                f"{setting.use.value} {setting.tool}, experiment {done[0]}: {tool} {said}"
+            )
 
         return experiment(
             trials.candidates(),
@@ -192,14 +268,16 @@ class Agent:
     def generalise(self, campaign: Campaign, config: LearnConfig) -> Theory:
         """Learn what made the tool work from every example (Generaliser)."""
         examples = ExampleSet(TARGET, tuple(campaign.examples))
+        if examples.positives and not examples.negatives:
+            return most_general(examples)  # every trial worked: any such objects will do
         return learn(examples, config.ilp)
 
-    def incorporate(self, lesson: Lesson) -> list[LearnedAction]:
+    def incorporate(self, lesson: Lesson, part: Part) -> list[LearnedAction]:
         """Make the theory a STRIPS action and add it to the knowledge base."""
-        setting, theory, campaign = lesson.setting, lesson.theory, lesson.campaign
+        setting, theory, campaign = part.setting, part.theory, part.campaign
         if theory is None or campaign is None or not theory.clauses:
             return []
-        step = lesson.step
+        step = part.step
         objects = tuple((name, setting.roles[name]) for name in step.objects)
         behaviour = Behaviour(
             objects,
@@ -220,6 +298,7 @@ class Agent:
                 params[setting.tool],
                 params[setting.obj],
                 tuple(str(c.clause) for c in theory.clauses),
+                setting.use,
             )
             self.knowledge.add(action, Concept(model.name, theory, examples))
             actions.append(action)
@@ -232,4 +311,5 @@ def _timed(timings: dict[str, float], stage: str) -> Iterator[None]:
     try:
         yield
     finally:
-        timings[f"{stage}_s"] = time.perf_counter() - began
+        key = f"{stage}_s"  # a stage done once per behaviour adds up
+        timings[key] = timings.get(key, 0.0) + time.perf_counter() - began

@@ -7,7 +7,7 @@ too)::
      "apriori": {"stick-tube": "<PDDL of the actions given a priori>"},
      "domains": {"stick-tube": "<the same with the learned actions>"},
      "learned_actions": [{"name", "problem", "tool_parameter", "object_parameter",
-                          "clauses", "effects"}],
+                          "use", "clauses", "effects"}],
      "concepts": [{"action", "theory": {...}, "examples": {...}}],
      "tool_primitives": [...], "carry_primitives": [...]}
 
@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import KnowledgeError, ToolwiseError
+from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import ExampleSet, parse_examples
 from toolwise.generaliser.ilp import Theory
 from toolwise.generaliser.model import incorporate
@@ -38,13 +39,18 @@ from toolwise.strips.pddl_write import domain_to_pddl
 
 @dataclass(frozen=True)
 class LearnedAction:
-    """A learned action: its model, and how the executor runs it with the tool."""
+    """A learned action: its model, and how the executor runs it with the tool.
+
+    ``use`` is how the tool is used (read off the demonstration); the object
+    parameter is what the tool works on (see :class:`toolwise.agent.trials.Setting`).
+    """
 
     model: ActionModel
     problem: str
     tool_parameter: str
     object_parameter: str
     clauses: tuple[str, ...] = ()
+    use: ToolUse = ToolUse.HELD
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -52,6 +58,7 @@ class LearnedAction:
             "problem": self.problem,
             "tool_parameter": self.tool_parameter,
             "object_parameter": self.object_parameter,
+            "use": self.use.value,
             "clauses": list(self.clauses),
             "effects": [f"not {a}" for a in self.model.delete] + [str(a) for a in self.model.add],
         }
@@ -188,7 +195,11 @@ def _learned(entry: Any, domains: dict[str, Domain]) -> LearnedAction:
     if tool not in params or obj not in params:
         raise KnowledgeError(f"learned action {name} has no parameter {tool} or {obj}")
     clauses = tuple(str(c) for c in _list(entry, "clauses"))
-    return LearnedAction(model, problem, tool, obj, clauses)
+    use = entry.get("use", ToolUse.HELD.value)  # files from before there was another use
+    if use not in {u.value for u in ToolUse}:
+        known = ", ".join(u.value for u in ToolUse)
+        raise KnowledgeError(f"learned action {name}: use {use!r} is none of {known}")
+    return LearnedAction(model, problem, tool, obj, clauses, ToolUse(use))
 
 
 def _text(data: Any, key: str) -> str:

@@ -1,14 +1,17 @@
 """Solving a new instance with what was learned: choose a tool, plan, execute, repair.
 
-The learned action's precondition says which tools will do. Before planning,
-the agent judges every candidate tool against its static part (the
-comparisons and attribute checks) and says why each that fails does. When
-none satisfies it, that is the answer, and the robot does not flail. When
-several do, it takes them in order of the margin by which they satisfy it
-(the least relative slack of any comparison, widest first), and plans with
-one at a time: the Executor runs the plan with monitoring and repair, and
-the learned action itself is carried out by an attempt of the tool motion.
-If the attempt fails, the robot puts that tool down and tries the next.
+The planner is given every candidate object and every learned action, as
+in the paper: the learned preconditions are what choose the tool, and when
+no plan exists, no tool will do, which is the answer (the robot does not
+flail). For the report, every candidate is judged against the static part
+of each learned action that would use it (the comparisons and attribute
+checks), with the reason each that fails does. Among tools that all qualify,
+the one with the widest margin (the least relative slack of any comparison)
+breaks the tie: the task executed leaves the others of its type out. The
+Executor runs the plan with monitoring and repair; a learned action is
+carried out by :func:`toolwise.agent.trials.use_tool`, in the way the
+demonstration used the tool. If it fails, the robot puts that tool down,
+and the planner chooses again without it.
 """
 
 from __future__ import annotations
@@ -23,8 +26,8 @@ from typing import Any
 import numpy as np
 
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
-from toolwise.agent.trials import attempt_with
-from toolwise.core.errors import KnowledgeError
+from toolwise.agent.trials import use_tool
+from toolwise.core.errors import KnowledgeError, PlanningFailure, PlanningTimeout
 from toolwise.core.logic import (
     Comparison,
     CompOp,
@@ -42,6 +45,7 @@ from toolwise.executor.calibration import default_primitives
 from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.perception.abstract import abstract_state
+from toolwise.planning.base import Budget, Plan, get_planner
 from toolwise.problems import get_problem, make_scene
 from toolwise.strips.domain import Domain, Problem
 from toolwise.world.scene import SceneSpec
@@ -49,6 +53,7 @@ from toolwise.world.sim import SimConfig, Simulator
 
 MAX_TOOLS = 2  # tools tried, best first, before giving up
 MAX_REPAIRS = 1  # replans of one tool's plan: a tool that fails twice is put down
+PLAN_BUDGET = Budget(time_s=10.0)
 
 
 @dataclass
@@ -122,18 +127,21 @@ def solve(
     sim = Simulator(scene, SimConfig(seed=seed))
     objects = scene_objects(scene, domain)
     state = observed_state(domain, objects, abstract_state(scene, sim.observe()))
-    action = learned[0]
-    tools = judge_tools(action, domain, objects, state)
+    tools = judge_all(learned, domain, objects, state)
     result = SolveResult(False, "failed", "", seed, tools)
-    fit = sorted((t for t in tools if t.satisfies), key=lambda t: (-t.margin, t.tool))
-    if not fit:
+    task = Problem(f"{scene.name}-{seed}", domain, objects, state, goal)
+    try:
+        # The planner chooses: a plan exists only with a tool the learned
+        # preconditions accept.
+        plan = get_planner("auto").solve(task, PLAN_BUDGET)
+    except (PlanningFailure, PlanningTimeout) as exc:
         result.answer = "no suitable tool"
-        result.reason = "no candidate satisfies the learned precondition: " + "; ".join(
+        result.reason = f"no plan reaches the goal ({exc}): " + "; ".join(
             f"{t.tool}: {t.why}" for t in tools
         )
         result.wall_time_s = time.perf_counter() - started
         return result
-    tool_type = action.model.parameter_type(Var(action.tool_parameter))
+    types = {n: t for n, t in objects}
     with ExitStack() as stack:
         on_frame = None
         if video:
@@ -142,20 +150,26 @@ def solve(
             on_frame = record_video(stack, sim, video)
         rng = np.random.default_rng(seed)
         behaviours = {a.model.name: _tool_behaviour(a, knowledge, seed) for a in learned}
-        for choice in fit[:MAX_TOOLS]:
+        put_down: set[str] = set()
+        for _ in range(MAX_TOOLS):
+            named = _tools_in(plan, learned)
+            if not named:
+                break
+            choice = _preferred(named[0], tools, types, put_down)
             held = sim.observe().gripper.held
-            if held is not None and held != choice.tool:
+            if held is not None and held != choice:
                 drop(Context(sim, scene, default_primitives(), rng), held)
-            progress(f"planning with {choice.tool}")
-            result.tried.append(choice.tool)
-            others = {t.tool for t in tools} - {choice.tool}
-            chosen_objects = tuple(o for o in objects if not (o[1] == tool_type and o[0] in others))
-            now = observed_state(domain, chosen_objects, abstract_state(scene, sim.observe()))
-            task = Problem(f"{scene.name}-{choice.tool}", domain, chosen_objects, now, goal)
+            progress(f"planning with {choice}")
+            result.tried.append(choice)
+            # Of the tools that would do, the one with the widest margin is used:
+            # the others of its type are left out of the task executed.
+            others = {t.tool for t in tools if t.tool != choice and types[t.tool] == types[choice]}
+            chosen = tuple(o for o in objects if o[0] not in others)
+            now = observed_state(domain, chosen, abstract_state(scene, sim.observe()))
             executor = Executor(
                 sim,
                 scene,
-                task,
+                Problem(f"{scene.name}-{choice}", domain, chosen, now, goal),
                 default_primitives(),
                 rng,
                 ExecutorConfig(max_repairs=MAX_REPAIRS),
@@ -171,10 +185,70 @@ def solve(
             if report.success:
                 result.success, result.answer, result.reason = True, "solved", report.reason
                 break
-            result.reason = f"{choice.tool}: {report.reason}"
+            result.reason = f"{choice}: {report.reason}"
+            put_down.add(choice)
+            rest = tuple(o for o in objects if o[0] not in put_down)
+            now = observed_state(domain, rest, abstract_state(scene, sim.observe()))
+            try:
+                plan = get_planner("auto").solve(
+                    Problem(f"{scene.name}-{seed}", domain, rest, now, goal), PLAN_BUDGET
+                )
+            except (PlanningFailure, PlanningTimeout):
+                break
     result.sim_time_s = sim.time
     result.wall_time_s = time.perf_counter() - started
     return result
+
+
+def _tools_in(plan: Plan, learned: list[LearnedAction]) -> list[str]:
+    """The tools the plan's learned actions use, in the plan's order."""
+    by_name = {a.model.name: a for a in learned}
+    out: list[str] = []
+    for step in plan.steps:
+        action = by_name.get(step.name)
+        if action is None:
+            continue
+        params = [p.var.name for p in action.model.parameters]
+        tool = str(step.args[params.index(action.tool_parameter)])
+        if tool not in out:
+            out.append(tool)
+    return out
+
+
+def _preferred(
+    planned: str, tools: list[ToolJudgement], types: dict[str, str], put_down: set[str]
+) -> str:
+    """The planned tool, or another of its type that satisfies as much with a wider margin."""
+    fit = [
+        t
+        for t in tools
+        if t.satisfies and types.get(t.tool) == types.get(planned) and t.tool not in put_down
+    ]
+    best = sorted(fit, key=lambda t: (-t.margin, t.tool))
+    return best[0].tool if best else planned
+
+
+def judge_all(
+    learned: list[LearnedAction],
+    domain: Domain,
+    objects: tuple[tuple[str, str], ...],
+    state: AbstractState,
+) -> list[ToolJudgement]:
+    """Judge every candidate tool against every learned action that would use it.
+
+    A tool satisfies the learned preconditions when it satisfies each action
+    of its type; its margin is the least of theirs, and a tool that fails
+    says which action's precondition it fails and why.
+    """
+    merged: dict[str, ToolJudgement] = {}
+    for action in learned:
+        for judged in judge_tools(action, domain, objects, state):
+            before = merged.get(judged.tool)
+            if before is None or before.satisfies and not judged.satisfies:
+                merged[judged.tool] = judged
+            elif before.satisfies:
+                before.margin = min(before.margin, judged.margin)
+    return list(merged.values())
 
 
 def judge_tools(
@@ -252,7 +326,7 @@ def _tool_behaviour(
         theta = {Var(k): Const(v) for k, v in bound.items()}
         effects = tuple(Literal(substitute_atom(a, theta), False) for a in action.model.delete)
         effects += tuple(Literal(substitute_atom(a, theta)) for a in action.model.add)
-        result = attempt_with(ctx, knowledge.tool_primitives, tool, obj, effects, seed)
+        result = use_tool(ctx, knowledge.tool_primitives, action.use, tool, obj, effects, seed)
         return Outcome(result.success, result.reason, replans=result.replans)
 
     return run

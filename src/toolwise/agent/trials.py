@@ -5,12 +5,20 @@ candidate real. A candidate is one object per role of the novel behaviour
 that the problem offers to vary (the stick and the tube), the other objects
 kept as in the demonstration (the reward). It is described to the
 Generaliser by facts about the varied objects: a role fact per object
-(``stick(x3,x3_stick)``) and the object's attributes as perceived (``length(x3_stick,0.62)``,
-``colour(x3_stick,red)``). To run it, the problem sets up an instance with
+(``stick(x3,x3_stick1)``, the constant named after the object's name in the
+demonstration, so that several objects of one role stay apart) and the
+object's attributes as perceived (``length(x3_stick1,0.62)``,
+``colour(x3_stick1,red)``). To run it, the problem sets up an instance with
 those objects under the demonstration's names, and the robot attempts the
-behaviour's effects with the tool: success is a positive example, failure a
-negative one, with the attempt's reason kept for the report. A trial in
-which the tool was never used is no example at all.
+behaviour's effects with the tool, used as the rival used its own
+(:func:`use_tool`): success is a positive example, failure a negative one,
+with the attempt's reason kept for the report. A trial in which the tool was
+never used is no example at all.
+
+When the demonstration showed earlier novel behaviours with the same objects
+(the ramp pushed against the platform before the robot drove up it), a
+trial first does those, as the rival did; if one fails, the trial says
+nothing about this behaviour.
 """
 
 from __future__ import annotations
@@ -23,13 +31,15 @@ from typing import Any
 
 import numpy as np
 
-from toolwise.core.errors import SimulationError, ToolwiseError
+from toolwise.core.errors import InputError, SimulationError, ToolwiseError
 from toolwise.core.logic import Literal
+from toolwise.core.usage import ToolUse
 from toolwise.executor.behaviours import Context
 from toolwise.executor.calibration import default_primitives
 from toolwise.generaliser.examples import Example, Fact
 from toolwise.generaliser.experiments import Candidate, Outcome
 from toolwise.manipulation.attempt import AttemptResult, attempt
+from toolwise.manipulation.crossing import attempt_cross
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.motion.tools import ToolPrimitive
 from toolwise.world.objects import ObjectSpec
@@ -46,8 +56,11 @@ class Setting:
         scene: the demonstration's scene, as the robot perceived it.
         roles: each behaviour object's name -> its role (its type: stick, tube, box).
         tool: the name of the tool in the demonstration.
-        obj: the name of the object the tool moved.
+        obj: the name of the object the tool works on: the one it moved (the
+            tool itself when it was what moved), or where it took the robot.
         effects: the behaviour's effects, over the demonstration's names.
+        use: how the rival used the tool.
+        prior: the demonstration's earlier novel behaviours, done first in a trial.
     """
 
     problem: str
@@ -56,44 +69,76 @@ class Setting:
     tool: str
     obj: str
     effects: tuple[Literal, ...]
+    use: ToolUse = ToolUse.HELD
+    prior: tuple[Setting, ...] = ()
 
 
 def facts_of(
-    ident: str, objects: Mapping[str, ObjectSpec], roles: Mapping[str, str]
+    ident: str,
+    objects: Mapping[str, ObjectSpec],
+    roles: Mapping[str, str],
+    varied: Mapping[str, frozenset[str]] | None = None,
 ) -> tuple[Fact, ...]:
-    """Describe one example: a role fact and the attributes of each object."""
+    """Describe one example: a role fact and the attributes of each object.
+
+    With ``varied``, an object's numeric attributes are those its role's
+    objects on offer differ in (see :func:`varied_attributes`).
+    """
     facts: list[Fact] = []
     for name in objects:
-        facts.append((roles[name], (ident, f"{ident}_{roles[name]}")))
+        facts.append((roles[name], (ident, f"{ident}_{name}")))
     for name, spec in objects.items():
-        key = f"{ident}_{roles[name]}"
+        key = f"{ident}_{name}"
+        kept = None if varied is None else varied.get(roles[name])
         for attr, value in spec.attributes().items():
+            if kept is not None and attr not in kept:
+                continue
             facts.append((attr, (key, round(float(value), 4))))
         for attr, symbol in spec.symbols().items():
             facts.append((attr, (key, symbol)))
     return tuple(facts)
 
 
+def varied_attributes(pool: Mapping[str, Sequence[ObjectSpec]]) -> dict[str, frozenset[str]]:
+    """For each role on offer, the numeric attributes its objects differ in.
+
+    What is the same for every object of a role (every platform at hand is as
+    long as the next) can tell no experiment apart, and a comparison with it
+    would be a threshold in disguise: it is not described.
+    """
+    out = {}
+    for role, objects in pool.items():
+        values: dict[str, set[float]] = {}
+        for spec in objects:
+            for attr, value in spec.attributes().items():
+                values.setdefault(attr, set()).add(round(float(value), 4))
+        out[role] = frozenset(a for a, seen in values.items() if len(seen) > 1)
+    return out
+
+
 def demonstrated_example(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> Example:
     """The rival's own tool on its own instance: it worked, so a positive example.
 
-    Like every candidate, it describes the objects of the roles that are varied:
-    what stays the same in every experiment (the reward) can tell nothing apart.
+    Like every candidate, it describes the objects of the roles that are varied,
+    in the attributes that vary: what stays the same in every experiment (the
+    reward) can tell nothing apart.
     """
     objects = {n: setting.scene.object(n) for n, role in setting.roles.items() if role in pool}
-    return Example("demo", 1, facts_of("demo", objects, setting.roles))
+    facts = facts_of("demo", objects, setting.roles, varied_attributes(pool))
+    return Example("demo", 1, facts)
 
 
 def candidates(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> list[Candidate]:
     """Every combination of offered objects, one per varied role, as candidates."""
     out = []
+    varied = varied_attributes(pool)
     for ident, chosen in _combinations(setting, pool):
         objects = dict(chosen)  # the varied roles only, as for the demonstration
         about = {
             setting.roles[n]: {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
             for n, spec in chosen.items()
         }
-        out.append(Candidate(ident, facts_of(ident, objects, setting.roles), about))
+        out.append(Candidate(ident, facts_of(ident, objects, setting.roles, varied), about))
     return out
 
 
@@ -159,14 +204,15 @@ class Trials:
         seed = self.seed + self.ran
         self.ran += 1
         scene = self.make_scene(chosen, seed)
-        tool = scene.object(self.setting.tool)
-        obj = scene.object(self.setting.obj)
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
         try:
-            result = attempt_with(
-                ctx, self.primitives, tool.name, obj.name, self.setting.effects, seed
-            )
+            for before in self.setting.prior:
+                done = use_setting(ctx, self.primitives, before, seed)
+                if not done.success:
+                    reason = f"inconclusive: could not first {_said(before)}: {done.reason}"
+                    return Outcome(None, reason, {"seed": seed, "sim_time_s": sim.time})
+            result = use_setting(ctx, self.primitives, self.setting, seed)
         except SimulationError as exc:
             return Outcome(None, f"inconclusive: the simulation diverged: {exc}", {"seed": seed})
         label = int(result.success) if result.used_tool else None
@@ -180,6 +226,44 @@ class Trials:
         if self.frames is not None:
             details["frame"] = _picture(sim, self.frames / f"{candidate.id}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details)
+
+
+def use_tool(
+    ctx: Context,
+    primitives: list[dict[str, Any]],
+    use: ToolUse,
+    tool: str,
+    obj: str,
+    effects: tuple[Literal, ...],
+    seed: int,
+) -> AttemptResult[ToolPrimitive]:
+    """Attempt ``effects`` with ``tool`` on ``obj``, used in the way ``use`` says.
+
+    Held, the tool moves the object; moved (``obj`` is the tool), the robot
+    pushes it with its fingers; as a support, the robot drives over it toward
+    ``obj``. Tool primitives come from (and are added to) ``primitives``, as
+    for :func:`attempt_with`. This is the one dispatch on how a tool is used:
+    experiments, ``attempt`` and ``solve`` all go through it.
+    """
+    if use is ToolUse.SUPPORT:
+        return attempt_cross(ctx, tool, obj, effects)
+    if use is ToolUse.CARRIES:
+        raise InputError(
+            f"{tool} carried what the effects are about; "
+            "the robot cannot yet load and carry a tool of its own to learn from"
+        )
+    return attempt_with(ctx, primitives, tool, obj, effects, seed)
+
+
+def use_setting(
+    ctx: Context, primitives: list[dict[str, Any]], setting: Setting, seed: int
+) -> AttemptResult[ToolPrimitive]:
+    """Attempt ``setting``'s effects with its tool, used as the rival used its own."""
+    return use_tool(ctx, primitives, setting.use, setting.tool, setting.obj, setting.effects, seed)
+
+
+def _said(setting: Setting) -> str:
+    return "make " + ", ".join(str(e) for e in setting.effects)
 
 
 def attempt_with(

@@ -50,6 +50,8 @@ def run(args: argparse.Namespace) -> int:
         line = f"{step.t_start:7.2f}-{step.t_end:7.2f} s  {step.name}"
         if step.effects and step.kind.value == "novel":
             line += f"   effects: {', '.join(str(e) for e in step.effects)}; tool: {step.tool}"
+            if step.use is not None:
+                line += f" ({step.use.value})"
         print(line)
     if not explanation.supported:
         print("(no explanation satisfies the support constraint; showing the shortest)")

@@ -30,7 +30,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="how experiments are chosen (default %(default)s)",
     )
     parser.add_argument(
-        "--max-experiments", type=int, default=10, metavar="K", help="experiment budget"
+        "--max-experiments",
+        type=int,
+        metavar="K",
+        help="experiment budget, shared by the novel behaviours (default: 10 for one, 6 each "
+        "for more)",
     )
     parser.add_argument(
         "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"
@@ -43,7 +47,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from toolwise.core.errors import InputError
 
-    if args.max_experiments < 0:
+    if args.max_experiments is not None and args.max_experiments < 0:
         raise InputError(f"--max-experiments {args.max_experiments}: give 0 or more")
     if args.noise < 0:
         raise InputError(f"--noise {args.noise}: give 0 or more")
@@ -104,8 +108,6 @@ def learn_into(
     kb = agent.knowledge
     kb.save(out / "knowledge.json")
     (out / "domain.pddl").write_text(domain_to_pddl(kb.domain(args.problem)))
-    campaign = lesson.campaign
-    assert campaign is not None
     summary: dict[str, Any] = {
         "problem": args.problem,
         "seed": args.seed,
@@ -114,6 +116,7 @@ def learn_into(
         "novel_actions": [
             {
                 "name": a.model.name,
+                "use": a.use.value,
                 "parameters": [str(p) for p in a.model.parameters],
                 "precondition": [str(c) for c in a.model.precondition],
                 "effects": [f"not {d}" for d in a.model.delete] + [str(x) for x in a.model.add],
@@ -122,26 +125,11 @@ def learn_into(
             }
             for a in lesson.actions
         ],
-        "experiments": [
-            {
-                "tool": r.candidate.about.get(lesson.setting.roles[lesson.setting.tool], {}).get(
-                    "name"
-                ),
-                "attributes": r.candidate.about,
-                "label": r.outcome.label,
-                "reason": r.outcome.reason,
-                "disagreement": r.disagreement,
-                **{
-                    k: v
-                    for k, v in r.outcome.details.items()
-                    if k in ("frame", "seed", "wall_time_s")
-                },
-            }
-            for r in campaign.records
-        ],
-        "n_experiments": len(campaign.records),
-        "settled": campaign.settled,
-        "primitives": [p.to_json() for p in lesson.primitives],
+        "behaviours": [_part_json(part) for part in lesson.parts],
+        "experiments": [e for part in lesson.parts for e in _experiments(part)],
+        "n_experiments": sum(len(p.campaign.records) for p in lesson.parts if p.campaign),
+        "settled": all(p.campaign is not None and p.campaign.settled for p in lesson.parts),
+        "primitives": [p.to_json() for part in lesson.parts for p in part.primitives],
         "learning_curve": held_out_curve(lesson),
         "out": str(out),
         "videos": videos,
@@ -167,6 +155,38 @@ def learn_into(
     return summary, kb
 
 
+def _part_json(part: Any) -> dict[str, Any]:
+    """One novel behaviour's lesson: how the tool was used, and what was learned."""
+    return {
+        "behaviour": part.step.name,
+        "use": part.setting.use.value,
+        "tool": part.setting.tool,
+        "object": part.setting.obj,
+        "n_experiments": len(part.campaign.records) if part.campaign else 0,
+        "clause": [str(c.clause) for c in part.theory.clauses] if part.theory else [],
+        "actions": [a.model.name for a in part.actions],
+    }
+
+
+def _experiments(part: Any) -> list[dict[str, Any]]:
+    """The experiments of one novel behaviour, as the summary lists them."""
+    if part.campaign is None:
+        return []
+    setting = part.setting
+    return [
+        {
+            "behaviour": part.step.name,
+            "tool": r.candidate.about.get(setting.roles[setting.tool], {}).get("name"),
+            "attributes": r.candidate.about,
+            "label": r.outcome.label,
+            "reason": r.outcome.reason,
+            "disagreement": r.disagreement,
+            **{k: v for k, v in r.outcome.details.items() if k in ("frame", "seed", "wall_time_s")},
+        }
+        for r in part.campaign.records
+    ]
+
+
 def held_out_curve(lesson: Any) -> list[float]:
     """Accuracy of the theory after each experiment on 200 held-out candidates.
 
@@ -174,19 +194,20 @@ def held_out_curve(lesson: Any) -> list[float]:
     """
     from toolwise.agent.trials import candidates
 
-    if lesson.problem != "stick-tube" or lesson.campaign is None:
+    if lesson.problem != "stick-tube" or not lesson.parts or lesson.parts[0].campaign is None:
         return []
+    part = lesson.parts[0]
     from toolwise.problems.stick_tube.scene import experiment_pool
     from toolwise.problems.stick_tube.truth import useful
 
     pool = experiment_pool(7_777, n_sticks=20, n_tubes=10)
     specs = {o.name: o for objects in pool.values() for o in objects}
-    held = candidates(lesson.setting, pool)
+    held = candidates(part.setting, pool)
     labels = [
         int(useful(specs[c.about["stick"]["name"]], specs[c.about["tube"]["name"]])) for c in held
     ]
     curve = []
-    for theory in lesson.campaign.theories:
+    for theory in part.campaign.theories:
         right = sum(
             int(theory.covers(c.example(0))) == y for c, y in zip(held, labels, strict=True)
         )

@@ -33,7 +33,9 @@ from typing import Any
 
 import numpy as np
 
+from toolwise.core.errors import InputError
 from toolwise.core.logic import (
+    Atom,
     Clause,
     Const,
     Substitution,
@@ -226,6 +228,21 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
         active &= ~found.covered
     theory = Theory(data.target, tuple(learned), time.perf_counter() - started)
     return replace(theory, train_accuracy=theory.accuracy(examples))
+
+
+def most_general(data: ExampleSet) -> Theory:
+    """The theory of a target that every example satisfies: one clause with no test.
+
+    What :func:`learn` cannot give (with no negative, every clause fits, and
+    nothing says which): when every trial of a behaviour worked, the robot
+    takes it that any objects in its roles will do, until a failure says
+    otherwise.
+    """
+    if not data.positives or data.negatives:
+        raise InputError(f"the most general theory of {data.target} needs positives only")
+    head = Clause(Atom(data.target, (Var("E"),)))
+    theory = Theory(data.target, (LearnedClause(head, len(data.positives), 0, "any"),))
+    return replace(theory, train_accuracy=theory.accuracy(data.examples))
 
 
 def _search(

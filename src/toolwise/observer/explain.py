@@ -44,6 +44,7 @@ from enum import Enum
 from toolwise.core.errors import ToolwiseError
 from toolwise.core.logic import Atom, Const, Literal
 from toolwise.core.state import AbstractState
+from toolwise.core.usage import ToolUse
 from toolwise.observer.jitter import remove_jitter
 from toolwise.observer.traces import Demonstration, Observation
 from toolwise.strips.domain import Domain, Problem
@@ -78,6 +79,7 @@ class Step:
     objects: tuple[str, ...] = ()
     tool: str | None = None
     preconditions: tuple[Literal, ...] = field(default=(), compare=False)
+    use: ToolUse | None = None
 
     def to_json(self) -> dict[str, object]:
         out: dict[str, object] = {
@@ -88,7 +90,10 @@ class Step:
         }
         if self.kind is StepKind.NOVEL:
             out.update(
-                effects=[str(e) for e in self.effects], objects=list(self.objects), tool=self.tool
+                effects=[str(e) for e in self.effects],
+                objects=list(self.objects),
+                tool=self.tool,
+                use=self.use.value if self.use else None,
             )
         return out
 
@@ -267,7 +272,7 @@ class _Scanner:
         in that time is one of its effects (the five loads of a tray reach the
         other room one after another). It ends at the last such change.
         """
-        tool = self._tool(prev, first)
+        tool, _ = self._tool(prev, first)
         end = first
         # Actions the behaviour's changes so far have made applicable may finish too.
         waiting = applicable + self._applicable(first)
@@ -308,22 +313,22 @@ class _Scanner:
             Literal(a, positive)
             for positive, a in sorted(unexplained, key=lambda e: (str(e[1]), e[0]))
         )
-        tool = self._tool(start, end)
+        tool, held = self._tool(start, end)
         involved: list[str] = [tool] if tool else []
         for lit in effects:
             for arg in lit.atom.args:
                 name = str(arg.value) if isinstance(arg, Const) else str(arg)
                 if name not in self.constants and name not in involved:
                     involved.append(name)
-        # What held just before the effects appeared, about the behaviour's objects
-        # or the robot itself (an empty gripper), is taken to be what it needs;
-        # contact and proximity are excepted.
+        # What held just before the effects appeared, among the behaviour's objects
+        # and the robot itself (an empty gripper), is taken to be what it needs;
+        # contact and proximity are excepted, and so is what also names an
+        # object the behaviour did not involve (the reward lying on the platform).
         before = self.obs[first - 1].state
 
         def needed(atom: Atom) -> bool:
             names = [str(x.value) for x in atom.args if isinstance(x, Const)]
-            own = all(n in self.constants for n in names)
-            return own or any(n in involved for n in names)
+            return all(n in self.constants or n in involved for n in names)
 
         pre = tuple(
             Literal(a)
@@ -340,10 +345,12 @@ class _Scanner:
             tuple(involved),
             tool,
             pre,
+            _use(tool, held, effects, pre, self.constants),
         )
 
-    def _tool(self, start: int, end: int) -> str | None:
-        """The object held during the window, or else the one touched most."""
+    def _tool(self, start: int, end: int) -> tuple[str | None, bool]:
+        """The object held during the window, or else the one touched most; and
+        whether it was held."""
         held: Counter[str] = Counter()
         touched: Counter[str] = Counter()
         for obs in self.obs[start : end + 1]:
@@ -355,10 +362,9 @@ class _Scanner:
                     other = [n for n in names if n != "robot"]
                     if other and other[0] not in self.constants:
                         touched[other[0]] += 1
-        for counts in (held, touched):
-            if counts:
-                return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))[0][0]
-        return None
+        if held:
+            return _top(held), True
+        return (_top(touched) if touched else None), False
 
     def _check_complete(self, prev: int, pre_lits: frozenset[tuple[bool, Atom]]) -> None:
         """Refuse an explanation that leaves relevant changes unaccounted for."""
@@ -379,6 +385,39 @@ class _Scanner:
                     state=i,
                     t_s=self.obs[i].t,
                 )
+
+
+def _top(counts: Counter[str]) -> str:
+    return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))[0][0]
+
+
+def _use(
+    tool: str | None,
+    held: bool,
+    effects: tuple[Literal, ...],
+    pre: tuple[Literal, ...],
+    constants: set[str],
+) -> ToolUse | None:
+    """How the behaviour used its tool, read off its effects and what held before.
+
+    The tool is what moved when the effects name it; the robot got somewhere
+    over it when the effects are about the robot itself; it carried the
+    effects' objects when something held before relates them to it; and
+    otherwise, held, it moved them. None when none of these fits.
+    """
+    if tool is None:
+        return None
+    named = {str(a.value) for lit in effects for a in lit.atom.args if isinstance(a, Const)}
+    about = named - constants
+    if tool in about:
+        return ToolUse.MOVED
+    if named & constants:
+        return ToolUse.SUPPORT
+    for lit in pre:
+        names = {str(a.value) for a in lit.atom.args if isinstance(a, Const)}
+        if tool in names and names & about:
+            return ToolUse.CARRIES
+    return ToolUse.HELD if held else None
 
 
 def _terminates(action: GroundAction, state: AbstractState, before: AbstractState) -> bool:

@@ -184,14 +184,21 @@ def touching(view: View, a: str, b: str) -> bool:
 
 
 AGAINST_GAP = 0.03  # m at most between the ramp and the platform
-AGAINST_MAX_ANGLE_TAN = 1.0  # the platform lies within 45 degrees of the ramp's axis
+AGAINST_PROBE = 0.06  # m past the ramp's tall end that must lie over the platform
 
 
 @predicate("against", {Kind.RAMP.value}, {Kind.PLATFORM.value})
 def against(view: View, ramp: str, platform: str) -> bool:
-    """The ramp stands at the platform with its tall end facing it, ready to climb."""
+    """The ramp stands at the platform with its tall end facing it, ready to climb.
+
+    Facing it: the floor just past the middle of the tall end lies under the
+    platform, so that driving up the ramp's axis leads onto it (wherever
+    along a long platform the ramp stands).
+    """
     if polygon_distance(view.footprint(ramp), view.footprint(platform)) > AGAINST_GAP:
         return False
-    target = view.body(platform)
-    lx, ly = to_local(view.body(ramp), target.x, target.y)
-    return lx > 0 and abs(ly) <= AGAINST_MAX_ANGLE_TAN * lx
+    body = view.body(ramp)
+    probe = _to_world(body, (view.spec(ramp).length / 2 + AGAINST_PROBE, 0.0))
+    lx, ly = to_local(view.body(platform), *probe)
+    spec = view.spec(platform)
+    return abs(lx) <= spec.length / 2 and abs(ly) <= spec.width / 2

@@ -7,16 +7,28 @@ degrees onto a platform no higher than the ramp (see
 :mod:`toolwise.world.robot`).
 
 The platform is a long step across the far end of the room, and ramps lie
-between the robot's start and it, with their tall ends roughly toward it
-(within 0.2 rad). A 4 kg ramp hardly turns while it is pushed (about
-0.1 rad per metre, see the README), so a ramp is pushed straight, and the
-long platform is there to meet it; the reward lies somewhere along the top.
+between the robot's start and it, each in a lane of its own across the
+room, with their tall ends roughly toward it (within 0.1 rad). A 4 kg ramp
+hardly turns while it is pushed (about 0.1 rad per metre, see the README),
+so a ramp is pushed straight, and the long platform is there to meet it;
+the reward lies somewhere along the top. Sizes are drawn so that most
+instances (about seven in ten, ``tests/problems/test_ramp.py``) have a
+ramp the robot can use: one wide enough for both wheels, gentle enough to
+climb and about as high as the platform.
+
+The experiment pool is odds and ends of the same kind, spread wider: ramps
+of every height, length and width around platforms of several heights.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import replace
+
 import numpy as np
 
+from toolwise.core.errors import InputError
+from toolwise.problems.sampling import spread
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -25,43 +37,104 @@ from toolwise.world.scene import SceneSpec
 RAMP_COLOURS = ("green", "blue", "orange", "purple", "brown")
 PLATFORM_X = 2.4
 PLATFORM_DEPTH = 1.2  # m, along x
-PLATFORM_SPAN = 3.2  # m, along y
-RAMP_REGION = (-1.6, 0.9, -1.1, 1.1)  # m: x_min, x_max, y_min, y_max of ramp centres
-RAMP_YAW = 0.2  # rad either side of facing the platform
+PLATFORM_SPAN = 4.4  # m, along y
+RAMP_X = (-1.4, 0.6)  # m: the range of ramp centres along x
+LANES = ((-1.5, -1.0), (-0.25, 0.25), (1.0, 1.5))  # m: ranges of ramp centres along y
+RAMP_YAW = 0.1  # rad either side of facing the platform
+HEIGHTS = (0.12, 0.2)  # m: the platform's
+RISE = (-0.02, 0.06)  # m: a ramp's height above the platform's, in an instance
+WIDTHS = (0.4, 0.75)  # m
+LENGTHS = (0.35, 1.0)  # m
 
 
 def make_scene(seed: int = 0, n_ramps: int = 3) -> SceneSpec:
     """Return the ramp instance of ``seed``."""
     rng = np.random.default_rng(seed)
-    height = round(float(rng.uniform(0.12, 0.2)), 3)
-    platform = ObjectSpec(
-        "platform1",
-        Kind.PLATFORM,
-        PLATFORM_X,
-        0.0,
-        PLATFORM_DEPTH,
-        PLATFORM_SPAN,
-        height,
-        colour="grey",
+    platform = _platform("platform1", round(float(rng.uniform(*HEIGHTS)), 3))
+    ramps = [
+        ObjectSpec(
+            f"ramp{i + 1}",
+            Kind.RAMP,
+            0.0,
+            0.0,
+            length=round(float(rng.uniform(*LENGTHS)), 3),
+            width=round(float(rng.uniform(*WIDTHS)), 3),
+            height=round(platform.height + float(rng.uniform(*RISE)), 3),
+            colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
+        )
+        for i in range(n_ramps)
+    ]
+    return _placed(rng, platform, ramps)
+
+
+def experiment_pool(
+    seed: int = 0, n_ramps: int = 10, n_platforms: int = 3
+) -> dict[str, list[ObjectSpec]]:
+    """Objects at hand for the robot's own experiments: ramps and platforms of varied sizes.
+
+    Ramps vary in height (from well below the lowest platform to well above
+    the highest), length and width, spread jointly
+    (:func:`toolwise.problems.sampling.spread`), so their slopes vary too;
+    platforms vary in height.
+    """
+    rng = np.random.default_rng(seed)
+    platforms = [
+        _platform(f"platform_{chr(97 + i)}", height)
+        for i, (height,) in enumerate(spread(rng, [HEIGHTS], n_platforms))
+    ]
+    sizes = spread(rng, [(0.06, 0.28), LENGTHS, (0.3, 0.75)], n_ramps)
+    ramps = [
+        ObjectSpec(
+            f"ramp_{chr(97 + i)}",
+            Kind.RAMP,
+            0.0,
+            0.0,
+            length=length,
+            width=width,
+            height=height,
+            colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
+        )
+        for i, (height, length, width) in enumerate(sizes)
+    ]
+    return {"platform": platforms, "ramp": ramps}
+
+
+def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
+    """An instance set up for one experiment: the given platform with the reward, the ramps.
+
+    ``objects`` maps the names the objects take in the scene (those of the
+    demonstration, so that the behaviour's effects still name them) to the
+    platform and the ramps to use.
+    """
+    rng = np.random.default_rng(seed)
+    platforms = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.PLATFORM]
+    ramps = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.RAMP]
+    if len(platforms) != 1 or not ramps or len(ramps) > len(LANES):
+        raise InputError(f"a ramp experiment needs one platform and 1 to {len(LANES)} ramps")
+    (platform,) = platforms
+    return _placed(rng, replace(platform, x=PLATFORM_X, y=0.0, yaw=0.0), ramps)
+
+
+def _platform(name: str, height: float) -> ObjectSpec:
+    return ObjectSpec(
+        name, Kind.PLATFORM, PLATFORM_X, 0.0, PLATFORM_DEPTH, PLATFORM_SPAN, height, colour="grey"
     )
+
+
+def _placed(rng: np.random.Generator, platform: ObjectSpec, ramps: list[ObjectSpec]) -> SceneSpec:
+    """The platform with the reward somewhere on top, and each ramp in a lane of its own."""
     reward_y = round(float(rng.uniform(-1.2, 1.2)), 3)
     reward = ObjectSpec(
-        "reward", Kind.BOX, PLATFORM_X, reward_y, 0.06, 0.06, 0.06, colour="yellow", on="platform1"
+        "reward",
+        Kind.BOX,
+        PLATFORM_X,
+        reward_y,
+        0.06,
+        0.06,
+        0.06,
+        colour="yellow",
+        on=platform.name,
     )
-    ramps = []
-    for i in range(n_ramps):
-        ramps.append(
-            ObjectSpec(
-                f"ramp{i + 1}",
-                Kind.RAMP,
-                0.0,
-                0.0,
-                length=round(float(rng.uniform(0.3, 1.0)), 3),
-                width=round(float(rng.uniform(0.3, 0.7)), 3),
-                height=round(height + float(rng.uniform(-0.05, 0.05)), 3),
-                colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
-            )
-        )
 
     def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
         return SceneSpec(
@@ -72,4 +145,11 @@ def make_scene(seed: int = 0, n_ramps: int = 3) -> SceneSpec:
             arena=4.0,
         )
 
-    return place_all(rng, make, (platform, reward), ramps, RAMP_REGION, (-RAMP_YAW, RAMP_YAW))
+    if len(ramps) > len(LANES):
+        raise InputError(f"at most {len(LANES)} ramps fit an instance, not {len(ramps)}")
+    placed: tuple[ObjectSpec, ...] = (platform, reward)
+    lanes = [LANES[int(k)] for k in rng.permutation(len(LANES))]
+    for ramp, lane in zip(ramps, lanes, strict=False):
+        region = (*RAMP_X, *lane)
+        placed = place_all(rng, make, placed, [ramp], region, (-RAMP_YAW, RAMP_YAW)).objects
+    return make(placed)
