@@ -36,6 +36,7 @@ def summary():
         "primitives": [PUSH.to_json()],
         "experiments": [
             {
+                "behaviour": "novel_1(stick1,reward,tube1)",
                 "tool": "stick_a",
                 "attributes": {
                     "stick": {"name": "stick_a", "length": 0.9, "width": 0.03, "colour": "red"},
@@ -93,7 +94,10 @@ def test_report_has_every_section(tmp_path):
     ):
         assert heading in text
     assert "![learning curve](curve.png)" in text and "![tool primitives](primitives.png)" in text
-    assert "| 1 | stick_a: 0.900, 0.030, red | tube_a: 0.500, 0.100 | worked |" in text
+    assert (
+        "| 1 | novel_1(stick1,reward,tube1) | stick stick_a: length 0.900, width 0.030, red; "
+        "tube tube_a: length 0.500, width 0.100 | worked |"
+    ) in text
     assert "Ls > Lt." in text and "novel_1(stick1,reward,tube1)" in text
 
 

@@ -1,10 +1,12 @@
 """``toolwise evaluate PROBLEM --knowledge FILE --episodes N``: solve held-out instances.
 
-Every fifth instance has no suitable stick (every stick is shorter than the
-tube or wider than its opening); the others have at least one stick that is
-clearly long and narrow enough. The instances are made by the problem's
-ground truth, which grades the run and which the robot never sees. Episodes
-run in parallel processes (``--workers``), each loading the knowledge file.
+Every fifth instance has no suitable tool by the problem's ground truth
+(``problems/*/truth.py``: for the stick and tube, every stick shorter than
+the tube or wider than its opening; for the ramp, no ramp wide, gentle and
+high enough); the others have at least one that will do. The instances are
+drawn by the problem's generator and sorted by the ground truth, which
+grades the run and which the robot never sees. Episodes run in parallel
+processes (``--workers``), each loading the knowledge file.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ UNSOLVABLE_EVERY = 5
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("problem", help="a built-in problem (stick-tube)")
+    parser.add_argument("problem", help="a built-in problem with a ground truth (stick-tube, ramp)")
     parser.add_argument("--knowledge", required=True, metavar="FILE.json")
     parser.add_argument("--episodes", type=int, default=50, metavar="N")
     parser.add_argument("--seed", type=int, default=0, help="the first held-out instance")
@@ -32,14 +34,14 @@ def run(args: argparse.Namespace) -> int:
 
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.core.errors import InputError
+    from toolwise.problems import evaluation_scene
 
-    if args.problem != "stick-tube":
-        raise InputError(
-            f"evaluate knows held-out instances of stick-tube only, not {args.problem}"
-        )
     if args.episodes < 1 or args.workers < 1:
         raise InputError("--episodes and --workers must be at least 1")
-    KnowledgeBase.load(args.knowledge)  # fail here, once, if it is bad
+    kb = KnowledgeBase.load(args.knowledge)  # fail here, once, if it is bad
+    if not any(a.problem == args.problem for a in kb.learned):
+        raise InputError(f"{args.knowledge}: nothing is learned for {args.problem} in it")
+    evaluation_scene(args.problem, args.seed, True)  # and here if it cannot be graded
     jobs = [
         (args.knowledge, args.problem, args.seed + k, (k + 1) % UNSOLVABLE_EVERY != 0)
         for k in range(args.episodes)
@@ -77,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(
             f"{len(solvable)} solvable instances: success rate {summary['success_rate']:.2f}\n"
-            f"{len(unsolvable)} with no suitable stick: correct 'no suitable tool' "
+            f"{len(unsolvable)} with no suitable tool: correct 'no suitable tool' "
             f"{summary['correct_no_tool_rate']:.2f}\n"
             f"mean wall time {summary['mean_wall_time_s']:.1f} s per instance"
         )
@@ -91,10 +93,10 @@ def episode(knowledge: str, problem: str, seed: int, solvable: bool) -> dict[str
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import SolveResult, solve
     from toolwise.core.errors import SimulationError
-    from toolwise.problems.stick_tube.truth import evaluation_scene
+    from toolwise.problems import evaluation_scene
 
     kb = KnowledgeBase.load(knowledge)
-    scene = evaluation_scene(seed, solvable)
+    scene = evaluation_scene(problem, seed, solvable)
     try:
         result = solve(kb, problem, seed, scene=scene)
     except SimulationError as exc:

@@ -144,8 +144,10 @@ def learn_into(
             video = str(out / "learned.mp4") if render and first else None
             say(f"solving a new instance ({seed}) with what was learned")
             result = solve(kb, args.problem, seed, video=video, progress=say)
-            if video:
+            if video and Path(video).is_file():
                 videos["learned"] = "learned.mp4"
+            elif video:
+                _note(summary, f"no video of instance {seed}: it was {result.answer} unattempted")
             first = False
             solved.append(result.to_json())
         kb.save(out / "knowledge.json")  # primitives of tools used while solving
@@ -246,9 +248,19 @@ def _report(out: Path, summary: dict[str, Any]) -> Path:
         pictures["primitives"] = ["primitives.png"]
     for name in ("demonstration", "learned"):
         if name in summary["videos"]:
-            frames = video_frames(out / summary["videos"][name], out, name)
+            try:
+                frames = video_frames(out / summary["videos"][name], out, name)
+            except Exception as exc:  # noqa: BLE001 - a broken video must not lose what was learned
+                _note(summary, f"no frames of {summary['videos'][name]}: {exc}")
+                continue
             pictures[name] = [f.name for f in frames]
     return write_report(out, summary, pictures)
+
+
+def _note(summary: dict[str, Any], text: str) -> None:
+    """Say what could not be made, on stderr and in the report; learning stands."""
+    print(f"toolwise learn: {text}", file=sys.stderr)
+    summary.setdefault("notes", []).append(text)
 
 
 def _print(summary: dict[str, Any]) -> None:

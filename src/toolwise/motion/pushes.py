@@ -27,7 +27,7 @@ def straight_travel(tool: ToolPrimitive) -> float:
     return max(tool.tool.dx, followed)
 
 
-SCALES = (1.0, 0.5, 0.25)  # of a tool primitive, tried in turn when the whole one collides
+SCALES = (1.0, 0.5, 0.25, 0.125)  # of a tool primitive, tried in turn when the whole one collides
 
 
 def scaled(d: Displacement, scale: float) -> Displacement:

@@ -75,6 +75,19 @@ def loaded_scene(problem: str, scene: SceneSpec, carrier: str) -> SceneSpec:
     return _scene_module(problem, "loaded")(scene, carrier)  # type: ignore[no-any-return]
 
 
+def evaluation_scene(problem: str, seed: int, solvable: bool) -> SceneSpec:
+    """A held-out instance of ``problem`` for grading, solvable or not by its ground truth.
+
+    For grading only (``toolwise evaluate``): the truth is never on the learning path.
+    """
+    get_problem(problem)
+    try:
+        truth = importlib.import_module(PROBLEMS[problem] + ".truth")
+    except ModuleNotFoundError:
+        raise InputError(f"the {problem} problem has no ground truth to grade with yet") from None
+    return truth.evaluation_scene(seed, solvable)  # type: ignore[no-any-return]
+
+
 def _scene_module(problem: str, function: str) -> Any:
     get_problem(problem)
     module = importlib.import_module(PROBLEMS[problem] + ".scene")

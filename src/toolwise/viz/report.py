@@ -15,6 +15,13 @@ from typing import Any
 # An experiment with no label was inconclusive; as generaliser.experiments.verdict
 # says, which viz may not import (it draws finished results only).
 _VERDICTS = {1: "worked", 0: "failed"}
+# How the tool is used, as core.usage.ToolUse's values read.
+_USES = {
+    "held": "the tool held, moving another object",
+    "moved": "the tool itself moved, pushed with the fingers",
+    "carries": "the tool carrying what the effects are about",
+    "support": "the robot getting there over the tool",
+}
 
 
 def write_report(
@@ -33,6 +40,9 @@ def write_report(
     lines += _experiments(summary, pictures)
     lines += _learned(summary, pictures)
     lines += _solving(summary, pictures)
+    if summary.get("notes"):
+        lines += ["## What could not be made", ""]
+        lines += [f"- {note}" for note in summary["notes"]] + [""]
     lines += ["## Timings", "", "| stage | wall time (s) |", "| --- | ---: |"]
     for key, value in summary["timings"].items():
         lines.append(f"| {key.removesuffix('_s').replace('_', ' ')} | {value:.1f} |")
@@ -102,19 +112,14 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
         "Each row is one attempt with other objects, on an instance the robot set up. "
         "*Split* is how evenly the hypotheses disagreed on it when it was chosen.",
         "",
-        "| # | tool: length, width (m), colour | tube: length, width (m) | outcome | reason "
+        "| # | behaviour | objects tried (sizes in m, angles in rad) | outcome | reason "
         "| split | picture |",
         "| ---: | --- | --- | --- | --- | ---: | --- |",
     ]
     for k, e in enumerate(summary["experiments"], 1):
-        attrs = e["attributes"]
-        tool: dict[str, Any] = attrs.get("stick") or next(iter(attrs.values()), {})
-        tube: dict[str, Any] = attrs.get("tube", {})
         picture = f"![]({e['frame']})" if e.get("frame") else ""
         lines.append(
-            f"| {k} | {tool.get('name', '')}: {tool.get('length', 0):.3f}, "
-            f"{tool.get('width', 0):.3f}, {tool.get('colour', '')} | "
-            f"{tube.get('name', '')}: {tube.get('length', 0):.3f}, {tube.get('width', 0):.3f} | "
+            f"| {k} | {e.get('behaviour', '')} | {_described(e['attributes'])} | "
             f"{_VERDICTS.get(e['label'], 'inconclusive')} | {e['reason']} | "
             f"{e.get('disagreement', 0):.2f} | {picture} |"
         )
@@ -129,6 +134,20 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
     return lines
 
 
+def _described(attributes: Mapping[str, Mapping[str, Any]]) -> str:
+    """Each object tried, by role: its name, then its attributes (``stick stick_a: length
+    0.62, width 0.04, red``)."""
+    parts = []
+    for role, about in attributes.items():
+        values = [
+            f"{key} {value:.3f}" if isinstance(value, float) else str(value)
+            for key, value in about.items()
+            if key != "name"
+        ]
+        parts.append(f"{role} {about.get('name', '')}: {', '.join(values)}")
+    return "; ".join(parts)
+
+
 def _learned(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
     lines = ["## What was learned", ""]
     actions = summary["novel_actions"]
@@ -139,6 +158,8 @@ def _learned(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) 
             "",
         ]
     for action in actions:
+        use = f" ({_USES[action['use']]})" if action.get("use") in _USES else ""
+        lines += [f"### `{action['name']}`{use}", ""]
         lines += ["The clause:", "", "```prolog", *[f"{c}." for c in action["clause"]], "```", ""]
         lines += [
             f"The new action, `{action['name']}`:",

@@ -38,6 +38,7 @@ RAMP_COLOURS = ("green", "blue", "orange", "purple", "brown")
 PLATFORM_X = 2.4
 PLATFORM_DEPTH = 1.2  # m, along x
 PLATFORM_SPAN = 4.4  # m, along y
+REWARD_BACK = 0.3  # m past the platform's middle, away from the ramps
 RAMP_X = (-1.4, 0.6)  # m: the range of ramp centres along x
 LANES = ((-1.5, -1.0), (-0.25, 0.25), (1.0, 1.5))  # m: ranges of ramp centres along y
 RAMP_YAW = 0.1  # rad either side of facing the platform
@@ -122,12 +123,16 @@ def _platform(name: str, height: float) -> ObjectSpec:
 
 
 def _placed(rng: np.random.Generator, platform: ObjectSpec, ramps: list[ObjectSpec]) -> SceneSpec:
-    """The platform with the reward somewhere on top, and each ramp in a lane of its own."""
+    """The platform with the reward somewhere on top, and each ramp in a lane of its own.
+
+    The reward lies toward the platform's far edge, out of the way of a robot
+    arriving up a ramp (which would knock it off).
+    """
     reward_y = round(float(rng.uniform(-1.2, 1.2)), 3)
     reward = ObjectSpec(
         "reward",
         Kind.BOX,
-        PLATFORM_X,
+        PLATFORM_X + REWARD_BACK,
         reward_y,
         0.06,
         0.06,
