@@ -25,11 +25,11 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
-from toolwise.agent.trials import Setting, Trials, demonstrated_example
+from toolwise.agent.trials import Setting, Trials, demonstrated_example, prior_examples
 from toolwise.core.errors import InputError
 from toolwise.core.logic import Const
 from toolwise.core.usage import ToolUse
-from toolwise.generaliser.examples import ExampleSet
+from toolwise.generaliser.examples import Example, ExampleSet
 from toolwise.generaliser.experiments import Campaign, ExperimentConfig, Record, experiment
 from toolwise.generaliser.ilp import ILPConfig, Theory, learn, most_general
 from toolwise.generaliser.model import Behaviour, action_name, learned_actions
@@ -81,9 +81,17 @@ class Part:
     step: Step
     setting: Setting
     primitives: tuple[ToolPrimitive, ...] = ()
+    trials: Trials | None = None
     campaign: Campaign | None = None
+    later: list[Example] = field(default_factory=list)  # from later behaviours' trials
     theory: Theory | None = None
     actions: list[LearnedAction] = field(default_factory=list)
+
+    @property
+    def examples(self) -> list[Example]:
+        """Every example of the behaviour: its own experiments', then the later ones'."""
+        own = list(self.campaign.examples) if self.campaign is not None else []
+        return own + self.later
 
 
 @dataclass
@@ -117,7 +125,9 @@ class Agent:
 
         The demonstration's novel behaviours are learned in order, each with
         its share of the experiment budget, and a trial of a later one first
-        does the earlier ones with the same objects.
+        does the earlier ones with the same objects. What those did is an
+        example of them too, so an earlier behaviour takes half its share,
+        and is generalised again at the end with every example it has.
         """
         config = config or LearnConfig()
         timings: dict[str, float] = {}
@@ -140,16 +150,31 @@ class Agent:
             with _timed(timings, "learn_manipulation"):
                 part.primitives = self.learn_manipulation(setting)
             share = left // (len(steps) - k)
+            if k + 1 < len(steps):  # later trials redo it
+                share = max(1, share // 2)
             with _timed(timings, "experiment"):
-                part.campaign = self.experiment(setting, replace(config, max_experiments=share))
+                part.trials = self.trials(setting, config)
+                part.campaign = self.experiment(part.trials, replace(config, max_experiments=share))
             left -= len(part.campaign.records)
-            with _timed(timings, "generalise"):
-                self.progress(f"generalising what made {step.name} work")
-                part.theory = self.generalise(part.campaign, config)
-            with _timed(timings, "incorporate"):
-                part.actions = self.incorporate(lesson, part)
+            self._generalise_and_incorporate(lesson, part, config)
             prior = (*prior, setting)
+        for k, part in enumerate(lesson.parts[:-1]):
+            part.later = [
+                example
+                for later in lesson.parts[k + 1 :]
+                if later.trials is not None and later.campaign is not None
+                for example in prior_examples(later.trials, later.campaign.records, k)
+            ]
+            if part.later:
+                self._generalise_and_incorporate(lesson, part, config)
         return lesson
+
+    def _generalise_and_incorporate(self, lesson: Lesson, part: Part, config: LearnConfig) -> None:
+        with _timed(lesson.timings, "generalise"):
+            self.progress(f"generalising what made {part.step.name} work")
+            part.theory = self.generalise(part.examples, config)
+        with _timed(lesson.timings, "incorporate"):
+            part.actions = self.incorporate(lesson, part)
 
     def observe(self, watch: Watch) -> tuple[Demonstration, SceneSpec]:
         """Watch the rival: the trace of what it did, and the scene it did it in."""
@@ -230,12 +255,12 @@ class Agent:
         )
         return primitives
 
-    def experiment(self, setting: Setting, config: LearnConfig) -> Campaign:
-        """Try other tools (and objects) on instances of its own, chosen to be informative."""
+    def trials(self, setting: Setting, config: LearnConfig) -> Trials:
+        """The robot's own trials of a behaviour: the objects at hand, and fresh instances."""
         pool_seed = config.seed if config.pool_seed is None else config.pool_seed
         # Each behaviour's trials have instances of their own.
         offset = 1_000 * len(setting.prior)
-        trials = Trials(
+        return Trials(
             setting,
             experiment_pool(setting.problem, pool_seed),
             lambda objects, seed: experiment_scene(setting.problem, objects, seed),
@@ -243,6 +268,10 @@ class Agent:
             seed=10_000 + 100 * config.seed + offset,
             frames=config.frames,
         )
+
+    def experiment(self, trials: Trials, config: LearnConfig) -> Campaign:
+        """Try other tools (and objects) on instances of its own, chosen to be informative."""
+        setting = trials.setting
         budget = default_budget(1) if config.max_experiments is None else config.max_experiments
         chosen = ExperimentConfig(config.strategy, budget, seed=config.seed, ilp=config.ilp)
         done = [0]
@@ -265,9 +294,9 @@ class Agent:
             on_record=report,
         )
 
-    def generalise(self, campaign: Campaign, config: LearnConfig) -> Theory:
+    def generalise(self, examples_seen: list[Example], config: LearnConfig) -> Theory:
         """Learn what made the tool work from every example (Generaliser)."""
-        examples = ExampleSet(TARGET, tuple(campaign.examples))
+        examples = ExampleSet(TARGET, tuple(examples_seen))
         if examples.positives and not examples.negatives:
             return most_general(examples)  # every trial worked: any such objects will do
         return learn(examples, config.ilp)
@@ -290,7 +319,7 @@ class Agent:
         models = learned_actions(name, behaviour, theory)
         params = {n: p.var.name for (n, _), p in zip(objects, models[0].parameters, strict=True)}
         actions = []
-        examples = ExampleSet(TARGET, tuple(campaign.examples))
+        examples = ExampleSet(TARGET, tuple(part.examples))
         for model in models:
             action = LearnedAction(
                 model,

@@ -37,7 +37,7 @@ from toolwise.core.usage import ToolUse
 from toolwise.executor.behaviours import Context
 from toolwise.executor.calibration import default_primitives
 from toolwise.generaliser.examples import Example, Fact
-from toolwise.generaliser.experiments import Candidate, Outcome
+from toolwise.generaliser.experiments import Candidate, Outcome, Record
 from toolwise.manipulation.attempt import AttemptResult, attempt
 from toolwise.manipulation.crossing import attempt_cross
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
@@ -206,12 +206,16 @@ class Trials:
         scene = self.make_scene(chosen, seed)
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
+        # What each earlier behaviour did on the way: an example of its own.
+        earlier: list[int | None] = []
         try:
             for before in self.setting.prior:
                 done = use_setting(ctx, self.primitives, before, seed)
+                earlier.append(int(done.success) if done.used_tool else None)
                 if not done.success:
                     reason = f"inconclusive: could not first {_said(before)}: {done.reason}"
-                    return Outcome(None, reason, {"seed": seed, "sim_time_s": sim.time})
+                    said = {"seed": seed, "sim_time_s": sim.time, "prior_labels": earlier}
+                    return Outcome(None, reason, said)
             result = use_setting(ctx, self.primitives, self.setting, seed)
         except SimulationError as exc:
             return Outcome(None, f"inconclusive: the simulation diverged: {exc}", {"seed": seed})
@@ -219,6 +223,7 @@ class Trials:
         reason = result.reason if result.used_tool else f"inconclusive: {result.reason}"
         details: dict[str, Any] = {
             "seed": seed,
+            "prior_labels": earlier,
             "replans": result.replans,
             "sim_time_s": sim.time,
             "wall_time_s": result.wall_time_s,
@@ -226,6 +231,27 @@ class Trials:
         if self.frames is not None:
             details["frame"] = _picture(sim, self.frames / f"{candidate.id}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details)
+
+
+def prior_examples(trials: Trials, records: Sequence[Record], k: int) -> list[Example]:
+    """Examples of the ``k``-th earlier behaviour from what the trials of a later one did first.
+
+    A later behaviour's trial first does the earlier ones with its own
+    objects; each that was done (or failed with the tool in use) is an
+    example of that behaviour, described by its own objects.
+    """
+    before = trials.setting.prior[k]
+    varied = varied_attributes(trials.pool)
+    out = []
+    for record in records:
+        labels = record.outcome.details.get("prior_labels") or []
+        if k >= len(labels) or labels[k] is None:
+            continue
+        chosen = trials.by_id[record.candidate.id]
+        objects = {n: spec for n, spec in chosen.items() if n in before.roles}
+        ident = f"{record.candidate.id}_{k + 1}"
+        out.append(Example(ident, labels[k], facts_of(ident, objects, before.roles, varied)))
+    return out
 
 
 def use_tool(

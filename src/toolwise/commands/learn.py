@@ -165,6 +165,7 @@ def _part_json(part: Any) -> dict[str, Any]:
         "tool": part.setting.tool,
         "object": part.setting.obj,
         "n_experiments": len(part.campaign.records) if part.campaign else 0,
+        "n_examples": len(part.examples),
         "clause": [str(c.clause) for c in part.theory.clauses] if part.theory else [],
         "actions": [a.model.name for a in part.actions],
     }

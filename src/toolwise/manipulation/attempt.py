@@ -51,6 +51,7 @@ OBJECT_DRIFT_M = 0.04  # m off the planned object pose
 SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to grasp it
 MAX_REPLANS = 10  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
+UNMOVED_M = 0.02  # m: an object pushed less than this was never got at
 FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet
 # The open fingers as a tool: they reach FINGER_REACH ahead of the lift and
 # span the gap between them (a square of that size, for the discs that cover it).
@@ -116,6 +117,7 @@ def attempt(
         primitives = learn_tool_primitives(trials)
     result.primitives = primitives
     state = averaged(ctx.robot)
+    began = pose_of(state, obj)
     reached = object_region(ctx.scene, state, obj, effects)
     # A held tool's object is left with room to spare, to be picked up; a pushed
     # one (a ramp against a platform) is where it must be as soon as it is there.
@@ -173,7 +175,11 @@ def attempt(
     # Reverse straight back, drawing the tool out of wherever it went; then judge
     # by where the object is: the effects hold, even if short of the margin, or not.
     back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
-    result.success = reached(pose_of(averaged(ctx.robot), obj))
+    ended = pose_of(averaged(ctx.robot), obj)
+    result.success = reached(ended)
+    if pushing and not result.success and math.dist(began[:2], ended[:2]) < UNMOVED_M:
+        # Pushed with the fingers, the tool is in use only once it moves.
+        result.used_tool = False
     if result.success:
         result.reason = ""
     elif not result.reason:

@@ -23,9 +23,10 @@ from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.robot import FINGER_REACH, GRIPPER_X
 from toolwise.world.scene import SceneSpec
 
-MIN_WIDTH = 0.45  # m: both wheels must stay on the ramp
-MAX_SLOPE = math.radians(24.0)  # the steepest the robot climbs (world/robot.py)
-MAX_DROP = 0.05  # m the ramp may stand higher than the platform
+MIN_WIDTH = 0.38  # m: both wheels must stay on the ramp
+MAX_SLOPE = math.radians(26.0)  # the steepest the robot climbs (world/robot.py)
+MAX_STEP = 0.02  # m the ramp may stand lower than the platform
+MAX_DROP = 0.1  # m the ramp may stand higher than the platform
 FRONT = GRIPPER_X + FINGER_REACH  # m ahead of the robot's origin: the finger tips
 PUSH_SPEED = 0.12  # m/s
 MAX_PUSH_TURN = 0.15  # rad/s: turning harder while pushing, the ramp slips off
@@ -44,7 +45,7 @@ def suitable_ramp(scene: SceneSpec, platform: ObjectSpec) -> ObjectSpec | None:
         for r in scene.of_kind(Kind.RAMP)
         if r.width >= MIN_WIDTH
         and r.slope <= MAX_SLOPE
-        and platform.height <= r.height <= platform.height + MAX_DROP
+        and platform.height - MAX_STEP <= r.height <= platform.height + MAX_DROP
         and clear_push(scene, r, platform) is not None
     ]
     return min(fits, key=lambda r: (clear_push(scene, r, platform) or 0.0, r.name), default=None)

@@ -43,8 +43,8 @@ RAMP_X = (-1.4, 0.6)  # m: the range of ramp centres along x
 LANES = ((-1.5, -1.0), (-0.25, 0.25), (1.0, 1.5))  # m: ranges of ramp centres along y
 RAMP_YAW = 0.1  # rad either side of facing the platform
 HEIGHTS = (0.12, 0.2)  # m: the platform's
-RISE = (-0.02, 0.06)  # m: a ramp's height above the platform's, in an instance
-WIDTHS = (0.4, 0.75)  # m
+RISE = (-0.06, 0.06)  # m: a ramp's height above the platform's, in an instance
+WIDTHS = (0.37, 0.75)  # m: all wide enough for the wheels (0.355 m, truth.py)
 LENGTHS = (0.35, 1.0)  # m
 
 
@@ -83,7 +83,7 @@ def experiment_pool(
         _platform(f"platform_{chr(97 + i)}", height)
         for i, (height,) in enumerate(spread(rng, [HEIGHTS], n_platforms))
     ]
-    sizes = spread(rng, [(0.06, 0.28), LENGTHS, (0.3, 0.75)], n_ramps)
+    sizes = spread(rng, [(0.06, 0.28), LENGTHS, WIDTHS], n_ramps)
     ramps = [
         ObjectSpec(
             f"ramp_{chr(97 + i)}",

@@ -2,13 +2,18 @@
 
 Nothing on the learning path imports this. A ramp is usable when the robot
 can climb it onto the platform once it stands against it: wide enough for
-both wheels, no steeper than the robot climbs, and at least as high as the
-platform, less the few millimetres a wheel rolls up. These are the limits
-the rival is written with (:mod:`.rival`) and the climbing limit measured
-in ``tests/world/test_robot.py``; a ramp higher than the platform was
-measured to do (the robot drops onto it: 0.14 m higher, in the
-experiments of ``toolwise learn ramp``). Issue "Precise concepts" replaces
-these with the boundary that ``toolwise bench boundary ramp`` measures.
+both wheels, no steeper than the robot climbs, and no lower than the
+platform by more than a wheel rolls up. The limits are what the robot's own
+push and climb (:func:`toolwise.agent.trials.use_tool`) were measured to do
+on experiment scenes, three runs a point, with a platform 0.16 m high:
+
+* width: 0.34 m failed 3 of 3, 0.355 m worked 1 of 3, 0.37 m and more 3 of 3;
+* height: 0.125 and 0.13 m failed 3 of 3, 0.135 m and more worked 3 of 3 (a
+  ramp 0.2 m higher than the platform still works: the robot drops onto it);
+* slope: 26 degrees worked 3 of 3, 28 degrees 1 of 3.
+
+Issue "Precise concepts" turns this measurement into ``toolwise bench
+boundary ramp``, with its uncertainty band.
 """
 
 from __future__ import annotations
@@ -20,9 +25,9 @@ from toolwise.problems.ramp.scene import make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
-MIN_WIDTH_M = 0.45  # both wheels on the ramp
-MAX_SLOPE_RAD = math.radians(24.0)  # the steepest the robot climbs every time
-STEP_UP_M = 0.005  # m a ramp may stand below the platform: a wheel rolls up that
+MIN_WIDTH_M = 0.355  # both wheels on the ramp
+MAX_SLOPE_RAD = math.radians(27.0)  # the steepest the robot climbs
+STEP_UP_M = 0.03  # m a ramp may stand below the platform: a wheel rolls up that
 
 
 def usable(ramp: ObjectSpec, platform: ObjectSpec) -> bool:
