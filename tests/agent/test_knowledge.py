@@ -1,12 +1,14 @@
 """The knowledge base: versioned, atomic, validated, incremental."""
 
 import json
+from dataclasses import replace
 
 import pytest
 
 from tests.generaliser.test_model import STICK_BEHAVIOUR
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.core.errors import KnowledgeError
+from toolwise.core.usage import ToolUse
 from toolwise.generaliser.ilp import learn
 from toolwise.generaliser.model import learned_actions
 from toolwise.problems import apriori_domain
@@ -66,6 +68,7 @@ def test_a_second_problem_adds_to_the_same_knowledge(tmp_path, kb):
         (lambda d: d["learned_actions"][0].update(tool_parameter="X"), "no parameter"),
         (lambda d: d.update(concepts=[{"action": "a"}]), "do not check out"),
         (lambda d: d["domains"].update({"stick-tube": "(define"}), "do not check out"),
+        (lambda d: d["learned_actions"][0].update(use="thrown"), "use 'thrown' is none of"),
     ],
 )
 def test_corrupt_or_foreign_files_are_clear_errors(tmp_path, kb, mutate, message):
@@ -75,6 +78,18 @@ def test_corrupt_or_foreign_files_are_clear_errors(tmp_path, kb, mutate, message
     path.write_text(json.dumps(data))
     with pytest.raises(KnowledgeError, match=message):
         KnowledgeBase.load(path)
+
+
+def test_how_the_tool_is_used_is_kept_and_old_files_mean_held(tmp_path, kb):
+    (action,) = kb.learned
+    assert kb.to_json()["learned_actions"][0]["use"] == "held"
+    moved = KnowledgeBase(kb.apriori, [replace(action, use=ToolUse.MOVED)], kb.concepts)
+    moved.save(tmp_path / "k.json")
+    assert KnowledgeBase.load(tmp_path / "k.json").learned[0].use is ToolUse.MOVED
+    old = kb.to_json()
+    del old["learned_actions"][0]["use"]  # written before there was another way
+    (tmp_path / "old.json").write_text(json.dumps(old))
+    assert KnowledgeBase.load(tmp_path / "old.json").learned[0].use is ToolUse.HELD
 
 
 def test_not_json_and_missing_files(tmp_path):

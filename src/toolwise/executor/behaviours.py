@@ -91,6 +91,10 @@ class Outcome:
     retries: int = 0
 
 
+ON_TOP_BACK_M = 0.3  # m behind a grasp pose on a platform, where the robot turns
+ON_TOP_EDGE_M = 0.25  # m a pose on a platform keeps from its edge: the chassis' half length
+
+
 # -- goto --------------------------------------------------------------------
 
 
@@ -288,8 +292,9 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     (sticks lying flat, which the robot can push or drive over) are in the way of.
     ``first`` starts at a later choice: after a grasp that did not hold, another.
     """
-    if _standing_on(ctx) is not None:
-        return _approach_on_top(ctx, obj)
+    standing = _standing_on(ctx)
+    if standing is not None:
+        return _approach_on_top(ctx, obj, standing, first)
     reasons = []
     state = ctx.robot.observe()
     full = workspace(ctx.scene, state)
@@ -365,27 +370,43 @@ def _standing_on(ctx: Context) -> str | None:
     return None
 
 
-def _approach_on_top(ctx: Context, obj: str) -> Outcome:
+def _approach_on_top(ctx: Context, obj: str, platform: str, first: int = 0) -> Outcome:
     """Reach a grasp pose of ``obj`` on the platform the robot stands on.
 
-    Up there the free-floor planner does not apply; the grasp pose that needs
-    the least turning is reached with the feedback controller alone, slowly,
-    so that the robot does not drive off the edge.
+    Up there the free-floor planner does not apply; the feedback controller
+    alone takes the robot, slowly, so that it does not drive off the edge,
+    to a pre-grasp pose ``ON_TOP_BACK_M`` behind a grasp pose (far enough
+    that turning there does not sweep the object away), then straight in.
+    Of the grasp poses whose way in stays on the platform, the one that
+    needs the least turning comes first; ``first`` starts at a later one.
     """
     robot = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    top = ctx.scene.object(platform)
 
     def turning(g: Pose) -> float:  # from facing the object to facing it from this side
         return abs(wrap(g[2] - math.atan2(g[1] - robot[1], g[0] - robot[0])))
 
-    grasp = min(grasp_poses(ctx, obj), key=turning)
-    back = (
-        grasp[0] - 0.15 * math.cos(grasp[2]),
-        grasp[1] - 0.15 * math.sin(grasp[2]),
-        grasp[2],
-    )
+    def back_of(g: Pose) -> Pose:
+        return (
+            g[0] - ON_TOP_BACK_M * math.cos(g[2]),
+            g[1] - ON_TOP_BACK_M * math.sin(g[2]),
+            g[2],
+        )
+
+    def on_top(p: Pose) -> bool:
+        c, s = math.cos(top.yaw), math.sin(top.yaw)
+        dx, dy = p[0] - top.x, p[1] - top.y
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        margin = ON_TOP_EDGE_M
+        return abs(lx) <= top.length / 2 - margin and abs(ly) <= top.width / 2 - margin
+
+    poses = sorted(grasp_poses(ctx, obj), key=turning)
+    ways = [g for g in poses if on_top(back_of(g))] or poses
+    grasp = ways[first % len(ways)]
+    back = back_of(grasp)
     far = math.dist(robot[:2], back[:2]) / 0.1 + 8.0
     steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=far)
-    arrived, _ = steer_to(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
+    arrived, _ = drive_in(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
     return Outcome(arrived, "" if arrived else f"cannot reach {obj} on the platform")
 
 

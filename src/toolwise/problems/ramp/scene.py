@@ -22,6 +22,7 @@ of every height, length and width around platforms of several heights.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import replace
 
@@ -46,6 +47,7 @@ HEIGHTS = (0.12, 0.2)  # m: the platform's
 RISE = (-0.06, 0.06)  # m: a ramp's height above the platform's, in an instance
 WIDTHS = (0.37, 0.75)  # m: all wide enough for the wheels (0.355 m, truth.py)
 LENGTHS = (0.35, 1.0)  # m
+POOL_SLOPES = (math.radians(6.0), math.radians(36.0))  # of the ramps at hand
 
 
 def make_scene(seed: int = 0, n_ramps: int = 3) -> SceneSpec:
@@ -74,28 +76,29 @@ def experiment_pool(
     """Objects at hand for the robot's own experiments: ramps and platforms of varied sizes.
 
     Ramps vary in height (from well below the lowest platform to well above
-    the highest), length and width, spread jointly
-    (:func:`toolwise.problems.sampling.spread`), so their slopes vary too;
-    platforms vary in height.
+    the highest), slope (from gentle to steeper than any robot of this size
+    climbs) and width, spread jointly
+    (:func:`toolwise.problems.sampling.spread`); a ramp's length follows
+    from its height and slope. Platforms vary in height.
     """
     rng = np.random.default_rng(seed)
     platforms = [
         _platform(f"platform_{chr(97 + i)}", height)
         for i, (height,) in enumerate(spread(rng, [HEIGHTS], n_platforms))
     ]
-    sizes = spread(rng, [(0.06, 0.28), LENGTHS, WIDTHS], n_ramps)
+    sizes = spread(rng, [(0.06, 0.28), POOL_SLOPES, WIDTHS], n_ramps)
     ramps = [
         ObjectSpec(
             f"ramp_{chr(97 + i)}",
             Kind.RAMP,
             0.0,
             0.0,
-            length=length,
+            length=round(min(max(height / math.tan(slope), 0.25), 1.2), 3),
             width=width,
             height=height,
             colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
         )
-        for i, (height, length, width) in enumerate(sizes)
+        for i, (height, slope, width) in enumerate(sizes)
     ]
     return {"platform": platforms, "ramp": ramps}
 
