@@ -155,3 +155,44 @@ def test_nothing_on_the_learning_path_imports_a_rival_or_the_ground_truth():
                 if package != "agent":
                     # Only the agent sets up scenes of the problems, as the world it acts in.
                     assert not module.startswith("toolwise.problems"), where
+
+
+# The boxes that must work for any problem: a branch on a problem's name or an
+# object's kind would tie them to one (DESIGN.md section 9).
+GENERAL = ("agent", "generaliser", "observer")
+
+
+def _code_strings_and_kinds(path: Path) -> tuple[set[str], int]:
+    """The string literals of a module that are not docstrings, and its uses of ``Kind``."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    docstrings = {
+        id(node.body[0].value)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef)
+        and node.body
+        and isinstance(node.body[0], ast.Expr)
+        and isinstance(node.body[0].value, ast.Constant)
+    }
+    strings = {
+        node.value
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant)
+        and isinstance(node.value, str)
+        and id(node) not in docstrings
+    }
+    kinds = sum(isinstance(n, ast.Name) and n.id == "Kind" for n in ast.walk(tree))
+    return strings, kinds
+
+
+@pytest.mark.parametrize("package", GENERAL)
+def test_the_general_boxes_never_name_a_problem_or_an_object_kind(package):
+    from toolwise.problems import PROBLEMS
+    from toolwise.world.objects import Kind
+
+    names = set(PROBLEMS) | {k.value for k in Kind} | {p.replace("-", "_") for p in PROBLEMS}
+    for path in (PACKAGE / package).rglob("*.py"):
+        strings, kinds = _code_strings_and_kinds(path)
+        where = path.relative_to(PACKAGE)
+        assert not kinds, f"{where} uses Kind"
+        named = strings & names
+        assert not named, f"{where} names {sorted(named)}"

@@ -27,7 +27,12 @@ import numpy as np
 
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
 from toolwise.agent.trials import use_tool
-from toolwise.core.errors import KnowledgeError, PlanningFailure, PlanningTimeout
+from toolwise.core.errors import (
+    KnowledgeError,
+    PlanningFailure,
+    PlanningTimeout,
+    SimulationError,
+)
 from toolwise.core.logic import (
     Comparison,
     CompOp,
@@ -177,7 +182,11 @@ def solve(
                 on_frame,
                 behaviours,
             )
-            report = executor.run()
+            try:
+                report = executor.run()
+            except SimulationError as exc:
+                result.reason = f"{choice}: the simulation diverged: {exc}"
+                break
             result.plan = report.plan
             result.executed += report.executed
             result.repairs += report.repairs

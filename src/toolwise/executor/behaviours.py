@@ -32,12 +32,12 @@ from toolwise.executor.drive import (
     steer_to,
 )
 from toolwise.executor.models import DROP_MODEL, GOTO_MODEL, PICKUP_MODEL
+from toolwise.executor.platforms import approach_on_top, standing_on
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import escape_route, uniform_sampler
 from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
-from toolwise.perception.predicates import PREDICATES, View
 from toolwise.strips.model import ActionModel
 from toolwise.world.interface import RobotInterface
 from toolwise.world.objects import Kind
@@ -89,10 +89,6 @@ class Outcome:
     reason: str = ""
     replans: int = 0
     retries: int = 0
-
-
-ON_TOP_BACK_M = 0.3  # m behind a grasp pose on a platform, where the robot turns
-ON_TOP_EDGE_M = 0.25  # m a pose on a platform keeps from its edge: the chassis' half length
 
 
 # -- goto --------------------------------------------------------------------
@@ -247,7 +243,7 @@ def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
     of the ramp domain; the robot must then be standing on it too.
     """
     spec = ctx.scene.object(obj)
-    if support is not None and _standing_on(ctx) != support:
+    if support is not None and standing_on(ctx.robot.observe(), ctx.scene) != support:
         return Outcome(False, f"the robot is not on {support}")
     if spec.kind not in GRASPABLE:
         return Outcome(False, f"cannot grasp {obj}: a {spec.kind.value} does not fit the gripper")
@@ -271,7 +267,9 @@ def pickup(ctx: Context, obj: str, support: str | None = None) -> Outcome:
             ctx.robot.advance(0.6)
             return Outcome(True, replans=replans, retries=attempt)
         ctx.robot.set_gripper(closed=False)
-        if _standing_on(ctx) is None:  # up on a platform, backing blindly may go over the edge
+        if (
+            standing_on(ctx.robot.observe(), ctx.scene) is None
+        ):  # up on a platform, backing blindly may go over the edge
             _back_off(ctx)
     return Outcome(
         False,
@@ -292,9 +290,11 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     (sticks lying flat, which the robot can push or drive over) are in the way of.
     ``first`` starts at a later choice: after a grasp that did not hold, another.
     """
-    standing = _standing_on(ctx)
+    standing = standing_on(ctx.robot.observe(), ctx.scene)
     if standing is not None:
-        return _approach_on_top(ctx, obj, standing, first)
+        grasps = grasp_poses(ctx, obj)
+        arrived = approach_on_top(ctx.robot, ctx.scene, standing, grasps, first)
+        return Outcome(arrived, "" if arrived else f"cannot reach {obj} on the platform")
     reasons = []
     state = ctx.robot.observe()
     full = workspace(ctx.scene, state)
@@ -359,55 +359,6 @@ def _one_each(choices: list[Choice]) -> list[Choice]:
             seen.add(c[0])
             out.append(c)
     return out
-
-
-def _standing_on(ctx: Context) -> str | None:
-    """Return the platform the robot stands on, if any: where ``on(robot, P)`` holds."""
-    view = View(ctx.scene, ctx.robot.observe())
-    for platform in ctx.scene.of_kind(Kind.PLATFORM):
-        if PREDICATES["on"].holds(view, ctx.scene.robot.name, platform.name):
-            return platform.name
-    return None
-
-
-def _approach_on_top(ctx: Context, obj: str, platform: str, first: int = 0) -> Outcome:
-    """Reach a grasp pose of ``obj`` on the platform the robot stands on.
-
-    Up there the free-floor planner does not apply; the feedback controller
-    alone takes the robot, slowly, so that it does not drive off the edge,
-    to a pre-grasp pose ``ON_TOP_BACK_M`` behind a grasp pose (far enough
-    that turning there does not sweep the object away), then straight in.
-    Of the grasp poses whose way in stays on the platform, the one that
-    needs the least turning comes first; ``first`` starts at a later one.
-    """
-    robot = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    top = ctx.scene.object(platform)
-
-    def turning(g: Pose) -> float:  # from facing the object to facing it from this side
-        return abs(wrap(g[2] - math.atan2(g[1] - robot[1], g[0] - robot[0])))
-
-    def back_of(g: Pose) -> Pose:
-        return (
-            g[0] - ON_TOP_BACK_M * math.cos(g[2]),
-            g[1] - ON_TOP_BACK_M * math.sin(g[2]),
-            g[2],
-        )
-
-    def on_top(p: Pose) -> bool:
-        c, s = math.cos(top.yaw), math.sin(top.yaw)
-        dx, dy = p[0] - top.x, p[1] - top.y
-        lx, ly = c * dx + s * dy, -s * dx + c * dy
-        margin = ON_TOP_EDGE_M
-        return abs(lx) <= top.length / 2 - margin and abs(ly) <= top.width / 2 - margin
-
-    poses = sorted(grasp_poses(ctx, obj), key=turning)
-    ways = [g for g in poses if on_top(back_of(g))] or poses
-    grasp = ways[first % len(ways)]
-    back = back_of(grasp)
-    far = math.dist(robot[:2], back[:2]) / 0.1 + 8.0
-    steer_to(ctx.robot, back, tolerance_m=0.015, tolerance_rad=0.03, timeout_s=far)
-    arrived, _ = drive_in(ctx.robot, grasp, tolerance_m=0.01, tolerance_rad=0.04, timeout_s=8.0)
-    return Outcome(arrived, "" if arrived else f"cannot reach {obj} on the platform")
 
 
 def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> bool:
