@@ -18,7 +18,7 @@ from toolwise.core.errors import InputError, ToolwiseError
 
 # command -> module in toolwise.commands with add_arguments(parser) and run(args) -> int
 COMMANDS: dict[str, tuple[str, str]] = {
-    "demo": ("demo", "show what toolwise can do on the stick-and-tube problem"),
+    "demo": ("demo", "show what toolwise can do, on the stick and tube or another problem"),
     "plan": ("plan", "plan with a PDDL domain and problem"),
     "execute": ("execute", "plan with the a-priori actions and carry the plan out"),
     "demonstrate": ("demonstrate", "watch the rival solve an instance and record the trace"),

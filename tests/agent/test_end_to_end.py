@@ -86,3 +86,49 @@ def test_a_corrupt_knowledge_file_is_a_one_line_error(tmp_path):
     assert done.returncode == 2
     assert "not a toolwise knowledge file" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+@pytest.fixture(scope="module")
+def ramp_learned(learned, tmp_path_factory):
+    """The ramp learned on top of what the stick and tube taught, in one knowledge file."""
+    stick_out, _ = learned
+    out = tmp_path_factory.mktemp("ramp")
+    done = toolwise(
+        "learn", "ramp", "--seed", "0", "--knowledge", str(stick_out / "knowledge.json"),
+        "--out", str(out), "--no-video", "--json",
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    return out, json.loads(done.stdout)
+
+
+@pytest.mark.slow
+def test_learn_ramp_learns_the_push_and_the_climb(ramp_learned):
+    out, summary = ramp_learned
+    push, climb = summary["novel_actions"]
+    # How each tool was used comes from the explanation, not from the ramp's kind.
+    assert (push["use"], climb["use"]) == ("moved", "support")
+    assert push["effects"] == ["against(Ramp,Platform)"]
+    assert climb["effects"] == ["on(robot,Platform)"]
+    # The climb needs the ramp against the platform, and a ramp high enough for it.
+    assert "against(Ramp,Platform)" in climb["precondition"]
+    assert any("height(Ramp)" in c and "height(Platform)" in c for c in climb["precondition"])
+    assert summary["n_experiments"] <= 12
+    (solved,) = summary["solved"]
+    assert solved["answer"] == "solved"
+    assert solved["plan"][-1] == "pickup(reward,platform1)"
+    assert any(step.startswith("ramp_to_on_platform(") for step in solved["executed"])
+
+
+@pytest.mark.slow
+def test_one_knowledge_file_solves_both_problems(ramp_learned, learned, tmp_path):
+    out, _ = ramp_learned
+    knowledge = json.loads((out / "knowledge.json").read_text())
+    assert {a["problem"] for a in knowledge["learned_actions"]} == {"stick-tube", "ramp"}
+    done, result = solve_scene(out, tmp_path, tube=0.45, stick=0.95)
+    assert done.returncode == 0, result["reason"]
+    done = toolwise(
+        "solve", "ramp", "--seed", "2", "--knowledge", str(out / "knowledge.json"), "--json"
+    )
+    result = json.loads(done.stdout)
+    assert done.returncode == 0, result["reason"]
+    assert result["plan"][0].startswith("ramp_to_against_platform(")

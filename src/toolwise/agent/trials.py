@@ -229,7 +229,9 @@ class Trials:
             "wall_time_s": result.wall_time_s,
         }
         if self.frames is not None:
-            details["frame"] = _picture(sim, self.frames / f"{candidate.id}.png")
+            # Each behaviour's trials are pictured apart: they share candidate ids.
+            behaviour = len(self.setting.prior) + 1
+            details["frame"] = _picture(sim, self.frames / f"b{behaviour}_{candidate.id}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details)
 
 

@@ -1,10 +1,12 @@
-"""``toolwise demo``: the whole pipeline on the stick and tube, in a few minutes.
+"""``toolwise demo [PROBLEM]``: the whole pipeline on one problem, in a few minutes.
 
-First the gap: with its a-priori actions the robot cannot get the reward out
-of the tube, and the planner says why. Then ``toolwise learn stick-tube``
-with its defaults (watch the rival, explain, learn the tool's primitives,
+First the gap: with its a-priori actions the robot cannot reach the goal of
+the demonstration's instance (the reward in the tube, or up on the
+platform), and the planner says why. Then ``toolwise learn PROBLEM`` with
+its defaults (watch the rival, explain, learn the tool's primitives,
 experiment, generalise, incorporate), and three new instances solved with
-the learned action. It prints a short summary and where the report is.
+the learned actions. It prints a short summary and where the report is.
+The stick and tube is the default; ``toolwise demo ramp`` shows the ramp.
 """
 
 from __future__ import annotations
@@ -16,7 +18,14 @@ SOLVE_SEEDS = (101, 102, 103)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--out", default="toolwise-demo", metavar="DIR", help="report folder")
+    parser.add_argument(
+        "problem", nargs="?", default="stick-tube", help="a built-in problem (default %(default)s)"
+    )
+    parser.add_argument(
+        "--out",
+        metavar="DIR",
+        help="report folder (default toolwise-demo, or toolwise-demo-PROBLEM)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="the demonstration's instance")
     parser.add_argument("--no-video", action="store_true", help="do not render videos")
     parser.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
@@ -25,30 +34,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from toolwise.commands.learn import learn_into
-    from toolwise.core.errors import PlanningFailure
-    from toolwise.planning.base import Budget, get_planner
-    from toolwise.problems import stick_tube
 
-    domain = stick_tube.apriori_domain()
-    problem = stick_tube.default_problem(domain)
-    try:
-        get_planner("auto").solve(problem, Budget(time_s=30))
-        gap = "a plan exists with the a-priori actions"
-    except PlanningFailure as exc:
-        gap = str(exc.info.get("reason", exc))
+    gap = apriori_gap(args.problem, args.seed)
     if not (args.json or args.quiet):
-        print("toolwise demo: the stick-and-tube problem (Brown & Sammut 2007)\n")
-        print("With its a-priori actions (pickup, drop) the robot has no plan to get the reward:")
+        print(f"toolwise demo: the {args.problem} problem (Brown & Sammut 2007)\n")
+        print("With its a-priori actions the robot has no plan to reach the goal:")
         for part in gap.split("; "):
             print(f"  - {part}")
         print("\nIt watches a rival do it, and learns.\n", flush=True)
     learn_args = argparse.Namespace(
-        problem="stick-tube",
+        problem=args.problem,
         seed=args.seed,
-        out=args.out,
+        out=args.out
+        or ("toolwise-demo" if args.problem == "stick-tube" else f"toolwise-demo-{args.problem}"),
         noise=0.0,
         experiments="informative",
-        max_experiments=10,
+        max_experiments=None,
         knowledge=None,
         no_video=args.no_video,
         json=args.json,
@@ -59,11 +60,14 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary))
         return 0 if summary["novel_actions"] else 1
-    novel = next(s for s in summary["explanation"] if s["kind"] == "novel")
-    print(f"\nNovel behaviour seen: {novel['name']}, effects {', '.join(novel['effects'])}")
+    for novel in (s for s in summary["explanation"] if s["kind"] == "novel"):
+        print(
+            f"\nNovel behaviour seen: {novel['name']}, effects {', '.join(novel['effects'])} "
+            f"(tool use: {novel['use']})"
+        )
     print(f"{len(summary['primitives'])} tool primitives, {summary['n_experiments']} experiments")
     for action in summary["novel_actions"]:
-        print(f"\nLearned clause:  {action['clause'][0]}")
+        print(f"\nLearned clause for {action['name']}:  {action['clause'][0]}")
         print(f"\n{action['pddl']}")
     if not summary["novel_actions"]:
         print("Nothing was learned.")
@@ -73,3 +77,23 @@ def run(args: argparse.Namespace) -> int:
         print(f"new instance {s['seed']}: {s['answer']} with {tool}")
     print(f"\nIt took {summary['timings']['total_s']:.0f} s. The report: {summary['report']}")
     return 0
+
+
+def apriori_gap(problem: str, seed: int) -> str:
+    """Why the a-priori actions alone reach no goal on the demonstration's instance."""
+    from toolwise.core.errors import PlanningFailure
+    from toolwise.executor.tasks import task_for
+    from toolwise.perception.abstract import abstract_state
+    from toolwise.planning.base import Budget, get_planner
+    from toolwise.problems import apriori_domain, get_problem, make_scene
+    from toolwise.world.sim import Simulator
+
+    scene = make_scene(problem, seed)
+    state = abstract_state(scene, Simulator(scene).observe())
+    goal = ", ".join(get_problem(problem).goal(scene))
+    task = task_for(scene, apriori_domain(problem), goal, state)
+    try:
+        get_planner("auto").solve(task, Budget(time_s=30))
+    except PlanningFailure as exc:
+        return str(exc.info.get("reason", exc))
+    return "a plan exists with the a-priori actions"

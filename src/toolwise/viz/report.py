@@ -69,12 +69,15 @@ def _demonstration(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[s
     lines = ["## The demonstration and its explanation", ""]
     lines += _video(summary, pictures, "demonstration", "The rival, on video", "the rival")
     lines += ["The robot explained what it saw with its own actions:", ""]
-    lines += ["| from (s) | to (s) | step | effects | tool |", "| ---: | ---: | --- | --- | --- |"]
+    lines += [
+        "| from (s) | to (s) | step | effects | tool | how it was used |",
+        "| ---: | ---: | --- | --- | --- | --- |",
+    ]
     for step in summary["explanation"]:
         effects = ", ".join(step.get("effects", [])) or ""
         lines.append(
             f"| {step['t_start']:.1f} | {step['t_end']:.1f} | `{step['name']}` | {effects} | "
-            f"{step.get('tool') or ''} |"
+            f"{step.get('tool') or ''} | {_USES.get(step.get('use') or '', '')} |"
         )
     lines += ["", "The novel behaviour's effects are what the tool must achieve.", ""]
     return lines
