@@ -52,7 +52,7 @@ def test_attempt_refuses_a_tool_that_is_not_there_or_not_a_stick():
     code, _, err = attempt("--seed", "8", "--tool", "nosuch")
     assert code == 2 and "no such object" in err
     code, _, err = attempt("--seed", "8", "--tool", "tube1")
-    assert code == 2 and "only a stick" in err
+    assert code == 2 and "a tube does not fit the gripper" in err
 
 
 @pytest.mark.slow

@@ -115,4 +115,4 @@ def test_a_tray_with_no_rim_fails_with_the_reason():
 
 def test_a_stick_is_not_a_tray():
     code, _, err = attempt("--seed", "2", "--tool", "item1")
-    assert code == 2 and "try a tray" in err
+    assert code == 2 and "carried the load on" in err and "of its kind" in err

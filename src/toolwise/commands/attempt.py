@@ -7,10 +7,12 @@ are about. The robot picks up the tool, learns its primitives on the object
 where the effects hold, and runs it closed loop.
 
 How the tool is used follows from what the rival did with the demonstrated
-one: a stick pushes the object; a tool that was itself moved (a ramp) is
-pushed with the fingers; a tray carries what the effects are about, so the
-attempt starts with the loads on the tray, as putting them there (a-priori
-pickups and drops) would leave them.
+one, as the explanation says (never from the object's kind), through the
+agent's one dispatch (:func:`toolwise.agent.trials.use_tool`): a held tool
+pushes the object; a tool that was itself moved (a ramp) is pushed with the
+fingers; a tool driven over is crossed. A tool that carries what the
+effects are about (a tray) is attempted with the loads already on it, as
+putting them there (a-priori pickups and drops) would leave them.
 """
 
 from __future__ import annotations
@@ -44,11 +46,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from toolwise.agent.trials import use_tool
     from toolwise.core.errors import InputError
-    from toolwise.manipulation.attempt import attempt
-    from toolwise.manipulation.knowledge import load_primitives, save_primitives
+    from toolwise.core.usage import ToolUse
+    from toolwise.executor.behaviours import GRASPABLE
+    from toolwise.manipulation.knowledge import load_primitives, save_primitives, with_primitives
     from toolwise.problems import make_scene
-    from toolwise.world.objects import Kind
 
     def say(text: str) -> None:
         if not (args.quiet or args.json):
@@ -61,45 +64,51 @@ def run(args: argparse.Namespace) -> int:
     say("explaining the rival's demonstration ...")
     novel = _novel_behaviour(args)
     tool_spec = scene.object(args.tool)
-    if kinds.get(novel["tool"]) is Kind.TRAY:
-        # A tray carries what rides on it (even when the effects name the tray too).
-        if tool_spec.kind is not Kind.TRAY:
-            raise InputError(
-                f"--tool {args.tool}: the rival carried the load on a tray; try a tray"
-            )
+    demonstrated = novel["tool"]
+    use = novel["use"]
+    if use is None:
+        raise InputError(f"cannot tell how the rival used {demonstrated}")
+    # The tool tried stands in for the demonstrated one: of the same kind
+    # when the tool was itself moved, carried, or driven over.
+    if use is not ToolUse.HELD and tool_spec.kind is not kinds.get(demonstrated):
+        did = {ToolUse.MOVED: "moved", ToolUse.CARRIES: "carried the load on"}
+        raise InputError(
+            f"--tool {args.tool}: the rival {did.get(use, 'drove over')} {demonstrated}; "
+            "try an object of its kind"
+        )
+    if use is ToolUse.CARRIES:
         # Effects said of the demonstrated tray itself are said of this one.
-        return _carry(args, scene, _renamed(novel, novel["tool"], args.tool), say)
-    if novel["tool"] in novel["arguments"]:
-        # The demonstrated tool was itself moved (a ramp pushed against the
-        # platform): the robot moves the tool tried in its place with its fingers.
-        if tool_spec.kind is not kinds.get(novel["tool"]):
-            raise InputError(
-                f"--tool {args.tool}: the rival moved {novel['tool']} itself; "
-                f"try an object of its kind"
-            )
+        return _carry(args, scene, _renamed(novel, demonstrated, args.tool), say)
+    about = [a for a in novel["arguments"] if a in kinds and a not in (args.tool, demonstrated)]
+    if use is ToolUse.MOVED:
         obj = args.tool
-        novel = _renamed(novel, novel["tool"], args.tool)
+        novel = _renamed(novel, demonstrated, args.tool)
+    elif use is ToolUse.SUPPORT:
+        if not about:
+            raise InputError("the novel behaviour names no object to get to over the tool")
+        obj = about[0]
+        novel = _renamed(novel, demonstrated, args.tool)
     else:
-        if tool_spec.kind is not Kind.STICK:
-            raise InputError(f"--tool {args.tool}: only a stick can be held as a tool so far")
+        if tool_spec.kind not in GRASPABLE:
+            raise InputError(
+                f"--tool {args.tool}: a {tool_spec.kind.value} does not fit the gripper"
+            )
         # The object is what the effects are about (the demonstration's tool is not).
-        about = [
-            a for a in novel["arguments"] if a in kinds and a not in (args.tool, novel["tool"])
-        ]
         targets = [a for a in about if kinds[a].movable]
         if not targets:
             raise InputError("the novel behaviour moves no object this tool could push")
         obj = targets[0]
-    primitives = None
-    if args.knowledge:
-        primitives = load_primitives(args.knowledge, tool_spec, scene.object(obj))
+    known = None
+    if args.knowledge and use is not ToolUse.SUPPORT:
+        known = load_primitives(args.knowledge, tool_spec, scene.object(obj))
+    entries = with_primitives([], tool_spec, scene.object(obj), known) if known else []
     say(f"trying {args.tool} on {obj} for {', '.join(novel['effects'])} ...")
     result, sim_time = _simulated(
         args,
         scene,
-        lambda ctx: attempt(ctx, args.tool, obj, novel["literals"], primitives, seed=args.seed),
+        lambda ctx: use_tool(ctx, entries, use, args.tool, obj, novel["literals"], args.seed),
     )
-    if args.knowledge and primitives is None and result.primitives:
+    if args.knowledge and known is None and result.primitives:
         save_primitives(args.knowledge, tool_spec, scene.object(obj), result.primitives)
     return _report(args, novel, result, sim_time, obj=obj)
 
@@ -240,4 +249,5 @@ def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
         "literals": step.effects,
         "arguments": arguments,
         "tool": step.tool,
+        "use": step.use,
     }

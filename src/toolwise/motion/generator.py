@@ -178,10 +178,15 @@ def plan_tool_motion(
         reached: list[int] = []
         for index in frontier:
             node = search.nodes[index]
+            # A line-up counts if its push, whole or cut short (the last few
+            # centimetres to a platform), takes the object toward a target.
             lineups = [
                 lu
                 for lu in _lineups(search, node.obj, object_half, held, tools, with_tool)
-                if targets.towards(node.obj, scaled_apply(lu.tool, node.obj, 1.0, lu.contact[2]))
+                if any(
+                    targets.towards(node.obj, scaled_apply(lu.tool, node.obj, k, lu.contact[2]))
+                    for k in SCALES
+                )
             ]
             # Nearest first (to 0.3 m); among those, the simplest tool primitive.
             rank = {t.name: i for i, t in enumerate(tools)}
