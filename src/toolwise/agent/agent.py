@@ -209,9 +209,14 @@ class Agent:
             raise InputError(
                 f"the novel behaviour {step.name}: cannot tell how {step.tool} was used"
             )
-        roles = {
-            name: demo.objects.get(name, scene.object(name).kind.value) for name in step.objects
-        }
+        rooms = {r.name for r in scene.rooms}
+
+        def role(name: str) -> str:  # the type the demonstration gives it
+            if name in demo.objects:
+                return demo.objects[name]
+            return "room" if name in rooms else scene.object(name).kind.value
+
+        roles = {name: role(name) for name in step.objects}
         about = [
             str(a.value)
             for lit in step.effects

@@ -1,4 +1,4 @@
-"""``toolwise learn PROBLEM``: watch the rival once, and learn a new tool action.
+"""``toolwise learn PROBLEM``: watch the rival once, and learn a new action per novel behaviour.
 
 Writes into ``--out``: ``knowledge.json`` (load it with ``solve``),
 ``domain.pddl`` (the a-priori actions and the learned one), ``report.md``
@@ -17,8 +17,16 @@ from typing import Any
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("problem", help="a built-in problem (stick-tube)")
-    parser.add_argument("--seed", type=int, default=0, help="the demonstration's instance")
+    parser.add_argument("problem", help="a built-in problem (stick-tube, ramp)")
+    parser.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="the demonstration's instance (default 0). On some instances the rival finds no "
+        "tool that will do, or fails with the one it takes (about one in eight for the "
+        "stick and tube, one in four for the ramp): learn then stops, exits 1 and says so; "
+        "try another",
+    )
     parser.add_argument("--out", default="learned", metavar="DIR", help="folder to write into")
     parser.add_argument(
         "--noise", type=float, default=0.0, metavar="SIGMA", help="observation noise, metres"
