@@ -15,9 +15,12 @@ what the sizes are for.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import replace
 
 import numpy as np
+
+from toolwise.world.objects import Kind, ObjectSpec
 
 DESIGNS = 64  # Latin hypercubes drawn; the most spread one is kept
 
@@ -44,6 +47,15 @@ def spread(
     high = np.asarray([r[1] for r in ranges])
     points = low + (high - low) * best
     return [tuple(round(float(v), digits) for v in row) for row in points]
+
+
+def named(objects: Mapping[str, ObjectSpec], kind: Kind) -> list[ObjectSpec]:
+    """The objects of ``kind`` among ``objects``, each under the name it is keyed by.
+
+    An experiment scene takes the objects at hand under the names they had in
+    the demonstration, so that the behaviour's effects still name them.
+    """
+    return [replace(o, name=n) for n, o in objects.items() if o.kind is kind]
 
 
 def _least_gap(unit: np.ndarray) -> float:

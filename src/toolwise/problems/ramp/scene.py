@@ -29,7 +29,7 @@ from dataclasses import replace
 import numpy as np
 
 from toolwise.core.errors import InputError
-from toolwise.problems.sampling import spread
+from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -111,8 +111,8 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
     platform and the ramps to use.
     """
     rng = np.random.default_rng(seed)
-    platforms = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.PLATFORM]
-    ramps = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.RAMP]
+    platforms = named(objects, Kind.PLATFORM)
+    ramps = named(objects, Kind.RAMP)
     if len(platforms) != 1 or not ramps or len(ramps) > len(LANES):
         raise InputError(f"a ramp experiment needs one platform and 1 to {len(LANES)} ramps")
     (platform,) = platforms

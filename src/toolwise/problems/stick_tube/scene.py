@@ -13,7 +13,7 @@ from dataclasses import replace
 import numpy as np
 
 from toolwise.core.errors import InputError
-from toolwise.problems.sampling import spread
+from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import COLOURS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -62,8 +62,8 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
     tube and the stick to use.
     """
     rng = np.random.default_rng(seed)
-    tubes = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.TUBE]
-    sticks = [replace(o, name=n) for n, o in objects.items() if o.kind is Kind.STICK]
+    tubes = named(objects, Kind.TUBE)
+    sticks = named(objects, Kind.STICK)
     if len(tubes) != 1 or not sticks:
         raise InputError("a stick-tube experiment needs one tube and at least one stick")
     (tube,) = tubes
