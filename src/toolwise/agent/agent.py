@@ -126,8 +126,8 @@ class Agent:
         The demonstration's novel behaviours are learned in order, each with
         its share of the experiment budget, and a trial of a later one first
         does the earlier ones with the same objects. What those did is an
-        example of them too, so an earlier behaviour takes half its share,
-        and is generalised again at the end with every example it has.
+        example of them too, so an earlier behaviour takes a third of its
+        share, and is generalised again at the end with every example it has.
         """
         config = config or LearnConfig()
         timings: dict[str, float] = {}
@@ -150,8 +150,8 @@ class Agent:
             with _timed(timings, "learn_manipulation"):
                 part.primitives = self.learn_manipulation(setting)
             share = left // (len(steps) - k)
-            if k + 1 < len(steps):  # later trials redo it
-                share = max(1, share // 2)
+            if k + 1 < len(steps):  # every later trial redoes it: an example of it too
+                share = max(1, share // 3)
             with _timed(timings, "experiment"):
                 part.trials = self.trials(setting, config)
                 part.campaign = self.experiment(part.trials, replace(config, max_experiments=share))
