@@ -25,7 +25,13 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
-from toolwise.agent.trials import Setting, Trials, demonstrated_example, prior_examples
+from toolwise.agent.trials import (
+    Setting,
+    Trials,
+    demonstrated_example,
+    prior_examples,
+    worked_on,
+)
 from toolwise.core.errors import InputError
 from toolwise.core.logic import Const
 from toolwise.core.usage import ToolUse
@@ -198,10 +204,7 @@ class Agent:
     ) -> Setting:
         """The behaviour's objects in their roles, its tool, how it was used and on what.
 
-        The object the tool works on is, by the use: the tool itself when it
-        is what moved; a movable object the effects are about when the tool
-        was held to move it; else the first object the effects are about
-        (where the robot got to over the tool, or what the tool carried).
+        The object the tool works on is chosen by :func:`worked_on`.
         """
         if step.tool is None:
             raise InputError(f"the novel behaviour {step.name} used no tool")
@@ -223,18 +226,10 @@ class Agent:
             for a in lit.atom.args
             if isinstance(a, Const) and str(a.value) in roles and str(a.value) != step.tool
         ]
-        if step.use is ToolUse.MOVED:
-            obj = step.tool
-        elif step.use is ToolUse.HELD:
-            movable = [m for m in about if scene.object(m).kind.movable]
-            if not movable:
-                raise InputError(
-                    f"the novel behaviour {step.name} moves nothing the tool could push"
-                )
-            obj = movable[0]
-        elif about:
-            obj = about[0]
-        else:
+        obj = worked_on(step.use, step.tool, about, lambda m: scene.object(m).kind.movable)
+        if obj is None and step.use is ToolUse.HELD:
+            raise InputError(f"the novel behaviour {step.name} moves nothing the tool could push")
+        if obj is None:
             raise InputError(f"the novel behaviour {step.name} is about no object but its tool")
         return Setting(problem, scene, roles, step.tool, obj, step.effects, step.use, prior)
 
@@ -283,7 +278,7 @@ class Agent:
 
         def report(record: Record) -> None:
             done[0] += 1
-            tool = record.candidate.about.get(setting.roles[setting.tool], {}).get("name", "?")
+            tool = setting.tool_tried(record.candidate) or "?"
             outcome = record.outcome
             said = "worked" if outcome.label == 1 else f"{outcome.verdict} ({outcome.reason})"
             self.progress(

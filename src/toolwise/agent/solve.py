@@ -131,14 +131,19 @@ def solve(
     goal = parse_conditions(", ".join(get_problem(problem).goal(scene)), source="goal")
     sim = Simulator(scene, SimConfig(seed=seed))
     objects = scene_objects(scene, domain)
-    state = observed_state(domain, objects, abstract_state(scene, sim.observe()))
-    tools = judge_all(learned, domain, objects, state)
+
+    def task(among: tuple[tuple[str, str], ...], name: object) -> Problem:
+        """The task from what is observed now, with the objects ``among``."""
+        now = observed_state(domain, among, abstract_state(scene, sim.observe()))
+        return Problem(f"{scene.name}-{name}", domain, among, now, goal)
+
+    whole = task(objects, seed)
+    tools = judge_all(learned, domain, objects, whole.init)
     result = SolveResult(False, "failed", "", seed, tools)
-    task = Problem(f"{scene.name}-{seed}", domain, objects, state, goal)
     try:
         # The planner chooses: a plan exists only with a tool the learned
         # preconditions accept.
-        plan = get_planner("auto").solve(task, PLAN_BUDGET)
+        plan = get_planner("auto").solve(whole, PLAN_BUDGET)
     except (PlanningFailure, PlanningTimeout) as exc:
         result.answer = "no suitable tool"
         result.reason = f"no plan reaches the goal ({exc}): " + "; ".join(
@@ -170,11 +175,10 @@ def solve(
             # the others of its type are left out of the task executed.
             others = {t.tool for t in tools if t.tool != choice and types[t.tool] == types[choice]}
             chosen = tuple(o for o in objects if o[0] not in others)
-            now = observed_state(domain, chosen, abstract_state(scene, sim.observe()))
             executor = Executor(
                 sim,
                 scene,
-                Problem(f"{scene.name}-{choice}", domain, chosen, now, goal),
+                task(chosen, choice),
                 default_primitives(),
                 rng,
                 ExecutorConfig(max_repairs=MAX_REPAIRS),
@@ -197,11 +201,8 @@ def solve(
             result.reason = f"{choice}: {report.reason}"
             put_down.add(choice)
             rest = tuple(o for o in objects if o[0] not in put_down)
-            now = observed_state(domain, rest, abstract_state(scene, sim.observe()))
             try:
-                plan = get_planner("auto").solve(
-                    Problem(f"{scene.name}-{seed}", domain, rest, now, goal), PLAN_BUDGET
-                )
+                plan = get_planner("auto").solve(task(rest, seed), PLAN_BUDGET)
             except (PlanningFailure, PlanningTimeout):
                 break
     result.sim_time_s = sim.time
@@ -253,7 +254,7 @@ def judge_all(
     for action in learned:
         for judged in judge_tools(action, domain, objects, state):
             before = merged.get(judged.tool)
-            if before is None or before.satisfies and not judged.satisfies:
+            if before is None or (before.satisfies and not judged.satisfies):
                 merged[judged.tool] = judged
             elif before.satisfies:
                 before.margin = min(before.margin, judged.margin)

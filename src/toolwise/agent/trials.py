@@ -72,6 +72,27 @@ class Setting:
     use: ToolUse = ToolUse.HELD
     prior: tuple[Setting, ...] = ()
 
+    def tool_tried(self, candidate: Candidate) -> str | None:
+        """The name of the object a candidate tries in the tool's role."""
+        name = candidate.about.get(self.roles[self.tool], {}).get("name")
+        return None if name is None else str(name)
+
+
+def worked_on(
+    use: ToolUse, tool: str, about: Sequence[str], movable: Callable[[str], bool]
+) -> str | None:
+    """The object a tool used that way works on, of the objects the effects are about.
+
+    The tool itself when it is what moved; a movable object when the tool was
+    held to move it; else the first (where the robot got to over the tool,
+    or what the tool carried). None when there is no such object.
+    """
+    if use is ToolUse.MOVED:
+        return tool
+    if use is ToolUse.HELD:
+        return next((a for a in about if movable(a)), None)
+    return about[0] if about else None
+
 
 def facts_of(
     ident: str,

@@ -46,7 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from toolwise.agent.trials import use_tool
+    from toolwise.agent.trials import use_tool, worked_on
     from toolwise.core.errors import InputError
     from toolwise.core.usage import ToolUse
     from toolwise.executor.behaviours import GRASPABLE
@@ -79,25 +79,18 @@ def run(args: argparse.Namespace) -> int:
     if use is ToolUse.CARRIES:
         # Effects said of the demonstrated tray itself are said of this one.
         return _carry(args, scene, _renamed(novel, demonstrated, args.tool), say)
+    if use is ToolUse.HELD and tool_spec.kind not in GRASPABLE:
+        raise InputError(f"--tool {args.tool}: a {tool_spec.kind.value} does not fit the gripper")
+    # The object is what the effects are about (the demonstration's tool is not),
+    # or the tool itself when it was what moved.
     about = [a for a in novel["arguments"] if a in kinds and a not in (args.tool, demonstrated)]
-    if use is ToolUse.MOVED:
-        obj = args.tool
+    obj = worked_on(use, args.tool, about, lambda a: kinds[a].movable)
+    if obj is None and use is ToolUse.HELD:
+        raise InputError("the novel behaviour moves no object this tool could push")
+    if obj is None:
+        raise InputError("the novel behaviour names no object to get to over the tool")
+    if use is not ToolUse.HELD:
         novel = _renamed(novel, demonstrated, args.tool)
-    elif use is ToolUse.SUPPORT:
-        if not about:
-            raise InputError("the novel behaviour names no object to get to over the tool")
-        obj = about[0]
-        novel = _renamed(novel, demonstrated, args.tool)
-    else:
-        if tool_spec.kind not in GRASPABLE:
-            raise InputError(
-                f"--tool {args.tool}: a {tool_spec.kind.value} does not fit the gripper"
-            )
-        # The object is what the effects are about (the demonstration's tool is not).
-        targets = [a for a in about if kinds[a].movable]
-        if not targets:
-            raise InputError("the novel behaviour moves no object this tool could push")
-        obj = targets[0]
     known = None
     if args.knowledge and use is not ToolUse.SUPPORT:
         known = load_primitives(args.knowledge, tool_spec, scene.object(obj))

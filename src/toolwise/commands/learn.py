@@ -155,7 +155,7 @@ def learn_into(
             if video and Path(video).is_file():
                 videos["learned"] = "learned.mp4"
             elif video:
-                _note(summary, f"no video of instance {seed}: it was {result.answer} unattempted")
+                _note(summary, f"no video of instance {seed}: not attempted ({result.answer})")
             first = False
             solved.append(result.to_json())
         kb.save(out / "knowledge.json")  # primitives of tools used while solving
@@ -187,7 +187,7 @@ def _experiments(part: Any) -> list[dict[str, Any]]:
     return [
         {
             "behaviour": part.step.name,
-            "tool": r.candidate.about.get(setting.roles[setting.tool], {}).get("name"),
+            "tool": setting.tool_tried(r.candidate),
             "attributes": r.candidate.about,
             "label": r.outcome.label,
             "reason": r.outcome.reason,
