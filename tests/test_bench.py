@@ -128,3 +128,15 @@ def test_experiments_benchmark_compares_with_random_choice():
     assert ("stick-tube", "random") in strategies and ("tray", "informative") in strategies
     assert set(report["experiments_ratio_to_random"]) == {"stick-tube", "ramp", "tray"}
     assert "informative needs" in render_table(report)
+
+
+def test_ground_benchmark_compares_operators_and_time_with_pyperplan():
+    from toolwise.bench.ground import render_table as ground_table
+    from toolwise.bench.ground import run_benchmark as run_ground
+
+    report = run_ground(sizes=(5, 6), repeats=1)
+    for row in report["rows"]:
+        assert row["toolwise_operators"] == row["pyperplan_operators"] > 0
+        assert row["toolwise_s"] > 0 and row["pyperplan_s"] > 0
+    assert report["target"] == {"size": 8, "max_s": 5.0, "met": False}  # no 8 x 8 grid ran
+    assert "pyperplan" in ground_table(report)

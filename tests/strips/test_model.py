@@ -67,3 +67,37 @@ def test_rename_keeps_models_apart():
     assert renamed.parameters[0].var == Var("Obj_3")
     assert renamed.quantified[0].var == Var("Tube_3")
     assert renamed.add == (Atom("holding", (Const("robot"), Var("Obj_3"))),)
+
+
+def _plain_enumeration(problem):
+    """Every binding by type, tested as it grows: the reference the fast grounding must equal."""
+    from toolwise.core.logic import Substitution
+    from toolwise.strips.grounding import _ActionGrounder
+
+    domain = problem.domain
+    static = frozenset(s.name for s in domain.predicates) - domain.fluent_predicates()
+    out = []
+    for model in domain.actions:
+        grounder = _ActionGrounder(model, problem.init, problem.objects_of_type(), static)
+        out += [grounder.build(t) for t, failed in grounder._extend(Substitution(), 0, False)]
+    return out
+
+
+@pytest.mark.parametrize("n", [4, 5, 6])
+def test_grounding_through_static_facts_equals_plain_enumeration(n):
+    from toolwise.bench.ground import GRID_DOMAIN, grid_problem
+    from toolwise.strips.grounding import ground
+    from toolwise.strips.pddl_read import read_domain, read_problem
+
+    problem = read_problem(grid_problem(n), read_domain(GRID_DOMAIN))
+    fast = ground(problem).actions
+    assert list(fast) == _plain_enumeration(problem)  # the same actions, in the same order
+    assert len(fast) >= 2 * (n - 2) ** 2  # every inside cell can be stepped from
+
+
+def test_grounding_keeps_static_tests_and_constants(learned):
+    from tests.conftest import sticks_problem
+    from toolwise.strips.grounding import ground
+
+    problem = sticks_problem(learned, {"s1": (0.3, 0.04), "s2": (0.7, 0.05), "s3": (0.8, 0.15)})
+    assert list(ground(problem).actions) == _plain_enumeration(problem)

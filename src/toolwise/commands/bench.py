@@ -8,9 +8,21 @@ import json
 import sys
 from typing import Any
 
+from toolwise.commands import flags
 from toolwise.core.errors import InputError
 
-BENCHMARKS = ("plan", "sim", "rrt", "executor", "attempt", "ramp", "tray", "ilp", "experiments")
+BENCHMARKS = (
+    "plan",
+    "ground",
+    "sim",
+    "rrt",
+    "executor",
+    "attempt",
+    "ramp",
+    "tray",
+    "ilp",
+    "experiments",
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -18,7 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     parser.add_argument(
         "--repeats",
-        type=int,
+        type=flags.count(1, 1000),
         default=10,
         metavar="K",
         help="whole-process runs per peer and task (default: %(default)s)",
@@ -27,8 +39,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.repeats < 1:
-        raise InputError(f"--repeats must be at least 1, not {args.repeats}")
     names = BENCHMARKS if args.name == "all" else (args.name,)
     reports: dict[str, Any] = {}
     for name in names:
@@ -59,6 +69,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "tray": 32,
         "ilp": 9,
         "experiments": 6,
+        "ground": 4,
     }.get(name, 3)
     report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
     if not args.json:

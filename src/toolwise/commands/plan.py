@@ -6,6 +6,7 @@ import argparse
 import sys
 import time
 
+from toolwise.commands import flags
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.planning.base import DEFAULT_PLANNER, PLANNERS, Budget, get_planner
 from toolwise.strips.pddl_read import load_domain, load_problem
@@ -22,14 +23,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--timeout",
-        type=float,
+        type=flags.real(0.0, 1e6, above=True),
         default=60.0,
         metavar="S",
         help="give up after S seconds of planning (default: %(default)s)",
     )
     parser.add_argument(
         "--max-nodes",
-        type=int,
+        type=flags.count(1),
         default=1_000_000,
         metavar="N",
         help="give up after N search nodes (default: %(default)s)",
@@ -39,16 +40,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     started = time.perf_counter()
-    domain = load_domain(args.domain)
-    problem = load_problem(args.problem, domain)
-    budget = Budget(time_s=args.timeout, max_nodes=args.max_nodes)
+    parse_s = 0.0
     planner = get_planner(args.planner)
-    parse_s = time.perf_counter() - started
     if args.json:
         import json  # only when asked for: it is start-up time otherwise
+    _alarm(args.timeout)  # --timeout covers reading and grounding, not only the search
     try:
-        plan = planner.solve(problem, budget)
+        domain = load_domain(args.domain)
+        problem = load_problem(args.problem, domain)
+        parse_s = time.perf_counter() - started
+        left = max(1e-3, args.timeout - parse_s)
+        plan = planner.solve(problem, Budget(time_s=left, max_nodes=args.max_nodes))
     except (PlanningFailure, PlanningTimeout) as exc:
+        _alarm(0)
         if args.json:
             outcome = "no-plan" if isinstance(exc, PlanningFailure) else "timeout"
             print(
@@ -65,6 +69,8 @@ def run(args: argparse.Namespace) -> int:
             )
         print(f"toolwise plan: {exc}", file=sys.stderr)
         return 1
+    finally:
+        _alarm(0)
     if args.json:
         print(
             json.dumps(
@@ -82,3 +88,16 @@ def run(args: argparse.Namespace) -> int:
         for step in plan.text():
             print(step)
     return 0
+
+
+def _alarm(seconds: float) -> None:
+    """Raise :class:`PlanningTimeout` wherever the command is once ``seconds`` have
+    passed (0 cancels)."""
+    import signal
+
+    def expire(signum: int, frame: object) -> None:
+        raise PlanningTimeout(f"gave up after the --timeout of {seconds:g} s")
+
+    if hasattr(signal, "setitimer"):
+        signal.signal(signal.SIGALRM, expire)
+        signal.setitimer(signal.ITIMER_REAL, seconds)

@@ -61,10 +61,11 @@ class Domain:
         checker.check_types()
         for action in self.actions:
             checker.check_action(action)
-        names = [a.name for a in self.actions]
-        for name in names:
-            if names.count(name) > 1:
-                raise DomainError(f"domain {self.name}: action {name} is defined twice")
+        seen: set[str] = set()
+        for action in self.actions:
+            if action.name in seen:
+                raise DomainError(f"domain {self.name}: action {action.name} is defined twice")
+            seen.add(action.name)
 
     def parent_of(self) -> dict[str, str]:
         """Return the type tree as a child -> parent dict."""

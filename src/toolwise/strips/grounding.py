@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from typing import Any
 
 from toolwise.core.logic import (
     Atom,
@@ -139,7 +140,99 @@ class _ActionGrounder:
             self.tests[last].append(cond)
 
     def bindings(self, *, record: bool) -> Iterator[tuple[Substitution, Condition | None]]:
-        yield from self._extend(Substitution(), 0, record)
+        if record:
+            yield from self._extend(Substitution(), 0, record)
+            return
+        # The fast way, when no failed binding need be told: bind through the
+        # static facts, then put the bindings in the order the plain
+        # enumeration gives, so that plans do not depend on the method.
+        position = [
+            {obj: k for k, obj in enumerate(self.typed.get(p.type, ()))}
+            for p in self.model.parameters
+        ]
+        params = [p.var for p in self.model.parameters]
+
+        def order(theta: Substitution) -> list[int]:
+            return [position[i][str(theta[v].value)] for i, v in enumerate(params)]  # type: ignore[union-attr]
+
+        for theta in sorted(self._joined(), key=order):
+            yield theta, None
+
+    def _joined(self) -> Iterator[Substitution]:
+        """Every binding that passes the static tests, bound through the static facts first.
+
+        A parameter that a positive static literal names takes its values from
+        the facts of that literal's predicate, not from every object of its
+        type; only the parameters no such literal names are enumerated by type.
+        """
+        quantified = {p.var for p in self.model.quantified}
+        joins = [
+            c.atom
+            for c in self.model.precondition
+            if isinstance(c, Literal)
+            and c.positive
+            and c.atom.predicate in self.static
+            and not c.atom.variables() & quantified
+        ]
+        tests = [c for level in self.tests for c in level]
+        needs = [c.variables() - quantified for c in tests]
+        facts: dict[str, list[tuple[Any, ...]]] = {}
+        for atom in self.init.atoms:
+            facts.setdefault(atom.predicate, []).append(tuple(a.value for a in atom.args))  # type: ignore[union-attr]
+        types = {p.var: set(self.typed.get(p.type, ())) for p in self.model.parameters}
+
+        def passes(
+            theta: Substitution, bound: frozenset[Var], before: frozenset[Var] | None
+        ) -> bool:
+            """The tests that the variables just bound (``bound`` less ``before``) decide."""
+            return all(
+                self._holds(c, theta)
+                for c, need in zip(tests, needs, strict=True)
+                if need <= bound and (before is None or not need <= before)
+            )
+
+        def extend(
+            theta: Substitution, bound: frozenset[Var], todo: list[Atom]
+        ) -> Iterator[Substitution]:
+            if todo:
+                atom, rest = todo[0], todo[1:]
+                for row in facts.get(atom.predicate, ()):
+                    new = theta
+                    ok = True
+                    for arg, value in zip(atom.args, row, strict=True):
+                        if isinstance(arg, Var):
+                            have = new.get(arg)
+                            if have is None:
+                                if value not in types.get(arg, ()):
+                                    ok = False
+                                    break
+                                new = new.bind(arg, Const(value))
+                            elif have.value != value:  # type: ignore[union-attr]
+                                ok = False
+                                break
+                        elif arg.value != value:
+                            ok = False
+                            break
+                    if not ok:
+                        continue
+                    now = bound | atom.variables()
+                    if passes(new, now, bound):
+                        yield from extend(new, now, rest)
+                return
+            free = [p for p in self.model.parameters if p.var not in bound]
+            if not free:
+                yield theta
+                return
+            param = free[0]
+            now = bound | {param.var}
+            for obj in self.typed.get(param.type, ()):
+                new = theta.bind(param.var, Const(obj))
+                if passes(new, now, bound):
+                    yield from extend(new, now, [])
+
+        empty: frozenset[Var] = frozenset()
+        if passes(Substitution(), empty, None):
+            yield from extend(Substitution(), empty, joins)
 
     def _extend(
         self, theta: Substitution, depth: int, record: bool
