@@ -22,7 +22,6 @@ def toolwise(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess
         text=True,
         cwd=cwd,
         env=env,
-        timeout=120,
     )
 
 

@@ -12,6 +12,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from toolwise import __version__
 from toolwise.core.errors import InputError, ToolwiseError
@@ -34,13 +35,20 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line on stderr, exit 2, like every other."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def build_parser() -> _Parser:
+    parser = _Parser(
         prog="toolwise",
         description="A simulated robot that learns to use objects as tools.",
     )
     parser.add_argument("--version", action="version", version=f"toolwise {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, (module, help_text) in COMMANDS.items():
         cmd = sub.add_parser(name, help=help_text, description=help_text)
         _command_module(module).add_arguments(cmd)
@@ -59,7 +67,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args_list and args_list[0] in COMMANDS:
         name = args_list[0]
         module = _command_module(COMMANDS[name][0])
-        parser = argparse.ArgumentParser(prog=f"toolwise {name}", description=COMMANDS[name][1])
+        parser = _Parser(prog=f"toolwise {name}", description=COMMANDS[name][1])
         module.add_arguments(parser)
         args = parser.parse_args(args_list[1:])
         runner = module.run
@@ -72,15 +80,32 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(runner(args))
     except InputError as exc:
         print(f"toolwise {name}: error: {exc}", file=sys.stderr)
+        _json_failure(args, exc, 2)
         return 2
     except ToolwiseError as exc:
         print(f"toolwise {name}: {exc}", file=sys.stderr)
+        _json_failure(args, exc, 1)
         return 1
     except KeyboardInterrupt:
         print(f"toolwise {name}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:
         return 0
+
+
+def _json_failure(args: argparse.Namespace, exc: ToolwiseError, code: int) -> None:
+    """With ``--json``, stdout always holds an object: on failure, the reason and the code."""
+    if not getattr(args, "json", False):
+        return
+    import json
+
+    failure = {
+        "success": False,
+        "reason": exc.message,
+        "error": type(exc).__name__,
+        "exit_code": code,
+    }
+    print(json.dumps(failure), flush=True)
 
 
 if __name__ == "__main__":

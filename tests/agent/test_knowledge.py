@@ -95,7 +95,7 @@ def test_how_the_tool_is_used_is_kept_and_old_files_mean_held(tmp_path, kb):
 def test_not_json_and_missing_files(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("{")
-    with pytest.raises(KnowledgeError, match="not a knowledge file"):
+    with pytest.raises(KnowledgeError, match="not JSON"):
         KnowledgeBase.load(bad)
     with pytest.raises(KnowledgeError, match="no such knowledge file"):
         KnowledgeBase.load(tmp_path / "none.json")

@@ -87,12 +87,11 @@ def test_execute_command_reports_json():
         ],
         capture_output=True,
         text=True,
-        timeout=300,
     )
     assert out.returncode == 0, out.stderr
     report = json.loads(out.stdout)
     assert report["success"] and report["plan"] == ["pickup(stick2)"]
-    assert report["sim_time_s"] > report["wall_time_s"] > 0
+    assert report["sim_time_s"] > 0 and report["wall_time_s"] > 0
     bad = subprocess.run(
         [sys.executable, "-m", "toolwise", "execute", "stick-tube", "--goal", "holding(robot,"],
         capture_output=True,

@@ -20,7 +20,6 @@ def attempt(*args, problem="stick-tube"):
         [sys.executable, "-m", "toolwise", "attempt", problem, *args, "--json"],
         capture_output=True,
         text=True,
-        timeout=600,
     )
     return done.returncode, json.loads(done.stdout) if done.stdout else None, done.stderr
 

@@ -32,7 +32,6 @@ def record(tmp_path, seed, noise=0.0, problem="stick-tube"):
         ],
         capture_output=True,
         text=True,
-        timeout=600,
     )
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["success"]

@@ -1,6 +1,7 @@
 """Contract tests: every registered back end on the paper's tasks."""
 
 import itertools
+import math
 
 import pytest
 
@@ -9,6 +10,9 @@ from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.planning.base import PLANNERS, Budget, Plan, get_planner
 from toolwise.strips.domain import Problem
 from toolwise.strips.pddl_read import load_domain
+
+# Tests limit work, never wall-clock time: the machine may be busy.
+WORK = Budget(time_s=math.inf, max_nodes=1_000_000)
 
 BACKENDS = sorted(PLANNERS)
 
@@ -36,7 +40,7 @@ def every_linearisation_is_valid(problem: Problem, plan: Plan) -> bool:
 def test_figure_2_alone_gives_no_plan_and_says_why(backend, apriori):
     problem = sticks_problem(apriori, {"s1": (0.7, 0.05)})
     with pytest.raises(PlanningFailure) as info:
-        get_planner(backend).solve(problem, Budget(time_s=20))
+        get_planner(backend).solve(problem, WORK)
     reason = info.value.info["reason"]
     assert "in(reward,tube1)" in reason and "no action deletes it" in reason
 
@@ -44,7 +48,7 @@ def test_figure_2_alone_gives_no_plan_and_says_why(backend, apriori):
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_figure_3_gives_the_papers_plan(backend, learned):
     problem = sticks_problem(learned, {"s1": (0.7, 0.05)})
-    plan = get_planner(backend).solve(problem, Budget(time_s=20))
+    plan = get_planner(backend).solve(problem, WORK)
     assert plan.text() == [
         "pickup(s1)",
         "push-from-tube(reward,s1,tube1)",
@@ -59,7 +63,7 @@ def test_figure_3_gives_the_papers_plan(backend, learned):
 def test_the_planner_picks_the_only_stick_that_fits(backend, learned):
     # s1 too short, s3 too wide, s2 longer and narrower than the tube.
     sticks = {"s1": (0.3, 0.04), "s2": (0.7, 0.05), "s3": (0.8, 0.15)}
-    plan = get_planner(backend).solve(sticks_problem(learned, sticks), Budget(time_s=20))
+    plan = get_planner(backend).solve(sticks_problem(learned, sticks), WORK)
     assert "push-from-tube(reward,s2,tube1)" in plan.text()
 
 
@@ -67,7 +71,7 @@ def test_the_planner_picks_the_only_stick_that_fits(backend, learned):
 def test_no_plan_when_no_stick_fits(backend, learned):
     sticks = {"s1": (0.3, 0.04), "s3": (0.8, 0.15)}
     with pytest.raises(PlanningFailure) as info:
-        get_planner(backend).solve(sticks_problem(learned, sticks), Budget(time_s=20))
+        get_planner(backend).solve(sticks_problem(learned, sticks), WORK)
     assert "ruled out" in info.value.info["reason"]
     assert "length(s1) > length(tube1)" in info.value.info["reason"]
 
@@ -77,17 +81,17 @@ def test_margins_rule_out_the_near_misses(backend):
     margins = load_domain(DATA / "pddl" / "stick_tube_margins.pddl")
     # s1 longer than the tube, but not by 0.1; s3 narrower, but not by 0.02.
     sticks = {"s1": (0.55, 0.05), "s2": (0.7, 0.05), "s3": (0.7, 0.09)}
-    plan = get_planner(backend).solve(sticks_problem(margins, sticks), Budget(time_s=20))
+    plan = get_planner(backend).solve(sticks_problem(margins, sticks), WORK)
     assert "push-from-tube(reward,s2,tube1)" in plan.text()
     with pytest.raises(PlanningFailure):
         near = {"s1": (0.55, 0.05), "s3": (0.7, 0.09)}
-        get_planner(backend).solve(sticks_problem(margins, near), Budget(time_s=20))
+        get_planner(backend).solve(sticks_problem(margins, near), WORK)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_carry_two_is_solved_and_valid(backend):
     problem = carry_problem(2)
-    plan = get_planner(backend).solve(problem, Budget(time_s=20))
+    plan = get_planner(backend).solve(problem, WORK)
     assert valid(problem, plan.steps)
     assert every_linearisation_is_valid(problem, plan)
 
@@ -95,7 +99,7 @@ def test_carry_two_is_solved_and_valid(backend):
 @pytest.mark.parametrize("backend", ["gbfs", "pyperplan", "auto"])
 def test_ground_back_ends_scale_to_carry_twelve(backend):
     problem = carry_problem(12)
-    plan = get_planner(backend).solve(problem, Budget(time_s=60))
+    plan = get_planner(backend).solve(problem, WORK)
     assert valid(problem, plan.steps)
 
 

@@ -1,5 +1,7 @@
 """The partial-order planner's own machinery: threats, bindings, partial orders."""
 
+import math
+
 import pytest
 
 from tests.planning.test_planners import every_linearisation_is_valid, valid
@@ -9,6 +11,9 @@ from toolwise.planning.base import Budget
 from toolwise.planning.pop.bindings import Bindings
 from toolwise.planning.pop.search import PartialOrderPlanner
 from toolwise.strips.pddl_read import read_domain, read_problem
+
+# Tests limit work, never wall-clock time: the machine may be busy.
+WORK = Budget(time_s=math.inf, max_nodes=1_000_000)
 
 THREAT_DOMAIN = """(define (domain threat)
   (:predicates (p) (q) (r))
@@ -48,7 +53,7 @@ def test_the_sussman_anomaly_is_solved():
       (:goal (and (on a b) (on b c))))""",
         domain,
     )
-    plan = PartialOrderPlanner().solve(problem, Budget(time_s=30))
+    plan = PartialOrderPlanner().solve(problem, WORK)
     assert plan.text() == [
         "unstack(c,a)",
         "put-down(c)",

@@ -181,7 +181,7 @@ def test_bad_problems_name_the_line_and_the_fault(name, apriori):
 
 
 def test_missing_file_is_input_error(apriori, tmp_path: Path):
-    with pytest.raises(InputError, match="no such file"):
+    with pytest.raises(InputError, match="no such PDDL file"):
         load_problem(tmp_path / "nope.pddl", apriori)
 
 

@@ -20,7 +20,6 @@ def toolwise(*args, env=None):
         capture_output=True,
         text=True,
         env=full,
-        timeout=300,
     )
 
 

@@ -26,11 +26,13 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import KnowledgeError, ToolwiseError
+from toolwise.core.files import write_text
+from toolwise.core.syntax import parse_clause
 from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import ExampleSet, parse_examples
 from toolwise.generaliser.ilp import Theory
 from toolwise.generaliser.model import incorporate
-from toolwise.manipulation.knowledge import FORMAT, VERSION, write_atomically
+from toolwise.manipulation.knowledge import FORMAT, VERSION, check_store, read_store
 from toolwise.strips.domain import Domain
 from toolwise.strips.model import ActionModel
 from toolwise.strips.pddl_read import read_domain
@@ -125,17 +127,12 @@ class KnowledgeBase:
 
     def save(self, path: str | Path) -> None:
         """Write atomically: a temporary file in the same folder, then a rename."""
-        write_atomically(path, json.dumps(self.to_json(), indent=1))
+        write_text(path, json.dumps(self.to_json(), indent=1))
 
     @classmethod
     def load(cls, path: str | Path) -> KnowledgeBase:
         """Read and check a knowledge file; any problem is a :class:`KnowledgeError`."""
-        try:
-            data = json.loads(Path(path).read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise KnowledgeError(f"{path}: no such knowledge file") from None
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise KnowledgeError(f"{path}: not a knowledge file ({exc})") from None
+        data = read_store(path)
         try:
             return cls.from_json(data)
         except KnowledgeError as exc:
@@ -143,10 +140,7 @@ class KnowledgeBase:
 
     @classmethod
     def from_json(cls, data: Any) -> KnowledgeBase:
-        if not isinstance(data, dict) or data.get("format") != FORMAT:
-            raise KnowledgeError("not a toolwise knowledge file")
-        if data.get("version") != VERSION:
-            raise KnowledgeError(f"knowledge version {data.get('version')!r}, expected {VERSION}")
+        check_store(data)
         if "apriori" not in data:
             raise KnowledgeError("it holds tool primitives only, no actions (learn first)")
         try:
@@ -182,6 +176,17 @@ class KnowledgeBase:
         return kb
 
 
+def check_file(path: str | Path) -> None:
+    """Check a knowledge file whole, one that may hold tool primitives only
+    (what ``toolwise attempt --knowledge`` writes); a missing file passes."""
+    data = read_store(path, missing_ok=True)
+    if "apriori" in data:
+        try:
+            KnowledgeBase.from_json(data)
+        except KnowledgeError as exc:
+            raise KnowledgeError(f"{path}: {exc}") from None
+
+
 def _learned(entry: Any, domains: dict[str, Domain]) -> LearnedAction:
     name, problem = _text(entry, "name"), _text(entry, "problem")
     if problem not in domains:
@@ -194,12 +199,25 @@ def _learned(entry: Any, domains: dict[str, Domain]) -> LearnedAction:
     tool, obj = _text(entry, "tool_parameter"), _text(entry, "object_parameter")
     if tool not in params or obj not in params:
         raise KnowledgeError(f"learned action {name} has no parameter {tool} or {obj}")
-    clauses = tuple(str(c) for c in _list(entry, "clauses"))
+    clauses = tuple(_clause(c, name) for c in _list(entry, "clauses"))
     use = entry.get("use", ToolUse.HELD.value)  # files from before there was another use
     if use not in {u.value for u in ToolUse}:
         known = ", ".join(u.value for u in ToolUse)
         raise KnowledgeError(f"learned action {name}: use {use!r} is none of {known}")
     return LearnedAction(model, problem, tool, obj, clauses, ToolUse(use))
+
+
+def _clause(text: Any, action: str) -> str:
+    """A learned clause's text, checked to parse."""
+    if not isinstance(text, str):
+        raise KnowledgeError(f"learned action {action}: a clause must be text, not {text!r}")
+    try:
+        parse_clause(text)
+    except ToolwiseError as exc:
+        raise KnowledgeError(
+            f"learned action {action}: clause {text!r} does not parse ({exc})"
+        ) from None
+    return text
 
 
 def _text(data: Any, key: str) -> str:

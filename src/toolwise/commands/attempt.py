@@ -22,10 +22,12 @@ import json
 import sys
 from typing import Any
 
+from toolwise.commands import flags
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem with a rival")
-    parser.add_argument("--seed", type=int, default=0, help="instance and randomness")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="instance and randomness")
     parser.add_argument("--tool", required=True, help="the object to try as the tool")
     parser.add_argument(
         "--demo",
@@ -33,21 +35,25 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="a recorded demonstration to explain (default: the rival shows it on --demo-seed)",
     )
     parser.add_argument(
-        "--demo-seed", type=int, help="instance the rival demonstrates on (default: --seed)"
+        "--demo-seed", type=flags.seed, help="instance the rival demonstrates on (default: --seed)"
     )
     parser.add_argument(
         "--knowledge",
         metavar="FILE.json",
         help="load the tool's primitives from here if it has them; save them there if not",
     )
-    parser.add_argument("--video", metavar="FILE.mp4", help="record the attempt")
+    parser.add_argument(
+        "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the attempt"
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     parser.add_argument("--quiet", action="store_true", help="no progress messages")
 
 
 def run(args: argparse.Namespace) -> int:
+    from toolwise.agent.knowledge import check_file
     from toolwise.agent.trials import use_tool, worked_on
     from toolwise.core.errors import InputError
+    from toolwise.core.files import check_output
     from toolwise.core.usage import ToolUse
     from toolwise.executor.behaviours import GRASPABLE
     from toolwise.manipulation.knowledge import load_primitives, save_primitives, with_primitives
@@ -57,11 +63,15 @@ def run(args: argparse.Namespace) -> int:
         if not (args.quiet or args.json):
             print(text, file=sys.stderr)
 
+    if args.knowledge:  # checked, and checked writable, before any work
+        check_file(args.knowledge)
+        check_output(args.knowledge, "--knowledge")
     scene = make_scene(args.problem, args.seed)
     kinds = {o.name: o.kind for o in scene.objects}
     if args.tool not in kinds:
         raise InputError(f"--tool {args.tool}: no such object in instance {args.seed}")
-    say("explaining the rival's demonstration ...")
+    if not args.demo:
+        say("the rival demonstrates, and its demonstration is explained ...")
     novel = _novel_behaviour(args)
     tool_spec = scene.object(args.tool)
     demonstrated = novel["tool"]
@@ -209,25 +219,29 @@ def _renamed(novel: dict[str, Any], old: str, new: str) -> dict[str, Any]:
 
 def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
     """The first novel behaviour of the explained demonstration: effects and objects."""
-    from toolwise.core.errors import InputError
+    from toolwise.core.errors import ExecutionFailure, InputError
     from toolwise.observer.explain import explain
-    from toolwise.observer.traces import load_trace, parse_trace
+    from toolwise.observer.traces import check_against, load_trace, parse_trace
     from toolwise.problems import apriori_domain
 
+    domain = apriori_domain(args.problem)
     if args.demo:
         demo = load_trace(args.demo)
+        if demo.problem is not None and demo.problem != args.problem:
+            raise InputError(f"{args.demo}: a demonstration of {demo.problem}, not {args.problem}")
+        check_against(demo, domain, args.demo)
     else:
         from toolwise.problems.demonstration import demonstrate
 
         seed = args.seed if args.demo_seed is None else args.demo_seed
         shown = demonstrate(args.problem, seed)
         if not shown.outcome.success:
-            raise InputError(
+            raise ExecutionFailure(
                 f"the rival could not demonstrate on instance {seed} ({shown.outcome.reason}); "
                 "give --demo-seed or --demo"
             )
         demo = parse_trace(shown.trace, f"demonstration of instance {seed}")
-    explanation = explain(demo, apriori_domain(args.problem))
+    explanation = explain(demo, domain)
     if not explanation.novel:
         raise InputError("the demonstration has no novel behaviour to attempt")
     step = explanation.novel[0]

@@ -14,6 +14,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from toolwise.commands import flags
+
 SOLVE_SEEDS = (101, 102, 103)
 
 
@@ -23,10 +25,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--out",
+        type=flags.out_folder,
         metavar="DIR",
         help="report folder (default toolwise-demo, or toolwise-demo-PROBLEM)",
     )
-    parser.add_argument("--seed", type=int, default=0, help="the demonstration's instance")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="the demonstration's instance")
     parser.add_argument("--no-video", action="store_true", help="do not render videos")
     parser.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
     parser.add_argument("--quiet", action="store_true", help="no progress messages")
@@ -34,6 +37,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from toolwise.commands.learn import learn_into
+    from toolwise.core.files import check_output_folder
 
     gap = apriori_gap(args.problem, args.seed)
     if not (args.json or args.quiet):
@@ -42,11 +46,14 @@ def run(args: argparse.Namespace) -> int:
         for part in gap.split("; "):
             print(f"  - {part}")
         print("\nIt watches a rival do it, and learns.\n", flush=True)
+    out = args.out or check_output_folder(
+        "toolwise-demo" if args.problem == "stick-tube" else f"toolwise-demo-{args.problem}",
+        "--out",
+    )
     learn_args = argparse.Namespace(
         problem=args.problem,
         seed=args.seed,
-        out=args.out
-        or ("toolwise-demo" if args.problem == "stick-tube" else f"toolwise-demo-{args.problem}"),
+        out=out,
         noise=0.0,
         experiments="informative",
         max_experiments=None,

@@ -5,24 +5,33 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
+
+from toolwise.commands import flags
+from toolwise.core.files import write_text
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem with a rival")
-    parser.add_argument("--seed", type=int, default=0, help="instance and randomness")
-    parser.add_argument("--out", metavar="TRACE.json", help="write the observed trace here")
-    parser.add_argument("--video", metavar="FILE.mp4", help="record the demonstration")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="instance and randomness")
+    parser.add_argument(
+        "--out",
+        type=flags.out_file(".json"),
+        metavar="TRACE.json",
+        help="write the observed trace here",
+    )
+    parser.add_argument(
+        "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the demonstration"
+    )
     parser.add_argument(
         "--noise",
-        type=float,
+        type=flags.real(0.0, 0.05),
         default=0.0,
         metavar="SIGMA",
         help="positioning noise of the observations, metres",
     )
     parser.add_argument(
         "--every",
-        type=float,
+        type=flags.real(0.0, 10.0, above=True),
         default=0.1,
         metavar="S",
         help="seconds between recorded states (default %(default)s)",
@@ -37,17 +46,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from toolwise.core.errors import InputError
     from toolwise.problems.demonstration import demonstrate
 
-    if not 0 <= args.noise <= 0.05:
-        raise InputError(f"--noise {args.noise}: give a sigma between 0 and 0.05 m")
-    if not args.every > 0:
-        raise InputError(f"--every {args.every}: give a positive number of seconds")
     done = demonstrate(args.problem, args.seed, args.noise, args.every, args.watcher, args.video)
     outcome, states = done.outcome, done.trace["states"]
     if args.out:
-        Path(args.out).write_text(json.dumps(done.trace))
+        write_text(args.out, json.dumps(done.trace))
     if args.json:
         print(
             json.dumps(

@@ -16,15 +16,21 @@ import json
 import statistics
 from typing import Any
 
+from toolwise.commands import flags
+
 UNSOLVABLE_EVERY = 5
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem with a ground truth (stick-tube, ramp)")
-    parser.add_argument("--knowledge", required=True, metavar="FILE.json")
-    parser.add_argument("--episodes", type=int, default=50, metavar="N")
-    parser.add_argument("--seed", type=int, default=0, help="the first held-out instance")
-    parser.add_argument("--workers", type=int, default=2, metavar="K", help="processes")
+    parser.add_argument(
+        "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
+    )
+    parser.add_argument("--episodes", type=flags.count(1, 100_000), default=50, metavar="N")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="the first held-out instance")
+    parser.add_argument(
+        "--workers", type=flags.count(1, 64), default=2, metavar="K", help="processes"
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -36,8 +42,6 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.core.errors import InputError
     from toolwise.problems import evaluation_scene
 
-    if args.episodes < 1 or args.workers < 1:
-        raise InputError("--episodes and --workers must be at least 1")
     kb = KnowledgeBase.load(args.knowledge)  # fail here, once, if it is bad
     if not any(a.problem == args.problem for a in kb.learned):
         raise InputError(f"{args.knowledge}: nothing is learned for {args.problem} in it")

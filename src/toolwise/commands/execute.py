@@ -6,31 +6,39 @@ import argparse
 import json
 import sys
 from contextlib import ExitStack
-from pathlib import Path
+
+from toolwise.commands import flags
+from toolwise.core.files import write_text
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem or a scene spec .toml file")
-    parser.add_argument("--seed", type=int, default=0, help="instance and randomness")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="instance and randomness")
     parser.add_argument(
         "--goal", required=True, help='goal in the text syntax, e.g. "holding(robot,stick2)"'
     )
     parser.add_argument(
         "--noise",
-        type=float,
+        type=flags.real(0.0, 0.05),
         default=0.0,
         metavar="SIGMA",
         help="positioning noise, metres (default 0)",
     )
-    parser.add_argument("--video", metavar="FILE.mp4", help="record the run")
-    parser.add_argument("--trace", metavar="FILE.json", help="write the observed trace")
+    parser.add_argument(
+        "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the run"
+    )
+    parser.add_argument(
+        "--trace",
+        type=flags.out_file(".json"),
+        metavar="FILE.json",
+        help="write the observed trace",
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from toolwise.core.errors import InputError
     from toolwise.executor.calibration import default_primitives
     from toolwise.executor.domain import apriori_domain
     from toolwise.executor.executor import Executor
@@ -39,10 +47,6 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.problems import make_scene
     from toolwise.world.sim import SimConfig, Simulator
 
-    if not 0 <= args.noise <= 0.05:
-        raise InputError(f"--noise {args.noise}: give a sigma between 0 and 0.05 m")
-    if args.video and Path(args.video).suffix.lower() != ".mp4":
-        raise InputError(f"--video {args.video}: videos are written as .mp4")
     scene = make_scene(args.problem, args.seed)
     sim = Simulator(scene, SimConfig(gps_sigma=args.noise, seed=args.seed))
     domain = apriori_domain(scene.name, rooms=bool(scene.rooms))
@@ -64,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
         report = executor.run()
     if args.trace:
         report.trace.problem = scene.name
-        Path(args.trace).write_text(json.dumps(report.trace.to_json()))
+        write_text(args.trace, json.dumps(report.trace.to_json()))
     if args.json:
         print(
             json.dumps(

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 
+from toolwise.commands import flags
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("trace", help="a demonstration trace (JSON; see the README)")
@@ -15,7 +17,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--jitter",
-        type=float,
+        type=flags.real(0.0, 60.0),
         default=0.5,
         metavar="S",
         help="smooth away flickers shorter than S seconds (default %(default)s)",
@@ -28,8 +30,6 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.observer.explain import explain, explanation_json
     from toolwise.observer.traces import check_against, load_trace
 
-    if args.jitter < 0:
-        raise InputError(f"--jitter {args.jitter}: give a duration of 0 s or more")
     demo = load_trace(args.trace)
     if args.domain:
         from toolwise.strips.pddl_read import load_domain

@@ -11,14 +11,16 @@ from __future__ import annotations
 import argparse
 import json
 
+from toolwise.commands import flags
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("train", metavar="TRAIN.json", help="labelled examples to learn from")
     parser.add_argument("--test", metavar="TEST.json", help="examples to predict")
-    parser.add_argument("--seed", type=int, default=0, help="order of the seed examples")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="order of the seed examples")
     parser.add_argument(
         "--noise",
-        type=float,
+        type=flags.real(0.0, 0.99),
         default=0.2,
         metavar="F",
         help="largest share of a clause's covered examples that may be negative "
@@ -26,13 +28,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--max-tests",
-        type=int,
+        type=flags.count(1, 12),
         default=4,
         metavar="K",
         help="clause-length bound, in comparisons and checks (default %(default)s)",
     )
     parser.add_argument(
-        "--beam", type=int, default=8, metavar="K", help="beam width (default %(default)s)"
+        "--beam",
+        type=flags.count(1, 1000),
+        default=8,
+        metavar="K",
+        help="beam width (default %(default)s)",
     )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
@@ -40,14 +46,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import sys
 
-    from toolwise.core.errors import InputError
     from toolwise.generaliser.examples import check_arities, load_examples
     from toolwise.generaliser.ilp import ILPConfig, learn
 
-    if not 0 <= args.noise < 1:
-        raise InputError(f"--noise {args.noise}: give a share in [0, 1)")
-    if args.max_tests < 1 or args.beam < 1:
-        raise InputError("--max-tests and --beam must be at least 1")
     train = load_examples(args.train)
     test = load_examples(args.test, labelled=False) if args.test else None
     if test is not None:

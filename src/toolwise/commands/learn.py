@@ -15,21 +15,33 @@ import time
 from pathlib import Path
 from typing import Any
 
+from toolwise.commands import flags
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem (stick-tube, ramp)")
     parser.add_argument(
         "--seed",
-        type=int,
+        type=flags.seed,
         default=0,
         help="the demonstration's instance (default 0). On some instances the rival finds no "
         "tool that will do, or fails with the one it takes (about one in eight for the "
         "stick and tube, one in four for the ramp): learn then stops, exits 1 and says so; "
         "try another",
     )
-    parser.add_argument("--out", default="learned", metavar="DIR", help="folder to write into")
     parser.add_argument(
-        "--noise", type=float, default=0.0, metavar="SIGMA", help="observation noise, metres"
+        "--out",
+        type=flags.out_folder,
+        default="learned",
+        metavar="DIR",
+        help="folder to write into",
+    )
+    parser.add_argument(
+        "--noise",
+        type=flags.real(0.0, 0.05),
+        default=0.0,
+        metavar="SIGMA",
+        help="observation noise, metres",
     )
     parser.add_argument(
         "--experiments",
@@ -39,13 +51,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--max-experiments",
-        type=int,
+        type=flags.count(1, 1000),
         metavar="K",
         help="experiment budget, shared by the novel behaviours (default: 10 for one, 6 each "
         "for more)",
     )
     parser.add_argument(
         "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"
+    )
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the knowledge.json already in --out (without this, learn refuses to)",
     )
     parser.add_argument("--no-video", action="store_true", help="do not render videos")
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
@@ -55,10 +72,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from toolwise.core.errors import InputError
 
-    if args.max_experiments is not None and args.max_experiments < 0:
-        raise InputError(f"--max-experiments {args.max_experiments}: give 0 or more")
-    if args.noise < 0:
-        raise InputError(f"--noise {args.noise}: give 0 or more")
+    existing = Path(args.out) / "knowledge.json"
+    going_on = args.knowledge and Path(args.knowledge).resolve() == existing.resolve()
+    if existing.exists() and not going_on and not args.force:
+        raise InputError(
+            f"--out {args.out}: it holds a knowledge.json already; go on from it with "
+            f"--knowledge {existing}, or replace it with --force"
+        )
     summary, _ = learn_into(args)
     if args.json:
         print(json.dumps(summary))
@@ -79,9 +99,10 @@ def learn_into(
     from toolwise.agent.agent import Agent, LearnConfig
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.core.errors import ToolwiseError
+    from toolwise.core.files import write_text
     from toolwise.problems import get_problem, make_scene
     from toolwise.problems.demonstration import demonstrate
-    from toolwise.strips.pddl_write import action_to_pddl, domain_to_pddl
+    from toolwise.strips.pddl_write import action_to_pddl
 
     started = time.perf_counter()
     out = Path(args.out)
@@ -101,7 +122,7 @@ def learn_into(
             )
         if video:
             videos["demonstration"] = "demonstration.mp4"
-        (out / "demonstration.json").write_text(json.dumps(shown.trace))
+        write_text(out / "demonstration.json", json.dumps(shown.trace))
         return shown.trace, make_scene(args.problem, args.seed)
 
     knowledge = KnowledgeBase.load(args.knowledge) if args.knowledge else None
@@ -114,8 +135,7 @@ def learn_into(
     )
     lesson = agent.learn(args.problem, watch, config)
     kb = agent.knowledge
-    kb.save(out / "knowledge.json")
-    (out / "domain.pddl").write_text(domain_to_pddl(kb.domain(args.problem)))
+    _save(kb, out, args.problem)
     summary: dict[str, Any] = {
         "problem": args.problem,
         "seed": args.seed,
@@ -158,11 +178,24 @@ def learn_into(
                 _note(summary, f"no video of instance {seed}: not attempted ({result.answer})")
             first = False
             solved.append(result.to_json())
-        kb.save(out / "knowledge.json")  # primitives of tools used while solving
+        _save(kb, out, args.problem)  # primitives of tools used while solving
     summary["solved"] = solved
     summary["timings"]["total_s"] = time.perf_counter() - started
     summary["report"] = str(_report(out, summary))
     return summary, kb
+
+
+def _save(kb: Any, out: Path, problem: str) -> None:
+    """Write knowledge.json and domain.pddl together, so that they always agree."""
+    from toolwise.core.files import write_together
+    from toolwise.strips.pddl_write import domain_to_pddl
+
+    write_together(
+        {
+            out / "knowledge.json": json.dumps(kb.to_json(), indent=1),
+            out / "domain.pddl": domain_to_pddl(kb.domain(problem)),
+        }
+    )
 
 
 def _part_json(part: Any) -> dict[str, Any]:

@@ -5,11 +5,14 @@ from __future__ import annotations
 import argparse
 import json
 
+from toolwise.commands import flags
 from toolwise.problems import PROBLEMS, get_problem, make_scene
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--seed", type=int, default=0, help="instance to describe (default 0)")
+    parser.add_argument(
+        "--seed", type=flags.seed, default=0, help="instance to describe (default 0)"
+    )
     parser.add_argument(
         "--json", action="store_true", help="print each scene's objects and attributes as JSON"
     )

@@ -10,7 +10,7 @@ import argparse
 import json
 from pathlib import Path
 
-from toolwise.core.errors import InputError
+from toolwise.commands import flags
 
 SCRIPT = ((0.25, 0.0, 2.0), (0.0, 0.8, 1.5), (0.2, -0.4, 2.0), (-0.2, 0.0, 1.0))
 
@@ -19,20 +19,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "problem", help="a built-in problem (see `toolwise problems`) or a scene spec .toml file"
     )
-    parser.add_argument("--seed", type=int, default=0, help="instance (default %(default)s)")
+    parser.add_argument("--seed", type=flags.seed, default=0, help="instance (default %(default)s)")
     parser.add_argument("--camera", choices=["top", "perspective"], default="perspective")
-    parser.add_argument("--out", required=True, help="FILE.png or FILE.mp4")
-    parser.add_argument("--width", type=int, default=640)
-    parser.add_argument("--height", type=int, default=480)
+    parser.add_argument(
+        "--out", required=True, type=flags.out_file(".png", ".mp4"), help="FILE.png or FILE.mp4"
+    )
+    parser.add_argument("--width", type=flags.count(16, 1280), default=640)
+    parser.add_argument("--height", type=flags.count(16, 960), default=480)
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
 def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
-    if out.suffix.lower() not in (".png", ".mp4"):
-        raise InputError(f"--out {args.out}: write a .png picture or an .mp4 video")
-    if not (16 <= args.width <= 1280 and 16 <= args.height <= 960):
-        raise InputError("--width and --height must be within 16..1280 and 16..960")
     from toolwise.problems import make_scene
     from toolwise.world.render import Camera, FrameRenderer, VideoWriter, write_png
     from toolwise.world.sim import Simulator

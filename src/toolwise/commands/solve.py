@@ -12,15 +12,19 @@ import argparse
 import json
 import sys
 
+from toolwise.commands import flags
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("problem", help="a built-in problem (stick-tube)")
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
     )
-    parser.add_argument("--seed", type=int, default=1, help="the instance to solve")
+    parser.add_argument("--seed", type=flags.seed, default=1, help="the instance to solve")
     parser.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
-    parser.add_argument("--video", metavar="FILE.mp4", help="record the run")
+    parser.add_argument(
+        "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the run"
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     parser.add_argument("--quiet", action="store_true", help="no progress messages")
 

@@ -23,12 +23,14 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import InputError
+from toolwise.core.files import read_text
 from toolwise.core.logic import Atom, Const, Value
 from toolwise.core.state import AbstractState
 
@@ -88,16 +90,21 @@ class ExampleSet:
         return out
 
 
+# Names read as constants: a capital first letter would read as a variable.
+_NAME = re.compile(r"[a-z][A-Za-z0-9_]*")
+_NUMBERLIKE = re.compile(r"[0-9][A-Za-z0-9_]*")  # ids such as "3" or "0b"
+_NAMES = "a lower-case letter, then letters, digits or _"
+
+
 def load_examples(path: str | Path, *, labelled: bool = True) -> ExampleSet:
     """Read and check an example file; every problem is a one-line :class:`InputError`."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read it ({exc.strerror or exc})") from exc
+    text = read_text(path, "example file")
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise InputError(f"{path}: not JSON ({exc.msg} at line {exc.lineno})") from exc
+        raise InputError(f"{path}: not JSON ({exc.msg} at line {exc.lineno})") from None
+    except RecursionError:
+        raise InputError(f"{path}: nested too deeply to be an example file") from None
     return parse_examples(data, source=str(path), labelled=labelled)
 
 
@@ -110,8 +117,8 @@ def parse_examples(data: Any, *, source: str = "examples", labelled: bool = True
     if not isinstance(data, dict):
         raise InputError(f"{source}: the top level must be an object with 'examples'")
     target = data.get("target", "target")
-    if not isinstance(target, str) or not target:
-        raise InputError(f"{source}: 'target' must be a predicate name")
+    if not isinstance(target, str) or not _NAME.fullmatch(target):
+        raise InputError(f"{source}: 'target' {target!r} must be a predicate name ({_NAMES})")
     raw = data.get("examples")
     if not isinstance(raw, list) or not raw:
         raise InputError(f"{source}: 'examples' must be a non-empty list")
@@ -172,13 +179,25 @@ def _fact(raw: Any, where: str) -> Fact:
     if not isinstance(raw, list) or not raw or not isinstance(raw[0], str) or not raw[0]:
         raise InputError(f"{where}: fact {raw!r} is not [predicate, arg, ...]")
     pred, args = raw[0], raw[1:]
+    if not _NAME.fullmatch(pred):
+        raise InputError(f"{where}: fact {raw!r}: the predicate {pred!r} is not a name ({_NAMES})")
     if not args:
         raise InputError(f"{where}: fact {raw!r} has no arguments")
     for a in args:
-        bad_number = isinstance(a, float) and not math.isfinite(a)
-        if isinstance(a, bool) or not isinstance(a, str | int | float) or bad_number:
+        if isinstance(a, str):
+            if not _NAME.fullmatch(a) and not _NUMBERLIKE.fullmatch(a):
+                raise InputError(f"{where}: fact {raw!r}: {a!r} is not a name ({_NAMES})")
+        elif isinstance(a, bool) or not isinstance(a, int | float) or not _finite(a):
             raise InputError(f"{where}: fact {raw!r}: {a!r} is not a name or a finite number")
     return pred, tuple(args)
+
+
+def _finite(number: int | float) -> bool:
+    """Finite, and within what a float holds (an int may be larger)."""
+    try:
+        return math.isfinite(float(number))
+    except OverflowError:
+        return False
 
 
 def _show(pred: str, args: Sequence[Value]) -> str:

@@ -17,14 +17,15 @@ the tray's size, rim and orientation and the sizes of the loads on it.
 from __future__ import annotations
 
 import json
+import math
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
-from toolwise.core.errors import InputError
+from toolwise.core.errors import InputError, KnowledgeError
+from toolwise.core.files import read_text, write_text
 from toolwise.motion.carrying import CarryPrimitive
-from toolwise.motion.tools import ToolPrimitive
+from toolwise.motion.tools import FACES, ToolPrimitive
 from toolwise.world.objects import ObjectSpec
 
 FORMAT = "toolwise-knowledge"
@@ -81,13 +82,9 @@ def save_primitives(
 ) -> None:
     """Add (or replace) the entry for this tool and object, keeping everything else."""
     target = Path(path)
-    data: dict[str, Any] = (
-        _read(target) if target.exists() else {"format": FORMAT, "version": VERSION}
-    )
-    data["tool_primitives"] = with_primitives(
-        data.get("tool_primitives", []), tool, obj, primitives
-    )
-    write_atomically(target, json.dumps(data, indent=1))
+    data = _read(target)
+    data["tool_primitives"] = with_primitives(data["tool_primitives"], tool, obj, primitives)
+    write_text(target, json.dumps(data, indent=1))
 
 
 def _carry_key(tool: ObjectSpec, loads: list[ObjectSpec]) -> dict[str, Any]:
@@ -119,10 +116,7 @@ def load_carrying(
     path: str | Path, tool: ObjectSpec, loads: list[ObjectSpec]
 ) -> tuple[CarryPrimitive, ...] | None:
     """Return the carrying primitives stored for this tray and its loads, if any."""
-    try:
-        return find_carrying(_read(path)["carry_primitives"], tool, loads)
-    except (KeyError, TypeError, ValueError) as exc:
-        raise InputError(f"{path}: its carrying primitives do not check out ({exc})") from None
+    return find_carrying(_read(path)["carry_primitives"], tool, loads)
 
 
 def save_carrying(
@@ -138,34 +132,111 @@ def save_carrying(
     entries = [e for e in data["carry_primitives"] if not _keyed(e, key)]
     entries.append({"tool": tool.name, **key, "primitives": [p.to_json() for p in primitives]})
     data["carry_primitives"] = entries
-    write_atomically(target, json.dumps(data, indent=1))
+    write_text(target, json.dumps(data, indent=1))
 
 
-def write_atomically(path: str | Path, text: str) -> None:
-    """Write a knowledge file whole or not at all: a temporary file beside it, then a rename."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
+def read_store(path: str | Path, *, missing_ok: bool = False) -> dict[str, Any]:
+    """Read a knowledge file and check all of it that this box owns; the one loader.
+
+    Every command that reads a knowledge file comes through here (the agent's
+    :meth:`~toolwise.agent.knowledge.KnowledgeBase.load` checks the actions
+    and concepts on top). A missing file is an empty store when ``missing_ok``.
+    """
+    source = str(path)
+    if missing_ok and not os.path.lexists(source):
+        return {"format": FORMAT, "version": VERSION, "tool_primitives": [], "carry_primitives": []}
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        text = read_text(source, "knowledge file")
+    except InputError as exc:
+        raise KnowledgeError(exc.message) from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise KnowledgeError(f"{source}:{exc.lineno}: not JSON ({exc.msg})") from None
+    except RecursionError:
+        raise KnowledgeError(f"{source}: nested too deeply to be a knowledge file") from None
+    try:
+        check_store(data)
+    except KnowledgeError as exc:
+        raise KnowledgeError(f"{source}: {exc}") from None
+    store: dict[str, Any] = data
+    return store
+
+
+def check_store(data: Any) -> None:
+    """Check the format, the version and every primitive entry; fill in missing lists."""
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise KnowledgeError("not a toolwise knowledge file")
+    if data.get("version") != VERSION:
+        raise KnowledgeError(f"knowledge version {data.get('version')!r}, expected {VERSION}")
+    for key, check in (("tool_primitives", _tool_entry), ("carry_primitives", _carry_entry)):
+        entries = data.setdefault(key, [])
+        if not isinstance(entries, list):
+            raise KnowledgeError(f"'{key}' must be a list")
+        for k, entry in enumerate(entries):
+            try:
+                if not isinstance(entry, dict):
+                    raise TypeError("not an object")
+                _finite(entry)
+                check(entry)
+            except (KeyError, TypeError, ValueError) as exc:
+                raise KnowledgeError(f"{key}[{k}] does not check out ({_why(exc)})") from None
+
+
+def _tool_entry(entry: dict[str, Any]) -> None:
+    if not isinstance(entry["tool"], str) or not isinstance(entry["object"], str):
+        raise TypeError("'tool' and 'object' must be names")
+    _sizes(entry["tool_size_m"], "tool_size_m")
+    _sizes(entry["object_size_m"], "object_size_m")
+    for p in _entries(entry["primitives"]):
+        primitive = ToolPrimitive.from_json(p)
+        if not 0 <= primitive.contact.face < FACES or primitive.trials < 1:
+            raise ValueError(f"primitive {primitive.name}: no face {primitive.contact.face}")
+
+
+def _carry_entry(entry: dict[str, Any]) -> None:
+    _sizes(entry["tool_size_m"], "tool_size_m")
+    if not isinstance(entry["rim_m"], int | float) or not isinstance(entry["upside_down"], bool):
+        raise TypeError("'rim_m' must be a number and 'upside_down' true or false")
+    loads = entry["load_sizes_m"]
+    if not isinstance(loads, list):
+        raise TypeError("'load_sizes_m' must be a list")
+    for size in loads:
+        _sizes(size, "load_sizes_m")
+    for p in _entries(entry["primitives"]):
+        CarryPrimitive.from_json(p)
+
+
+def _sizes(value: Any, key: str) -> None:
+    if not (
+        isinstance(value, list)
+        and len(value) == 3
+        and all(isinstance(v, int | float) and not isinstance(v, bool) and v > 0 for v in value)
+    ):
+        raise ValueError(f"'{key}' must be three sizes in metres, above 0")
+
+
+def _entries(value: Any) -> list[dict[str, Any]]:
+    if not isinstance(value, list) or not all(isinstance(p, dict) for p in value):
+        raise TypeError("'primitives' must be a list of objects")
+    return value
+
+
+def _finite(value: Any) -> None:
+    """Every number in ``value``, however deep, is finite."""
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError(f"a number is {value}")
+    if isinstance(value, dict):
+        for v in value.values():
+            _finite(v)
+    elif isinstance(value, list):
+        for v in value:
+            _finite(v)
+
+
+def _why(exc: Exception) -> str:
+    return f"no {exc}" if isinstance(exc, KeyError) else str(exc)
 
 
 def _read(path: str | Path) -> dict[str, Any]:
-    try:
-        data = json.loads(Path(path).read_text())
-    except FileNotFoundError:
-        return {"format": FORMAT, "version": VERSION, "tool_primitives": [], "carry_primitives": []}
-    except (OSError, json.JSONDecodeError) as exc:
-        raise InputError(f"{path}: not a knowledge file ({exc})") from None
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise InputError(f"{path}: not a toolwise knowledge file")
-    if data.get("version") != VERSION:
-        raise InputError(f"{path}: knowledge version {data.get('version')!r}, expected {VERSION}")
-    data.setdefault("tool_primitives", [])
-    data.setdefault("carry_primitives", [])
-    return data
+    return read_store(path, missing_ok=True)

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import InputError, ParseError
+from toolwise.core.files import read_text
 from toolwise.core.logic import Atom, Literal
 from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_ground_atom, parse_literal
@@ -47,12 +48,13 @@ class Demonstration:
 def load_trace(path: str | Path) -> Demonstration:
     """Read a trace file; errors name the file."""
     source = str(path)
+    text = read_text(path, "trace")
     try:
-        raw = json.loads(Path(path).read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{source}: no such file") from None
+        raw = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ParseError(f"not valid JSON: {exc.msg}", source=source, line=exc.lineno) from None
+    except RecursionError:
+        raise InputError(f"{source}: nested too deeply to be a trace") from None
     return parse_trace(raw, source)
 
 
@@ -71,13 +73,19 @@ def parse_trace(raw: Any, source: str = "<trace>") -> Demonstration:
     ):
         raise InputError(f'{source}: "objects" must map object names to type names')
     goal = []
-    for text in raw.get("goal", []):
+    raw_goal = raw.get("goal", [])
+    if not isinstance(raw_goal, list):
+        raise InputError(f'{source}: "goal" must be a list of literals, not {raw_goal!r}')
+    for text in raw_goal:
+        if not isinstance(text, str):
+            raise InputError(f"{source}: goal {text!r} is not a literal")
         try:
-            goal.append(parse_literal(text) if isinstance(text, str) else None)
+            literal = parse_literal(text)
         except ParseError as exc:
             raise InputError(f"{source}: goal {text!r}: {exc.reason}") from None
-        if goal[-1] is None:
-            raise InputError(f"{source}: goal {text!r} is not a literal")
+        if literal.atom.variables():
+            raise InputError(f"{source}: goal {text!r} must be ground (no variables)")
+        goal.append(literal)
     observations: list[Observation] = []
     for i, entry in enumerate(raw["states"]):
         where = f"{source}: state {i}"
@@ -99,23 +107,27 @@ def parse_trace(raw: Any, source: str = "<trace>") -> Demonstration:
             except ParseError as exc:
                 raise InputError(f"{where}: malformed atom {text!r}: {exc.reason}") from None
         observations.append(Observation(float(t), AbstractState(atoms)))
-    return Demonstration(
-        problem, dict(objects), tuple(observations), tuple(g for g in goal if g is not None)
-    )
+    return Demonstration(problem, dict(objects), tuple(observations), tuple(goal))
 
 
 def check_against(demo: Demonstration, domain: Domain, source: str = "<trace>") -> None:
     """Refuse atoms whose predicate the domain does not declare, or of the wrong arity."""
     known = {sig.name: sig.arity for sig in domain.predicates}
+
+    def check(atom: Atom, where: str) -> None:
+        if atom.predicate not in known:
+            raise InputError(
+                f"{source}: {where}: atom {atom}: predicate "
+                f"{atom.predicate!r} is not in domain {domain.name}"
+            )
+        if known[atom.predicate] != atom.arity:
+            raise InputError(
+                f"{source}: {where}: atom {atom}: {atom.predicate} takes "
+                f"{known[atom.predicate]} arguments"
+            )
+
+    for literal in demo.goal:
+        check(literal.atom, "goal")
     for i, obs in enumerate(demo.observations):
         for atom in sorted(obs.state.atoms, key=str):
-            if atom.predicate not in known:
-                raise InputError(
-                    f"{source}: state {i}: atom {atom}: predicate "
-                    f"{atom.predicate!r} is not in domain {domain.name}"
-                )
-            if known[atom.predicate] != atom.arity:
-                raise InputError(
-                    f"{source}: state {i}: atom {atom}: {atom.predicate} takes "
-                    f"{known[atom.predicate]} arguments"
-                )
+            check(atom, f"state {i}")

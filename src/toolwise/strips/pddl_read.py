@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import os
 
-from toolwise.core.errors import DomainError, InputError
+from toolwise.core.errors import DomainError
+from toolwise.core.files import read_text
 from toolwise.core.logic import (
     Atom,
     Condition,
@@ -58,15 +59,7 @@ def load_problem(path: str | os.PathLike[str], domain: Domain) -> Problem:
 
 
 def _read_text(path: str | os.PathLike[str]) -> str:
-    # Plain open() rather than pathlib: importing pathlib costs more start-up
-    # than reading a file does (see ``toolwise bench plan``).
-    try:
-        with open(path, encoding="utf-8") as handle:
-            return handle.read()
-    except FileNotFoundError:
-        raise InputError(f"{os.fspath(path)}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read: {exc}") from None
+    return read_text(path, "PDDL file")
 
 
 def read_domain(text: str, source: str = "<domain>") -> Domain:

@@ -12,6 +12,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from toolwise.core.files import write_text
+
 # An experiment with no label was inconclusive; as generaliser.experiments.verdict
 # says, which viz may not import (it draws finished results only).
 _VERDICTS = {1: "worked", 0: "failed"}
@@ -48,7 +50,7 @@ def write_report(
         lines.append(f"| {key.removesuffix('_s').replace('_', ' ')} | {value:.1f} |")
     lines.append("")
     path = out / "report.md"
-    path.write_text("\n".join(lines), encoding="utf-8")
+    write_text(path, "\n".join(lines))
     return path
 
 

@@ -132,12 +132,15 @@ class ObjectSpec:
                     field=fname,
                     value=value,
                 )
-        if self.kind.movable and self.mass <= 0:
-            object.__setattr__(self, "mass", DEFAULT_MASS[self.kind])
-        if self.mass < 0:
+        if not (isinstance(self.mass, int | float) and math.isfinite(self.mass) and self.mass >= 0):
             raise SpecError(
-                f"{where}: mass must be positive, not {self.mass!r}", field="mass", value=self.mass
+                f"{where}: mass must be a positive number of kg (or 0 for the default), "
+                f"not {self.mass!r}",
+                field="mass",
+                value=self.mass,
             )
+        if self.kind.movable and self.mass == 0:
+            object.__setattr__(self, "mass", DEFAULT_MASS[self.kind])
         if self.colour not in COLOURS:
             raise SpecError(
                 f"{where}: unknown colour {self.colour!r} (known: {', '.join(sorted(COLOURS))})",

@@ -10,6 +10,7 @@ library is affected: simulation never needs rendering.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from contextlib import ExitStack
 from enum import Enum
@@ -20,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from toolwise.core.errors import InputError, ToolwiseError
+from toolwise.core.files import write_bytes
 from toolwise.world._mujoco import GL_BACKEND, GL_ERROR, mujoco
 from toolwise.world.mjcf import view_circle
 from toolwise.world.sim import Simulator
@@ -97,11 +99,16 @@ def write_png(frame: np.ndarray, path: str | Path) -> None:
     """Write one frame as a PNG file."""
     import imageio.v3 as iio
 
-    iio.imwrite(Path(path), frame)
+    write_bytes(path, iio.imwrite("<bytes>", frame, extension=".png"))
 
 
 class VideoWriter:
-    """Write frames to an MP4 file (H.264 through imageio-ffmpeg)."""
+    """Write frames to an MP4 file (H.264 through imageio-ffmpeg).
+
+    The frames go to a hidden file beside ``path``, renamed to ``path`` when
+    the video is closed whole; a run that fails part way leaves any earlier
+    video at ``path`` as it was.
+    """
 
     def __init__(self, path: str | Path, fps: float = 20.0) -> None:
         import imageio
@@ -109,15 +116,21 @@ class VideoWriter:
         self.path = Path(path)
         if self.path.suffix.lower() != ".mp4":
             raise InputError(f"{path}: videos are written as .mp4")
+        self._partial = self.path.with_name(f".{self.path.stem}.partial.mp4")
         self._writer = imageio.get_writer(
-            str(self.path), fps=fps, codec="libx264", quality=7, macro_block_size=8
+            str(self._partial), fps=fps, codec="libx264", quality=7, macro_block_size=8
         )
 
     def add(self, frame: np.ndarray) -> None:
         self._writer.append_data(frame)
 
-    def close(self) -> None:
+    def close(self, *, keep: bool = True) -> None:
+        """Finish the file; keep it at ``path`` or, when not ``keep``, throw it away."""
         self._writer.close()
+        if keep:
+            os.replace(self._partial, self.path)
+        else:
+            self._partial.unlink(missing_ok=True)
 
     def __enter__(self) -> VideoWriter:
         return self
@@ -125,7 +138,7 @@ class VideoWriter:
     def __exit__(
         self, kind: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
-        self.close()
+        self.close(keep=kind is None or issubclass(kind, ToolwiseError))
 
 
 def record_video(

@@ -23,6 +23,9 @@ from toolwise.world.robot import solids as robot_solids
 OVERLAP_TOLERANCE = 1e-3  # m; touching is fine, interpenetrating is not
 
 
+MAX_ARENA_M = 50.0  # the floor's largest half-width
+
+
 @dataclass(frozen=True, slots=True)
 class Room:
     """A named rectangle of floor: ``x_min <= x <= x_max``, ``y_min <= y <= y_max``."""
@@ -61,12 +64,23 @@ class SceneSpec:
         for name in names:
             if names.count(name) > 1:
                 raise SpecError(f"{where}two objects are called {name!r}", field="name", value=name)
-        if not self.arena > 0:
+        if not (isinstance(self.arena, int | float) and 0.5 <= self.arena <= MAX_ARENA_M):
             raise SpecError(
-                f"{where}arena must be positive, not {self.arena!r}",
+                f"{where}arena must be a half-width from 0.5 to {MAX_ARENA_M:g} m, "
+                f"not {self.arena!r}",
                 field="arena",
                 value=self.arena,
             )
+        robots = [self.robot] + ([self.watch] if self.watch else [])
+        things: list[ObjectSpec | RobotSpec] = [*self.objects, *robots]
+        for thing in things:
+            if max(abs(thing.x), abs(thing.y)) > self.arena:
+                raise SpecError(
+                    f"{where}{thing.name} at ({thing.x:g}, {thing.y:g}) is off the floor, "
+                    f"which spans -{self.arena:g} to {self.arena:g} m",
+                    field="x",
+                    value=thing.x,
+                )
         object.__setattr__(self, "objects", _stack(self.objects, where))
         _check_overlaps(self, where)
 

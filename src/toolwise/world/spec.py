@@ -41,6 +41,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import SpecError
+from toolwise.core.files import read_text
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import Room, SceneSpec
@@ -53,11 +54,9 @@ _NUMBERS = {"x", "y", "yaw", "length", "width", "height", "mass", "rim", "doorwa
 def load_scene(path: str | Path) -> SceneSpec:
     """Read and validate a scene spec from a TOML file."""
     source = str(path)
+    text = read_text(path, "scene spec")
     try:
-        with open(path, "rb") as handle:
-            raw = tomllib.load(handle)
-    except FileNotFoundError:
-        raise SpecError(f"{source}: no such file") from None
+        raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SpecError(f"{source}: not valid TOML: {exc}") from None
     return scene_from_dict(raw, source)
@@ -77,6 +76,15 @@ def scene_from_dict(raw: dict[str, Any], source: str = "<spec>") -> SceneSpec:
         raise fail(key, raw[key], "unknown key")
     if "objects" not in raw:
         raise fail("objects", None, "missing: a scene needs [[objects]]")
+    if not isinstance(raw["objects"], list):
+        raise fail("objects", raw["objects"], "must be a list of tables ([[objects]])")
+    if not isinstance(raw.get("rooms", []), list):
+        raise fail("rooms", raw["rooms"], "must be a list of tables ([[rooms]])")
+    if "name" in raw and not isinstance(raw["name"], str):
+        raise fail("name", raw["name"], "must be a string")
+    arena = raw.get("arena", 4.0)
+    if not _number(arena):
+        raise fail("arena", arena, "must be a number of metres")
     objects = []
     for i, entry in enumerate(raw["objects"]):
         where = f"objects[{i}]"
@@ -88,12 +96,8 @@ def scene_from_dict(raw: dict[str, Any], source: str = "<spec>") -> SceneSpec:
         for key, value in entry.items():
             if key not in _OBJECT_FIELDS | {"kind"}:
                 raise fail(f"{where}.{key}", value, "unknown key")
-            if key in _NUMBERS and (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not math.isfinite(value)
-            ):
-                raise fail(f"{where}.{key}", value, "must be a number")
+            if key in _NUMBERS and not _number(value):
+                raise fail(f"{where}.{key}", value, "must be a finite number")
         try:
             kind = Kind(entry["kind"])
         except ValueError:
@@ -112,7 +116,7 @@ def scene_from_dict(raw: dict[str, Any], source: str = "<spec>") -> SceneSpec:
             robot=_robot(raw.get("robot", {}), "robot", fail),
             watch=_robot(raw["watch"], "learner", fail) if "watch" in raw else None,
             rooms=tuple(_room(r, i, fail) for i, r in enumerate(raw.get("rooms", []))),
-            arena=float(raw.get("arena", 4.0)),
+            arena=float(arena),
             source=source,
         )
     except SpecError as exc:
@@ -129,8 +133,8 @@ def _robot(entry: Any, name: str, fail: Any) -> RobotSpec:
     for key, value in entry.items():
         if key not in {"x", "y", "yaw"}:
             raise fail(f"{name}.{key}", value, "unknown key")
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise fail(f"{name}.{key}", value, "must be a number")
+        if not _number(value):
+            raise fail(f"{name}.{key}", value, "must be a finite number")
     return RobotSpec(
         name, float(entry.get("x", 0.0)), float(entry.get("y", 0.0)), float(entry.get("yaw", 0.0))
     )
@@ -139,6 +143,19 @@ def _robot(entry: Any, name: str, fail: Any) -> RobotSpec:
 def _room(entry: Any, index: int, fail: Any) -> Room:
     where = f"rooms[{index}]"
     bounds = entry.get("bounds") if isinstance(entry, dict) else None
-    if not isinstance(bounds, list) or len(bounds) != 4:
-        raise fail(f"{where}.bounds", bounds, "must be [x_min, x_max, y_min, y_max]")
-    return Room(str(entry.get("name", f"room{index + 1}")), *(float(b) for b in bounds))
+    if not isinstance(bounds, list) or len(bounds) != 4 or not all(_number(b) for b in bounds):
+        raise fail(f"{where}.bounds", bounds, "must be four numbers [x_min, x_max, y_min, y_max]")
+    name = entry.get("name", f"room{index + 1}")
+    if not isinstance(name, str) or not name:
+        raise fail(f"{where}.name", name, "must be a string")
+    return Room(name, *(float(b) for b in bounds))
+
+
+def _number(value: Any) -> bool:
+    """A finite int or float (TOML's booleans are not numbers here)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:  # an int beyond what a float holds
+        return False
