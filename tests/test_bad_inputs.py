@@ -370,3 +370,55 @@ def test_files_are_written_whole_with_plain_permissions(tmp_path, monkeypatch):
         write_text(path, "new")
     assert path.read_text() == "old"
     assert [p.name for p in tmp_path.iterdir()] == ["out.json"]  # no temporary left
+
+
+def test_json_prints_the_reason_when_the_physics_fails(capsys, monkeypatch):
+    from toolwise.commands import execute
+    from toolwise.core.errors import SimulationError
+
+    def diverge(args):
+        raise SimulationError("the simulation diverged at t = 3.000 s: body 'robot_wheel_l'")
+
+    monkeypatch.setattr(execute, "run", diverge)
+    argv = ("execute", "stick-tube", "--goal", "holding(robot,reward)", "--json")
+    code, out, err = toolwise(*argv, capsys=capsys)
+    assert code == 1 and "diverged" in err
+    assert json.loads(out) == {
+        "success": False,
+        "reason": "the simulation diverged at t = 3.000 s: body 'robot_wheel_l'",
+        "error": "SimulationError",
+        "exit_code": 1,
+    }
+
+
+def test_a_rival_that_fails_to_demonstrate_is_exit_1_everywhere(capsys, monkeypatch, tmp_path):
+    from types import SimpleNamespace
+
+    from toolwise.problems import demonstration
+
+    failed = SimpleNamespace(outcome=SimpleNamespace(success=False, reason="it dropped the stick"))
+    monkeypatch.setattr(demonstration, "demonstrate", lambda *a, **k: failed)
+    for argv in (
+        ("attempt", "stick-tube", "--tool", "stick1"),
+        ("learn", "stick-tube", "--out", str(tmp_path / "out"), "--no-video"),
+    ):
+        code, _, err = toolwise(*argv, "--quiet", capsys=capsys)
+        assert code == 1 and "dropped the stick" in err and "Traceback" not in err, (argv, err)
+
+
+def test_errors_from_deep_in_the_library_name_the_file(capsys, tmp_path):
+    train = tmp_path / "train.json"
+    negative = {"id": "s2", "label": 0, "facts": [["long", "s2"]]}
+    both = {**EXAMPLES, "examples": [*EXAMPLES["examples"], negative]}
+    train.write_text(json.dumps({**both, "modes": {"long": ["+object", "#T"]}}))
+    code, _, err = toolwise("induce", str(train), capsys=capsys)
+    assert refused(code, err, str(train), "mode of long"), err
+    only_positives = {**EXAMPLES, "examples": [{**EXAMPLES["examples"][0], "label": 0}]}
+    train.write_text(json.dumps(only_positives))
+    code, _, err = toolwise("induce", str(train), capsys=capsys)
+    assert refused(code, err, str(train), "no positive examples"), err
+
+
+def test_a_goal_that_is_no_goal_names_the_flag(capsys):
+    code, _, err = toolwise("execute", "stick-tube", "--goal", "flying(robot)", capsys=capsys)
+    assert refused(code, err, "--goal flying(robot)"), err

@@ -225,6 +225,7 @@ def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
     from toolwise.problems import apriori_domain
 
     domain = apriori_domain(args.problem)
+    seed = args.seed if args.demo_seed is None else args.demo_seed
     if args.demo:
         demo = load_trace(args.demo)
         if demo.problem is not None and demo.problem != args.problem:
@@ -233,7 +234,6 @@ def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
     else:
         from toolwise.problems.demonstration import demonstrate
 
-        seed = args.seed if args.demo_seed is None else args.demo_seed
         shown = demonstrate(args.problem, seed)
         if not shown.outcome.success:
             raise ExecutionFailure(
@@ -241,9 +241,11 @@ def _novel_behaviour(args: argparse.Namespace) -> dict[str, Any]:
                 "give --demo-seed or --demo"
             )
         demo = parse_trace(shown.trace, f"demonstration of instance {seed}")
-    explanation = explain(demo, domain)
+    where = args.demo or f"the demonstration of instance {seed}"
+    with flags.naming(where):
+        explanation = explain(demo, domain)
     if not explanation.novel:
-        raise InputError("the demonstration has no novel behaviour to attempt")
+        raise InputError(f"{where}: it has no novel behaviour to attempt")
     step = explanation.novel[0]
     arguments = []
     for lit in step.effects:

@@ -50,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
     scene = make_scene(args.problem, args.seed)
     sim = Simulator(scene, SimConfig(gps_sigma=args.noise, seed=args.seed))
     domain = apriori_domain(scene.name, rooms=bool(scene.rooms))
-    task = task_for(scene, domain, args.goal, abstract_state(scene, sim.observe()))
+    with flags.naming(f"--goal {args.goal}"):
+        task = task_for(scene, domain, args.goal, abstract_state(scene, sim.observe()))
     with ExitStack() as stack:
         on_frame = None
         if args.video:

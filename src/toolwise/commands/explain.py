@@ -42,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         raise InputError(f"{args.trace}: the trace names no problem; give --domain")
     check_against(demo, domain, args.trace)
-    explanation = explain(demo, domain, jitter_s=args.jitter)
+    with flags.naming(args.trace):
+        explanation = explain(demo, domain, jitter_s=args.jitter)
     if args.json:
         print(json.dumps(explanation_json(explanation)))
         return 0

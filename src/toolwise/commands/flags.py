@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import argparse
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 from toolwise.core.errors import InputError
 from toolwise.core.files import check_output, check_output_folder
@@ -84,3 +85,19 @@ def _int(text: str) -> int:
         return int(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+
+
+@contextmanager
+def naming(what: str) -> Iterator[None]:
+    """Name ``what`` (a file, or a flag and its value) in any bad-input error that does not.
+
+    The library reports what is wrong with a value; the command knows where
+    the value came from. ``with naming(args.train): ...`` makes every refusal
+    say both.
+    """
+    try:
+        yield
+    except InputError as exc:
+        if what in exc.message:
+            raise
+        raise InputError(f"{what}: {exc.message}", **exc.info) from None

@@ -54,8 +54,10 @@ def run(args: argparse.Namespace) -> int:
     if test is not None:
         check_arities(train.examples + test.examples, f"{args.train} and {args.test}")
     config = ILPConfig(noise=args.noise, max_tests=args.max_tests, beam=args.beam, seed=args.seed)
-    theory = learn(train, config)
-    predictions = theory.predict(test.examples) if test is not None else {}
+    with flags.naming(args.train):
+        theory = learn(train, config)
+    with flags.naming(args.test or args.train):
+        predictions = theory.predict(test.examples) if test is not None else {}
     summary: dict[str, object] = {
         "target": theory.target,
         "clauses": [str(c.clause) for c in theory.clauses],
