@@ -132,3 +132,19 @@ def test_one_knowledge_file_solves_both_problems(ramp_learned, learned, tmp_path
     result = json.loads(done.stdout)
     assert done.returncode == 0, result["reason"]
     assert result["plan"][0].startswith("ramp_to_against_platform(")
+
+
+@pytest.mark.slow
+def test_faults_are_injected_while_the_learned_plan_runs(learned):
+    from toolwise.agent.knowledge import KnowledgeBase
+    from toolwise.agent.solve import solve
+    from toolwise.bench.faults import Push, Slip
+    from toolwise.problems import evaluation_scene
+
+    out, _ = learned
+    kb = KnowledgeBase.load(out / "knowledge.json")
+    scene = evaluation_scene("stick-tube", 1, True)
+    for fault in (Push(), Slip()):
+        result = solve(kb, "stick-tube", 1, scene=scene, disturb=fault)
+        assert fault.done, type(fault).__name__  # it happened, mid-plan
+        assert result.answer in {"solved", "failed"} and result.reason

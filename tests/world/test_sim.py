@@ -91,3 +91,66 @@ def test_a_snapshot_restores_bodies_grip_and_clock():
     assert again.time == first.time
     for name in ("robot", "stick1"):
         assert again.body(name).position == first.body(name).position
+
+
+KNOWN_FINGER_FAULT = pytest.mark.xfail(
+    strict=True,
+    reason="known fault (issue 19): the fingers' travel (0.075 m) exceeds their half gap "
+    "(0.067 m), so closed on nothing they meet and can pass; narrowing it broke the tray grip",
+)
+
+
+@KNOWN_FINGER_FAULT
+def test_fingers_closed_on_nothing_stay_apart_and_open_again():
+    from toolwise.world.robot import FINGER_TRAVEL
+
+    sim = Simulator(make_scene("stick-tube", 0))
+    sim.set_gripper(True)
+    sim.advance(1.0)
+    left = sim.data.qpos[sim.model.joint("robot_finger_l").qposadr[0]]
+    right = sim.data.qpos[sim.model.joint("robot_finger_r").qposadr[0]]
+    assert left >= -FINGER_TRAVEL - 1e-3 and right <= FINGER_TRAVEL + 1e-3
+    assert sim.observe().gripper.opening > 0.004  # they never meet, so never interlock
+    sim.set_gripper(False)
+    sim.advance(1.0)
+    assert sim.observe().gripper.opening > 0.13
+
+
+def test_a_held_object_slips_in_the_grip_and_a_kicked_one_slides():
+    from toolwise.executor.behaviours import Context, pickup
+    from toolwise.executor.calibration import default_primitives
+
+    scene = make_scene("stick-tube", 1000)
+    sim = Simulator(scene)
+    assert pickup(Context(sim, scene, default_primitives(), np.random.default_rng(0)), "stick1")
+    before = sim.true_state().body("stick1")
+    sim.slip(0.04)
+    sim.advance(1.0)
+    after = sim.true_state().body("stick1")
+    assert sim.held == "stick1"
+    assert 0.03 < np.hypot(after.x - before.x, after.y - before.y) < 0.05
+    sim.kick("stick2", 1.2, 0.0)
+    x0 = sim.true_state().body("stick2").x
+    sim.advance(1.0)
+    assert sim.true_state().body("stick2").x - x0 > 0.05
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="known fault (issue 19): a stick released after the robot stood still holding it "
+    "comes to rest 3 cm above the floor, with no contact; the cause is not yet found",
+)
+def test_a_released_object_falls_to_the_floor():
+    from toolwise.executor.behaviours import Context, pickup
+    from toolwise.executor.calibration import default_primitives
+
+    scene = make_scene("stick-tube", 1000)
+    sim = Simulator(scene)
+    rest = sim.true_state().body("stick1").z  # lying on the floor
+    assert pickup(Context(sim, scene, default_primitives(), np.random.default_rng(0)), "stick1")
+    sim.drive(0.0, 0.0)
+    sim.set_lift(0.25)
+    sim.advance(3.0)  # long enough, standing still, for everything to fall asleep
+    sim.set_gripper(False)
+    sim.advance(1.0)
+    assert abs(sim.true_state().body("stick1").z - rest) < 0.005  # not caught in mid-air

@@ -20,7 +20,7 @@ import itertools
 import time
 from collections.abc import Callable
 from contextlib import ExitStack
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -47,6 +47,7 @@ from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_conditions
 from toolwise.executor.behaviours import Context, Outcome, drop
 from toolwise.executor.calibration import default_primitives
+from toolwise.executor.drive import averaged
 from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.perception.abstract import abstract_state
@@ -120,8 +121,15 @@ def solve(
     video: str | None = None,
     scene: SceneSpec | None = None,
     progress: Callable[[str], None] = lambda _: None,
+    config: SimConfig | None = None,
+    disturb: Callable[[Simulator], None] | None = None,
 ) -> SolveResult:
-    """Solve instance ``seed`` of ``problem`` (or ``scene``) with the learned actions."""
+    """Solve instance ``seed`` of ``problem`` (or ``scene``) with the learned actions.
+
+    ``config`` sets the simulator's sensing noise and faults (its seed is
+    ``seed``); ``disturb``, when given, is called with the simulator every
+    tenth of a simulated second while the plan runs (``toolwise bench faults``).
+    """
     started = time.perf_counter()
     learned = [a for a in knowledge.learned if a.problem == problem]
     if not learned:
@@ -129,12 +137,12 @@ def solve(
     scene = scene or make_scene(problem, seed)
     domain = knowledge.domain(problem)
     goal = parse_conditions(", ".join(get_problem(problem).goal(scene)), source="goal")
-    sim = Simulator(scene, SimConfig(seed=seed))
+    sim = Simulator(scene, replace(config or SimConfig(), seed=seed))
     objects = scene_objects(scene, domain)
 
     def task(among: tuple[tuple[str, str], ...], name: object) -> Problem:
         """The task from what is observed now, with the objects ``among``."""
-        now = observed_state(domain, among, abstract_state(scene, sim.observe()))
+        now = observed_state(domain, among, abstract_state(scene, averaged(sim)))
         return Problem(f"{scene.name}-{name}", domain, among, now, goal)
 
     whole = task(objects, seed)
@@ -158,27 +166,34 @@ def solve(
             from toolwise.world.render import record_video
 
             on_frame = record_video(stack, sim, video)
+        if disturb is not None:
+            on_frame = _disturbed(sim, disturb, on_frame)
         rng = np.random.default_rng(seed)
         behaviours = {a.model.name: _tool_behaviour(a, knowledge, seed) for a in learned}
         put_down: set[str] = set()
         for _ in range(MAX_TOOLS):
             named = _tools_in(plan, learned)
-            if not named:
-                break
-            choice = _preferred(named[0], tools, types, put_down)
-            held = sim.observe().gripper.held
-            if held is not None and held != choice:
-                drop(Context(sim, scene, default_primitives(), rng), held)
-            progress(f"planning with {choice}")
-            result.tried.append(choice)
-            # Of the tools that would do, the one with the widest margin is used:
-            # the others of its type are left out of the task executed.
-            others = {t.tool for t in tools if t.tool != choice and types[t.tool] == types[choice]}
+            # A plan with no learned action (the goal is in reach without a
+            # tool, as perceived) is carried out all the same.
+            choice = _preferred(named[0], tools, types, put_down) if named else None
+            label = choice or "with no tool"
+            others: set[str] = set()
+            if choice is not None:
+                held = sim.observe().gripper.held
+                if held is not None and held != choice:
+                    drop(Context(sim, scene, default_primitives(), rng), held)
+                progress(f"planning with {choice}")
+                result.tried.append(choice)
+                # Of the tools that would do, the one with the widest margin is
+                # used: the others of its type are left out of the task executed.
+                others = {
+                    t.tool for t in tools if t.tool != choice and types[t.tool] == types[choice]
+                }
             chosen = tuple(o for o in objects if o[0] not in others)
             executor = Executor(
                 sim,
                 scene,
-                task(chosen, choice),
+                task(chosen, choice or "no-tool"),
                 default_primitives(),
                 rng,
                 ExecutorConfig(max_repairs=MAX_REPAIRS),
@@ -189,7 +204,7 @@ def solve(
             try:
                 report = executor.run()
             except SimulationError as exc:
-                result.reason = f"{choice}: the simulation diverged: {exc}"
+                result.reason = f"{label}: the simulation diverged: {exc}"
                 break
             result.plan = report.plan
             result.executed += report.executed
@@ -198,7 +213,9 @@ def solve(
             if report.success:
                 result.success, result.answer, result.reason = True, "solved", report.reason
                 break
-            result.reason = f"{choice}: {report.reason}"
+            result.reason = f"{label}: {report.reason}"
+            if choice is None:
+                break
             put_down.add(choice)
             rest = tuple(o for o in objects if o[0] not in put_down)
             try:
@@ -340,3 +357,16 @@ def _tool_behaviour(
         return Outcome(result.success, result.reason, replans=result.replans)
 
     return run
+
+
+def _disturbed(
+    sim: Simulator, disturb: Callable[[Simulator], None], frame: Callable[[], None] | None
+) -> Callable[[], None]:
+    """A frame callback that disturbs the world, then records the frame (if recording)."""
+
+    def on_frame() -> None:
+        disturb(sim)
+        if frame is not None:
+            frame()
+
+    return on_frame

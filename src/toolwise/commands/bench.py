@@ -22,6 +22,7 @@ BENCHMARKS = (
     "tray",
     "ilp",
     "experiments",
+    "faults",
 )
 
 
@@ -70,6 +71,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "ilp": 9,
         "experiments": 6,
         "ground": 4,
+        "faults": 1 + 6 * 30,
     }.get(name, 3)
     report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
     if not args.json:

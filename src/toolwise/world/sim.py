@@ -330,6 +330,26 @@ class Simulator:
         self._slipping = False
         mujoco.mj_forward(self.model, self.data)
 
+    def slip(self, distance: float) -> None:
+        """Let the held object slide ``distance`` metres along its long axis in the grip.
+
+        A fault to inject (``toolwise bench faults``): the weld that holds it
+        is moved, and the physics pulls the object to its new place in the
+        fingers. Nothing happens when nothing is held.
+        """
+        if self.held is None:
+            return
+        weld = self._welds[self.held]
+        axis = np.zeros(3)
+        mujoco.mju_rotVecQuat(axis, np.array([1.0, 0.0, 0.0]), self.model.eq_data[weld, 6:10])
+        self.model.eq_data[weld, 3:6] += distance * axis
+
+    def kick(self, name: str, vx: float, vy: float) -> None:
+        """Set a free body sliding at (vx, vy) m/s: a push by something outside the robot."""
+        joint = self.model.joint(f"{name}_free")
+        vadr = int(joint.dofadr[0])
+        self.data.qvel[vadr : vadr + 2] = [vx, vy]
+
     def place(
         self, name: str, x: float, y: float, yaw: float = 0.0, z: float | None = None
     ) -> None:
