@@ -107,3 +107,25 @@ def test_plan_does_not_load_the_simulator_or_rich(sticks):
 def test_help_lists_the_commands():
     out = toolwise("--help")
     assert out.returncode == 0 and "plan" in out.stdout and "bench" in out.stdout
+
+
+def test_plan_timeout_covers_reading_the_domain(tmp_path):
+    """A domain too big to read within --timeout ends in a timeout, not after the whole read."""
+    actions = "\n".join(
+        f"(:action a{i} :parameters (?x - obj) :precondition (p ?x) :effect (q ?x))"
+        for i in range(200_000)
+    )
+    domain = tmp_path / "huge.pddl"
+    domain.write_text(
+        f"(define (domain huge) (:requirements :strips :typing) (:types obj)\n"
+        f"(:predicates (p ?x - obj) (q ?x - obj))\n{actions})"
+    )
+    problem = tmp_path / "p.pddl"
+    problem.write_text(
+        "(define (problem p) (:domain huge) (:objects o - obj) (:init (p o)) (:goal (q o)))"
+    )
+    out = toolwise("plan", str(domain), str(problem), "--timeout", "0.5", "--json")
+    assert out.returncode == 1, out.stderr
+    report = json.loads(out.stdout)
+    assert report["outcome"] == "timeout" and report["parse_time_s"] == 0.0  # stopped mid-read
+    assert "--timeout of 0.5 s" in report["reason"]

@@ -16,6 +16,7 @@ benchmarked.
 
 from __future__ import annotations
 
+import errno
 import os
 
 from toolwise.core.errors import InputError
@@ -98,7 +99,8 @@ def _check_writable_folder(folder: str, what: str) -> None:
     try:
         fd, trial = tempfile.mkstemp(prefix=".toolwise-check.", dir=folder)
     except OSError as exc:
-        raise InputError(f"{what}: cannot write into {folder} ({exc.strerror or exc})") from None
+        why = "" if exc.errno == errno.ENOENT else f" ({exc.strerror or exc})"
+        raise InputError(f"{what}: cannot write into {folder}{why}") from None
     os.close(fd)
     os.unlink(trial)
 
