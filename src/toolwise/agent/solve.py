@@ -47,7 +47,7 @@ from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_conditions
 from toolwise.executor.behaviours import Context, Outcome, drop
 from toolwise.executor.calibration import default_primitives
-from toolwise.executor.drive import averaged
+from toolwise.executor.drive import settled
 from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.perception.abstract import abstract_state
@@ -142,7 +142,7 @@ def solve(
 
     def task(among: tuple[tuple[str, str], ...], name: object) -> Problem:
         """The task from what is observed now, with the objects ``among``."""
-        now = observed_state(domain, among, abstract_state(scene, averaged(sim)))
+        now = observed_state(domain, among, abstract_state(scene, settled(sim)))
         return Problem(f"{scene.name}-{name}", domain, among, now, goal)
 
     whole = task(objects, seed)

@@ -25,12 +25,17 @@ def averaged(robot: RobotInterface, readings: int = READINGS) -> PrimitiveState:
     """Return one observation whose floor poses average several readings.
 
     With noisy positioning (the paper's robot had a noisy GPS) the last
-    centimetres need better than one reading; averaging eight cuts the noise
-    by a factor of almost three. Headings are averaged as angles.
+    centimetres need better than one reading. When the readings differ (there
+    is noise), twice ``readings`` are averaged: sixteen cut the noise by a
+    factor of four. Headings are averaged as angles. Without noise the
+    readings agree and the arithmetic is that of ``readings`` of them.
     """
     states = [robot.observe() for _ in range(readings)]
     if readings == 1:
         return states[0]
+    if any(s != states[0] for s in states[1:]):  # noisy: twice as many readings
+        states += [robot.observe() for _ in range(readings)]
+    n = len(states)
     bodies = []
     for i, body in enumerate(states[0].bodies):
         xs = [s.bodies[i].x for s in states]
@@ -43,13 +48,29 @@ def averaged(robot: RobotInterface, readings: int = READINGS) -> PrimitiveState:
         bodies.append(
             BodyState(
                 body.name,
-                (sum(xs) / readings, sum(ys) / readings, body.z),
+                (sum(xs) / n, sum(ys) / n, body.z),
                 quat,
                 body.linear_velocity,
                 body.angular_velocity,
             )
         )
     return PrimitiveState(states[0].time, tuple(bodies), states[0].gripper, states[0].contacts)
+
+
+SETTLED_READINGS = 16  # readings averaged to perceive the state between actions
+
+
+def settled(robot: RobotInterface, readings: int = SETTLED_READINGS) -> PrimitiveState:
+    """What the robot perceives standing still: one reading if two agree, else an average.
+
+    Without sensing noise two readings are the same and the first is used as
+    it is; with noise, ``readings`` of them are averaged (:func:`averaged`),
+    so that an object a few centimetres inside a tube is not seen outside it.
+    """
+    first, second = robot.observe(), robot.observe()
+    if first == second:
+        return first
+    return averaged(robot, readings)
 
 
 def pose_of(state: PrimitiveState, name: str) -> Pose:

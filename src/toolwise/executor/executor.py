@@ -28,7 +28,7 @@ import numpy as np
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.trace import Trace, TraceStep
 from toolwise.executor.behaviours import BEHAVIOURS, Behaviour, BehaviourConfig, Context
-from toolwise.executor.drive import averaged
+from toolwise.executor.drive import settled
 from toolwise.executor.recorder import RecordingRobot
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.motion.primitives import CalibratedPrimitive
@@ -103,10 +103,10 @@ class Executor:
         """Return the task as it stands now: the observed state as the initial one.
 
         The robot is standing still between actions, so the state is perceived
-        from several position readings averaged (:func:`drive.averaged`): one
+        from several position readings averaged (:func:`drive.settled`): one
         noisy reading can put an object out of the tube it is in.
         """
-        state = averaged(self.recorder)
+        state = settled(self.recorder)
         full = abstract_state(self.scene, state)
         return self.problem.with_init(observed_state(self.problem.domain, self.objects, full))
 
