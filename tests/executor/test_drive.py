@@ -46,3 +46,31 @@ def test_driving_in_from_beside_the_line_arrives_square_before_the_fingers_reach
     assert worst < 0.08 and off_line < 0.005
     # Heading for the point instead comes in askew: what swept sticks aside.
     assert runs["point"][2] > 1.5 * worst and runs["point"][3] > 1.5 * off_line
+
+
+class Counting:
+    """A robot that counts its observations."""
+
+    def __init__(self, sim):
+        self.sim, self.readings = sim, 0
+
+    def observe(self):
+        self.readings += 1
+        return self.sim.observe()
+
+
+def test_noise_doubles_the_readings_averaged_and_no_noise_changes_nothing():
+    from toolwise.executor.drive import READINGS, averaged, settled
+    from toolwise.world.sim import SimConfig
+
+    scene = make_scene("stick-tube", 0)
+    quiet = Counting(Simulator(scene))
+    assert averaged(quiet) is not None and quiet.readings == READINGS
+    quiet.readings = 0
+    assert settled(quiet) == quiet.sim.true_state() and quiet.readings == 2  # one reading, as is
+    noisy = Counting(Simulator(scene, SimConfig(gps_sigma=0.02, seed=3)))
+    averaged(noisy)
+    assert noisy.readings == 2 * READINGS
+    truth = noisy.sim.true_state().body("stick1")
+    errors = [abs(settled(noisy).body("stick1").x - truth.x) for _ in range(20)]
+    assert sum(errors) / len(errors) < 0.02 / 3  # a quarter of the noise, give or take
