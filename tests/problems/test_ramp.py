@@ -15,7 +15,7 @@ SEEDS = range(60)
 
 def test_most_instances_have_a_ramp_the_rival_can_use():
     # The rival demonstrated on 45 of seeds 0-59 when this was written
-    # (README, "The ramp"); its choice of ramp is the part that needs no physics.
+    # (docs/commands.md, "The ramp"); its choice of ramp is the part that needs no physics.
     chosen = [suitable_ramp(s, s.of_kind(Kind.PLATFORM)[0]) for s in map(make_scene, SEEDS)]
     assert sum(r is not None for r in chosen) >= 0.7 * len(SEEDS)
 

@@ -9,7 +9,7 @@ from toolwise.commands import flags
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("trace", help="a demonstration trace (JSON; see the README)")
+    parser.add_argument("trace", help="a demonstration trace (JSON; see docs/commands.md)")
     parser.add_argument(
         "--domain",
         help="PDDL domain of the actions to explain with "

@@ -1,7 +1,7 @@
 """``toolwise induce TRAIN.json``: learn clauses from labelled examples (ILP).
 
 The example format is documented in :mod:`toolwise.generaliser.examples` and
-in the README. With ``--test`` the learned clauses are run on each test
+in docs/commands.md. With ``--test`` the learned clauses are run on each test
 example; test labels are optional, and when present the test accuracy is
 reported as well.
 """

@@ -9,7 +9,7 @@ degrees onto a platform no higher than the ramp (see
 The platform is a long step across the far end of the room, and ramps lie
 between the robot's start and it, each in a lane of its own across the
 room, with their tall ends roughly toward it (within 0.1 rad). A 4 kg ramp
-hardly turns while it is pushed (about 0.1 rad per metre, see the README),
+hardly turns while it is pushed (about 0.1 rad per metre, see docs/world.md),
 so a ramp is pushed straight, and the long platform is there to meet it;
 the reward lies somewhere along the top. Sizes are drawn so that most
 instances (about seven in ten, ``tests/problems/test_ramp.py``) have a
