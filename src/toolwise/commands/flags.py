@@ -98,6 +98,6 @@ def naming(what: str) -> Iterator[None]:
     try:
         yield
     except InputError as exc:
-        if what in exc.message:
+        if what in exc.message or exc.message.startswith(what.split(" ")[0]):
             raise
         raise InputError(f"{what}: {exc.message}", **exc.info) from None

@@ -28,7 +28,7 @@ def read_text(path: PathLike, what: str = "file") -> str:
     """The text of ``path`` (UTF-8); any reason it cannot be read is an InputError naming it."""
     name = os.fspath(path)
     if os.path.isdir(name):
-        raise InputError(f"{name}: is a folder, not a {what}")
+        raise InputError(f"{name}: is a folder, not a file")
     try:
         with open(name, encoding="utf-8") as handle:
             return handle.read()
@@ -46,7 +46,7 @@ def read_bytes(path: PathLike, what: str = "file") -> bytes:
     """The bytes of ``path``; any reason it cannot be read is an InputError naming it."""
     name = os.fspath(path)
     if os.path.isdir(name):
-        raise InputError(f"{name}: is a folder, not a {what}")
+        raise InputError(f"{name}: is a folder, not a file")
     try:
         with open(name, "rb") as handle:
             return handle.read()
