@@ -135,11 +135,15 @@ def test_a_held_object_slips_in_the_grip_and_a_kicked_one_slides():
     assert sim.true_state().body("stick2").x - x0 > 0.05
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known fault (issue 19): a stick released after the robot stood still holding it "
-    "comes to rest 3 cm above the floor, with no contact; the cause is not yet found",
-)
+def body_id(sim):
+    return sim.model.body("stick1").id
+
+
+def flipped(sim):
+    """Whether stick1 lies upside down: its body's z axis points at the floor."""
+    return sim.data.xmat[body_id(sim)].reshape(3, 3)[2, 2] < -0.9
+
+
 def test_a_released_object_falls_to_the_floor():
     from toolwise.executor.behaviours import Context, pickup
     from toolwise.executor.calibration import default_primitives
@@ -153,4 +157,9 @@ def test_a_released_object_falls_to_the_floor():
     sim.advance(3.0)  # long enough, standing still, for everything to fall asleep
     sim.set_gripper(False)
     sim.advance(1.0)
-    assert abs(sim.true_state().body("stick1").z - rest) < 0.005  # not caught in mid-air
+    # It may land upside down: its body's origin (the bottom face, as built)
+    # is then on top, a stick's height above the floor. Its box rests on the
+    # floor all the same, and, asleep, reports no contact.
+    box = next(g for g in range(sim.model.ngeom) if sim.model.geom_bodyid[g] == body_id(sim))
+    assert abs(sim.data.geom_xpos[box][2] - scene.object("stick1").height / 2) < 0.002
+    assert abs(sim.true_state().body("stick1").z - rest) < 0.005 or flipped(sim)
