@@ -264,6 +264,13 @@ def test_a_trace_goal_is_checked_against_the_domain(goal, words, capsys, tmp_pat
     assert refused(code, err, str(trace), *words), err
 
 
+def test_a_trace_time_too_big_for_a_float_is_named(capsys, tmp_path):
+    trace = tmp_path / "t.json"
+    trace.write_text(json.dumps({**TRACE, "states": [{"t": 10**400, "atoms": []}]}))
+    code, _, err = toolwise("explain", str(trace), capsys=capsys)
+    assert refused(code, err, str(trace), "state 0", "not a time in seconds"), err
+
+
 def test_attempt_checks_a_demonstration_as_explain_does(capsys, tmp_path):
     trace = tmp_path / "t.json"
     trace.write_text(json.dumps({**TRACE, "states": [{"t": 0, "atoms": ["flying(robot)"]}]}))
@@ -329,6 +336,18 @@ def _primitive() -> dict:
         (lambda d: d["learned_actions"][0].update(clauses=["useful(E :- )"]), ["clause"]),
         (lambda d: d["learned_actions"][0].update(clauses=[7]), ["clause"]),
         (lambda d: d["carry_primitives"].append([1, 2]), ["carry_primitives[0]"]),
+        (
+            lambda d: d["tool_primitives"].append(
+                {
+                    "tool": "s",
+                    "object": "b",
+                    "tool_size_m": [1, 0.1, 0.1],
+                    "object_size_m": [0.1, 0.1, 0.1],
+                    "primitives": [{**_primitive(), "trials": 10**400}],
+                }
+            ),
+            ["tool_primitives[0]", "a number is"],
+        ),
     ],
 )
 def test_a_knowledge_file_is_checked_whole_on_load(damage, words, kb, capsys, tmp_path):  # noqa: F811

@@ -25,6 +25,20 @@ if TYPE_CHECKING:
 Value = str | int | float
 
 
+def finite_number(value: object) -> bool:
+    """An int or float (not a bool) that a float holds finitely.
+
+    Decoded JSON and TOML give ints of any size: one beyond what a float holds
+    is not a usable number, and ``math.isfinite`` would raise on it.
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
+
+
 @dataclass(frozen=True, slots=True)
 class Var:
     """A logic variable; its name starts with a capital letter or ``_``."""

@@ -22,7 +22,6 @@ example and the fact.
 from __future__ import annotations
 
 import json
-import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -31,7 +30,7 @@ from typing import Any
 
 from toolwise.core.errors import InputError
 from toolwise.core.files import read_text
-from toolwise.core.logic import Atom, Const, Value
+from toolwise.core.logic import Atom, Const, Value, finite_number
 from toolwise.core.state import AbstractState
 
 Fact = tuple[str, tuple[Value, ...]]
@@ -187,17 +186,9 @@ def _fact(raw: Any, where: str) -> Fact:
         if isinstance(a, str):
             if not _NAME.fullmatch(a) and not _NUMBERLIKE.fullmatch(a):
                 raise InputError(f"{where}: fact {raw!r}: {a!r} is not a name ({_NAMES})")
-        elif isinstance(a, bool) or not isinstance(a, int | float) or not _finite(a):
+        elif not finite_number(a):
             raise InputError(f"{where}: fact {raw!r}: {a!r} is not a name or a finite number")
     return pred, tuple(args)
-
-
-def _finite(number: int | float) -> bool:
-    """Finite, and within what a float holds (an int may be larger)."""
-    try:
-        return math.isfinite(float(number))
-    except OverflowError:
-        return False
 
 
 def _show(pred: str, args: Sequence[Value]) -> str:

@@ -17,13 +17,13 @@ the tray's size, rim and orientation and the sizes of the loads on it.
 from __future__ import annotations
 
 import json
-import math
 import os
 from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import InputError, KnowledgeError
 from toolwise.core.files import read_text, write_text
+from toolwise.core.logic import finite_number
 from toolwise.motion.carrying import CarryPrimitive
 from toolwise.motion.tools import FACES, ToolPrimitive
 from toolwise.world.objects import ObjectSpec
@@ -223,8 +223,8 @@ def _entries(value: Any) -> list[dict[str, Any]]:
 
 
 def _finite(value: Any) -> None:
-    """Every number in ``value``, however deep, is finite."""
-    if isinstance(value, float) and not math.isfinite(value):
+    """Every number in ``value``, however deep, is finite (and no int too big for a float)."""
+    if isinstance(value, int | float) and not isinstance(value, bool) and not finite_number(value):
         raise ValueError(f"a number is {value}")
     if isinstance(value, dict):
         for v in value.values():

@@ -14,14 +14,13 @@ names the state index and, where there is one, the atom.
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from toolwise.core.errors import InputError, ParseError
 from toolwise.core.files import read_text
-from toolwise.core.logic import Atom, Literal
+from toolwise.core.logic import Atom, Literal, finite_number
 from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_ground_atom, parse_literal
 from toolwise.strips.domain import Domain
@@ -92,7 +91,7 @@ def parse_trace(raw: Any, source: str = "<trace>") -> Demonstration:
         if not isinstance(entry, dict) or "t" not in entry or "atoms" not in entry:
             raise InputError(f'{where}: each state has "t" and "atoms"')
         t = entry["t"]
-        if isinstance(t, bool) or not isinstance(t, int | float) or not math.isfinite(t):
+        if not finite_number(t):
             raise InputError(f"{where}: t = {t!r} is not a time in seconds")
         if observations and t < observations[-1].t:
             raise InputError(f"{where}: time goes backwards ({t} after {observations[-1].t})")

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 
 from toolwise.core.errors import SpecError
+from toolwise.core.logic import finite_number
 
 
 class Kind(Enum):
@@ -118,7 +119,7 @@ class ObjectSpec:
             )
         for fname in ("length", "width", "height"):
             value = getattr(self, fname)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            if not (finite_number(value) and value > 0):
                 raise SpecError(
                     f"{where}: {fname} must be a positive number, not {value!r}",
                     field=fname,
@@ -126,13 +127,13 @@ class ObjectSpec:
                 )
         for fname in ("x", "y", "yaw", "z"):
             value = getattr(self, fname)
-            if not (isinstance(value, int | float) and math.isfinite(value)):
+            if not finite_number(value):
                 raise SpecError(
                     f"{where}: {fname} must be a finite number, not {value!r}",
                     field=fname,
                     value=value,
                 )
-        if not (isinstance(self.mass, int | float) and math.isfinite(self.mass) and self.mass >= 0):
+        if not (finite_number(self.mass) and self.mass >= 0):
             raise SpecError(
                 f"{where}: mass must be a positive number of kg (or 0 for the default), "
                 f"not {self.mass!r}",

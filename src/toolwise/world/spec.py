@@ -34,7 +34,6 @@ Every error names the file, the field and the value.
 
 from __future__ import annotations
 
-import math
 import tomllib
 from dataclasses import fields
 from pathlib import Path
@@ -42,6 +41,7 @@ from typing import Any
 
 from toolwise.core.errors import SpecError
 from toolwise.core.files import read_text
+from toolwise.core.logic import finite_number
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import Room, SceneSpec
@@ -83,7 +83,7 @@ def scene_from_dict(raw: dict[str, Any], source: str = "<spec>") -> SceneSpec:
     if "name" in raw and not isinstance(raw["name"], str):
         raise fail("name", raw["name"], "must be a string")
     arena = raw.get("arena", 4.0)
-    if not _number(arena):
+    if not finite_number(arena):
         raise fail("arena", arena, "must be a number of metres")
     objects = []
     for i, entry in enumerate(raw["objects"]):
@@ -96,7 +96,7 @@ def scene_from_dict(raw: dict[str, Any], source: str = "<spec>") -> SceneSpec:
         for key, value in entry.items():
             if key not in _OBJECT_FIELDS | {"kind"}:
                 raise fail(f"{where}.{key}", value, "unknown key")
-            if key in _NUMBERS and not _number(value):
+            if key in _NUMBERS and not finite_number(value):
                 raise fail(f"{where}.{key}", value, "must be a finite number")
         try:
             kind = Kind(entry["kind"])
@@ -133,7 +133,7 @@ def _robot(entry: Any, name: str, fail: Any) -> RobotSpec:
     for key, value in entry.items():
         if key not in {"x", "y", "yaw"}:
             raise fail(f"{name}.{key}", value, "unknown key")
-        if not _number(value):
+        if not finite_number(value):
             raise fail(f"{name}.{key}", value, "must be a finite number")
     return RobotSpec(
         name, float(entry.get("x", 0.0)), float(entry.get("y", 0.0)), float(entry.get("yaw", 0.0))
@@ -143,19 +143,13 @@ def _robot(entry: Any, name: str, fail: Any) -> RobotSpec:
 def _room(entry: Any, index: int, fail: Any) -> Room:
     where = f"rooms[{index}]"
     bounds = entry.get("bounds") if isinstance(entry, dict) else None
-    if not isinstance(bounds, list) or len(bounds) != 4 or not all(_number(b) for b in bounds):
+    if (
+        not isinstance(bounds, list)
+        or len(bounds) != 4
+        or not all(finite_number(b) for b in bounds)
+    ):
         raise fail(f"{where}.bounds", bounds, "must be four numbers [x_min, x_max, y_min, y_max]")
     name = entry.get("name", f"room{index + 1}")
     if not isinstance(name, str) or not name:
         raise fail(f"{where}.name", name, "must be a string")
     return Room(name, *(float(b) for b in bounds))
-
-
-def _number(value: Any) -> bool:
-    """A finite int or float (TOML's booleans are not numbers here)."""
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        return False
-    try:
-        return math.isfinite(float(value))
-    except OverflowError:  # an int beyond what a float holds
-        return False
