@@ -125,22 +125,32 @@ class KnowledgeBase:
             "carry_primitives": self.carry_primitives,
         }
 
+    def to_text(self) -> str:
+        """The knowledge file's text."""
+        return json.dumps(self.to_json(), indent=1)
+
     def save(self, path: str | Path) -> None:
         """Write atomically: a temporary file in the same folder, then a rename."""
-        write_text(path, json.dumps(self.to_json(), indent=1))
+        write_text(path, self.to_text())
 
     @classmethod
     def load(cls, path: str | Path) -> KnowledgeBase:
         """Read and check a knowledge file; any problem is a :class:`KnowledgeError`."""
-        data = read_store(path)
+        data = read_store(path)  # checked as far as the primitives
         try:
-            return cls.from_json(data)
+            return cls._from_store(data)
         except KnowledgeError as exc:
             raise KnowledgeError(f"{path}: {exc}") from None
 
     @classmethod
     def from_json(cls, data: Any) -> KnowledgeBase:
+        """Check decoded JSON whole and build the knowledge base from it."""
         check_store(data)
+        return cls._from_store(data)
+
+    @classmethod
+    def _from_store(cls, data: dict[str, Any]) -> KnowledgeBase:
+        """The knowledge base from a store :func:`check_store` has passed."""
         if "apriori" not in data:
             raise KnowledgeError("it holds tool primitives only, no actions (learn first)")
         try:
@@ -182,7 +192,7 @@ def check_file(path: str | Path) -> None:
     data = read_store(path, missing_ok=True)
     if "apriori" in data:
         try:
-            KnowledgeBase.from_json(data)
+            KnowledgeBase._from_store(data)
         except KnowledgeError as exc:
             raise KnowledgeError(f"{path}: {exc}") from None
 

@@ -66,7 +66,7 @@ def out_file(*suffixes: str) -> Callable[[str], str]:
         try:
             return check_output(text, "", suffixes=suffixes)
         except InputError as exc:
-            raise argparse.ArgumentTypeError(str(exc).lstrip()) from None
+            raise argparse.ArgumentTypeError(exc.message) from None
 
     parse.__name__ = "file"
     return parse
@@ -77,7 +77,7 @@ def out_folder(text: str) -> str:
     try:
         return check_output_folder(text, "")
     except InputError as exc:
-        raise argparse.ArgumentTypeError(str(exc).lstrip()) from None
+        raise argparse.ArgumentTypeError(exc.message) from None
 
 
 def _int(text: str) -> int:

@@ -192,7 +192,7 @@ def _save(kb: Any, out: Path, problem: str) -> None:
 
     write_together(
         {
-            out / "knowledge.json": json.dumps(kb.to_json(), indent=1),
+            out / "knowledge.json": kb.to_text(),
             out / "domain.pddl": domain_to_pddl(kb.domain(problem)),
         }
     )

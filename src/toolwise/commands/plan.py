@@ -44,15 +44,17 @@ def run(args: argparse.Namespace) -> int:
     planner = get_planner(args.planner)
     if args.json:
         import json  # only when asked for: it is start-up time otherwise
-    _alarm(args.timeout)  # --timeout covers reading and grounding, not only the search
     try:
-        domain = load_domain(args.domain)
-        problem = load_problem(args.problem, domain)
-        parse_s = time.perf_counter() - started
-        left = max(1e-3, args.timeout - parse_s)
-        plan = planner.solve(problem, Budget(time_s=left, max_nodes=args.max_nodes))
+        try:
+            _alarm(args.timeout)  # --timeout covers reading and grounding, not only the search
+            domain = load_domain(args.domain)
+            problem = load_problem(args.problem, domain)
+            parse_s = time.perf_counter() - started
+            left = max(1e-3, args.timeout - parse_s)
+            plan = planner.solve(problem, Budget(time_s=left, max_nodes=args.max_nodes))
+        finally:
+            _alarm(0)  # nothing after the work is cut short
     except (PlanningFailure, PlanningTimeout) as exc:
-        _alarm(0)
         if args.json:
             outcome = "no-plan" if isinstance(exc, PlanningFailure) else "timeout"
             print(
@@ -69,8 +71,6 @@ def run(args: argparse.Namespace) -> int:
             )
         print(f"toolwise plan: {exc}", file=sys.stderr)
         return 1
-    finally:
-        _alarm(0)
     if args.json:
         print(
             json.dumps(

@@ -42,52 +42,41 @@ def read_text(path: PathLike, what: str = "file") -> str:
         raise InputError(f"{name}: cannot read it ({exc.strerror or exc})") from None
 
 
-def read_bytes(path: PathLike, what: str = "file") -> bytes:
-    """The bytes of ``path``; any reason it cannot be read is an InputError naming it."""
-    name = os.fspath(path)
-    if os.path.isdir(name):
-        raise InputError(f"{name}: is a folder, not a file")
-    try:
-        with open(name, "rb") as handle:
-            return handle.read()
-    except FileNotFoundError:
-        raise InputError(f"{name}: no such {what}") from None
-    except OSError as exc:
-        raise InputError(f"{name}: cannot read it ({exc.strerror or exc})") from None
-
-
 def check_output(path: PathLike, flag: str, *, suffixes: tuple[str, ...] = ()) -> str:
     """Make sure a file can be written at ``path`` before the work that makes it starts.
 
     The folder must exist and take a new file (a trial file is made there and
     removed), ``path`` must not be a folder, and its name must end in one of
-    ``suffixes`` when given. Returns the path as a string.
+    ``suffixes`` when given. Errors start with ``flag`` (when not empty) and
+    the path. Returns the path as a string.
     """
     name = os.fspath(path)
+    where = f"{flag} {name}".lstrip()
     if not name:
-        raise InputError(f"{flag}: needs a file name")
+        raise InputError(f"{flag or 'the output'}: needs a file name")
     if suffixes and not name.lower().endswith(suffixes):
-        raise InputError(f"{flag} {name}: the name must end in {' or '.join(suffixes)}")
+        raise InputError(f"{where}: the name must end in {' or '.join(suffixes)}")
     if os.path.isdir(name):
-        raise InputError(f"{flag} {name}: is a folder, not a file")
-    _check_writable_folder(os.path.dirname(name) or ".", f"{flag} {name}")
+        raise InputError(f"{where}: is a folder, not a file")
+    _check_writable_folder(os.path.dirname(name) or ".", where)
     return name
 
 
 def check_output_folder(path: PathLike, flag: str) -> str:
     """Make sure ``path`` is, or can become, a folder that takes new files."""
     name = os.fspath(path)
+    where = f"{flag} {name}".lstrip()
     if not name:
-        raise InputError(f"{flag}: needs a folder name")
+        raise InputError(f"{flag or 'the output'}: needs a folder name")
     if os.path.exists(name) and not os.path.isdir(name):
-        raise InputError(f"{flag} {name}: is a file, not a folder")
+        raise InputError(f"{where}: is a file, not a folder")
     existing = name
     while not os.path.isdir(existing):
         parent = os.path.dirname(os.path.abspath(existing))
         if parent == os.path.abspath(existing):
             break
         existing = parent
-    _check_writable_folder(existing, f"{flag} {name}")
+    _check_writable_folder(existing, where)
     return name
 
 

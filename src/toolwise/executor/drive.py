@@ -57,15 +57,16 @@ def averaged(robot: RobotInterface, readings: int = READINGS) -> PrimitiveState:
     return PrimitiveState(states[0].time, tuple(bodies), states[0].gripper, states[0].contacts)
 
 
-SETTLED_READINGS = 16  # readings averaged to perceive the state between actions
+SETTLED_READINGS = 16  # asked of averaged() between actions: under noise it takes twice that
 
 
 def settled(robot: RobotInterface, readings: int = SETTLED_READINGS) -> PrimitiveState:
     """What the robot perceives standing still: one reading if two agree, else an average.
 
     Without sensing noise two readings are the same and the first is used as
-    it is; with noise, ``readings`` of them are averaged (:func:`averaged`),
-    so that an object a few centimetres inside a tube is not seen outside it.
+    it is, so nothing changes from one reading; with noise, :func:`averaged`
+    of ``readings`` (which takes twice that when they differ), so that an
+    object a few centimetres inside a tube is not seen outside it.
     """
     first, second = robot.observe(), robot.observe()
     if first == second:
