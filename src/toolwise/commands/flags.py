@@ -51,8 +51,8 @@ def real(low: float, high: float, *, above: bool = False) -> Callable[[str], flo
         if not math.isfinite(value):
             raise argparse.ArgumentTypeError(f"must be a finite number, not {text}")
         if value < low or (above and value == low) or value > high:
-            side = "above" if above else "from"
-            raise argparse.ArgumentTypeError(f"must be {side} {low:g} to {high:g}, not {text}")
+            span = f"above {low:g} and at most" if above else f"from {low:g} to"
+            raise argparse.ArgumentTypeError(f"must be {span} {high:g}, not {text}")
         return value
 
     parse.__name__ = "number"
