@@ -93,23 +93,15 @@ def test_a_snapshot_restores_bodies_grip_and_clock():
         assert again.body(name).position == first.body(name).position
 
 
-KNOWN_FINGER_FAULT = pytest.mark.xfail(
-    strict=True,
-    reason="known fault (issue 19): the fingers' travel (0.075 m) exceeds their half gap "
-    "(0.067 m), so closed on nothing they meet and can pass; narrowing it broke the tray grip",
-)
-
-
-@KNOWN_FINGER_FAULT
 def test_fingers_closed_on_nothing_stay_apart_and_open_again():
-    from toolwise.world.robot import FINGER_TRAVEL
+    from toolwise.world.robot import FINGER_STOP
 
     sim = Simulator(make_scene("stick-tube", 0))
     sim.set_gripper(True)
     sim.advance(1.0)
     left = sim.data.qpos[sim.model.joint("robot_finger_l").qposadr[0]]
     right = sim.data.qpos[sim.model.joint("robot_finger_r").qposadr[0]]
-    assert left >= -FINGER_TRAVEL - 1e-3 and right <= FINGER_TRAVEL + 1e-3
+    assert left >= -FINGER_STOP - 1e-3 and right <= FINGER_STOP + 1e-3
     assert sim.observe().gripper.opening > 0.004  # they never meet, so never interlock
     sim.set_gripper(False)
     sim.advance(1.0)

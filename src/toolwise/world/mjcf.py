@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from toolwise.world.objects import RAMP_LUGS, TRAY_PLATE, Kind, ObjectSpec, Part
+from toolwise.world.objects import RAMP_LUGS, Kind, ObjectSpec, Part
 from toolwise.world.robot import RobotSpec, robot_actuators, robot_body
 from toolwise.world.scene import SceneSpec
 
@@ -20,6 +20,7 @@ from toolwise.world.scene import SceneSpec
 TIMESTEP = 0.008  # s
 FLOOR_FRICTION = "1.0 0.01 0.001"
 BOX_FRICTION = 0.6
+TRAY_FRICTION = 0.12
 TOP_FOVY = 50.0  # degrees
 TUBE_ALPHA = 0.3  # tubes are drawn see-through, so what is inside shows
 
@@ -57,6 +58,12 @@ def scene_xml(scene: SceneSpec, watcher: bool = False) -> str:
         for o in scene.objects
         if o.movable
     )
+    # A robot's two fingers never touch each other (robot.FINGER_STOP keeps
+    # them apart); excluded, a hard close cannot make them cross and lock.
+    robots = [scene.robot.name] + ([scene.watch.name] if watching and scene.watch else [])
+    finger_pairs = "".join(
+        f'\n    <exclude body1="{n}_finger_l" body2="{n}_finger_r"/>' for n in robots
+    )
     a = scene.arena
     cx, cy, radius = view_circle(scene)
     top_height = 1.15 * radius / math.tan(math.radians(TOP_FOVY / 2))
@@ -65,6 +72,9 @@ def scene_xml(scene: SceneSpec, watcher: bool = False) -> str:
   <option timestep="{TIMESTEP}" integrator="implicitfast" cone="elliptic">
     <flag sleep="enable"/>
   </option>
+  <default>
+    <geom contype="1" conaffinity="7"/>
+  </default>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <quality shadowsize="0"/>
@@ -89,6 +99,8 @@ def scene_xml(scene: SceneSpec, watcher: bool = False) -> str:
   <actuator>{robot_actuators(scene.robot)}{learner_actuators}
   </actuator>
   <equality>{welds}</equality>
+  <contact>{finger_pairs}
+  </contact>
 </mujoco>
 """
 
@@ -153,8 +165,12 @@ def _part_geom(obj: ObjectSpec, index: int, part: Part, rgba: str, mass_kg: floa
         # Boxes slide rather than tip over when a tool pushes them a little
         # above their middle; ``priority`` makes their friction the one used.
         friction = f' friction="{BOX_FRICTION} 0.01 0.001" priority="1"'
-    elif obj.kind is Kind.TRAY and part.half[2] == TRAY_PLATE / 2:
-        friction = ' friction="1.2 0.01 0.001"'
+    elif obj.kind is Kind.TRAY:
+        # A tray is smooth: it slides on the floor (dragged, it turns with the
+        # robot instead of levering a wheel off the floor), and what lies on it
+        # slides about as the robot starts and stops, so only a rim keeps it on.
+        # ``priority`` 2 makes its friction the one used, a box's included.
+        friction = f' friction="{TRAY_FRICTION} 0.01 0.001" priority="2"'
     hx, hy, hz = part.half
     return (
         f'<geom name="{name}" type="box" size="{hx:.6g} {hy:.6g} {hz:.6g}" '

@@ -24,8 +24,13 @@ AXLE_LENGTH = 0.34  # m, between the wheels' contact points
 LIFT_RANGE = (0.0, 0.3)  # m, height of the fingers' base above the floor
 FINGER_Y = 0.075  # m, each open finger's centre off the robot's axis
 FINGER_HALF_THICKNESS = 0.008  # m
-FINGER_TRAVEL = 0.075  # m each finger moves in from fully open
 FINGER_HALF_GAP = FINGER_Y - FINGER_HALF_THICKNESS  # m, half the open gap (13.4 cm in all)
+# Closing, each finger is driven toward FINGER_TRAVEL in from fully open, past
+# where the two would meet: that is the squeeze on what they hold. Their
+# joints stop them FINGER_STOP in, 3 mm short of meeting, so closed on
+# nothing they never touch (and cannot pass through each other and lock).
+FINGER_TRAVEL = 0.075  # m
+FINGER_STOP = FINGER_HALF_GAP - 0.003  # m
 CHASSIS_HALF = (0.2, 0.15, 0.06)
 CHASSIS_X = -0.08  # m, chassis centre behind the axle
 GRIPPER_X = 0.15  # m, the lift's position ahead of the axle
@@ -35,6 +40,13 @@ MAX_WHEEL_TORQUE = 10.0  # N m
 # millimetres: low enough to close on a stick lying there, high enough not to drag.
 FINGER_Z = 0.026  # m, finger centre above the lift's base
 PALM_Z = 0.028  # m
+# Collision bits (MuJoCo's contype/conaffinity): objects and the floor are 1
+# and touch all three; a robot's body is 2, its fingers 4. An object in the
+# grip stops touching the robots (``world/sim.py``): welded to the lift, the
+# weld and a contact with the fingers or the chassis would fight, and a
+# dragged tray levered a wheel off the floor and set it spinning.
+BODY_CONTACT = 'contype="2" conaffinity="2"'
+FINGER_CONTACT = 'contype="4" conaffinity="4"'
 
 
 @dataclass(frozen=True, slots=True)
@@ -85,35 +97,41 @@ def robot_body(spec: RobotSpec) -> str:
     return f"""
     <body name="{n}" pos="{spec.x} {spec.y} 0" euler="0 0 {spec.yaw}">
       <freejoint name="{n}_root"/>
-      <geom name="{n}_chassis" type="box" size="{hx} {hy} {CHASSIS_HALF[2]}" pos="{cx} 0 0.15"
+      <geom name="{n}_chassis" {BODY_CONTACT}
+            type="box" size="{hx} {hy} {CHASSIS_HALF[2]}" pos="{cx} 0 0.15"
             mass="9" rgba="0.75 0.12 0.1 1"/>
-      <geom name="{n}_top" type="box" size="0.12 0.1 0.01" pos="{cx} 0 0.22" mass="0.1"
+      <geom name="{n}_top" {BODY_CONTACT}
+            type="box" size="0.12 0.1 0.01" pos="{cx} 0 0.22" mass="0.1"
             rgba="0.15 0.15 0.15 1"/>
-      <geom name="{n}_caster" type="sphere" size="0.03" pos="{cx - 0.16} 0 0.03" mass="0.2"
+      <geom name="{n}_caster" {BODY_CONTACT}
+            type="sphere" size="0.03" pos="{cx - 0.16} 0 0.03" mass="0.2"
             condim="1" priority="1" friction="0 0 0" rgba=".2 .2 .2 1"/>
       <body name="{n}_wheel_l" pos="0 {AXLE_LENGTH / 2} {WHEEL_RADIUS}">
         <joint name="{n}_wheel_l" type="hinge" axis="0 1 0" damping="0.01"/>
-        <geom name="{n}_wheel_l" {wheel}/>
+        <geom {BODY_CONTACT} name="{n}_wheel_l" {wheel}/>
       </body>
       <body name="{n}_wheel_r" pos="0 {-AXLE_LENGTH / 2} {WHEEL_RADIUS}">
         <joint name="{n}_wheel_r" type="hinge" axis="0 1 0" damping="0.01"/>
-        <geom name="{n}_wheel_r" {wheel}/>
+        <geom {BODY_CONTACT} name="{n}_wheel_r" {wheel}/>
       </body>
       <body name="{n}_lift" pos="{GRIPPER_X} 0 0">
         <joint name="{n}_lift" type="slide" axis="0 0 1" range="{LIFT_RANGE[0]} {LIFT_RANGE[1]}"
                damping="5"/>
-        <geom name="{n}_palm" type="box" size="0.02 0.11 0.02" pos="0 0 {PALM_Z}" mass="0.3"
+        <geom name="{n}_palm" {BODY_CONTACT}
+            type="box" size="0.02 0.11 0.02" pos="0 0 {PALM_Z}" mass="0.3"
               rgba=".3 .3 .3 1"/>
         <body name="{n}_finger_l" pos="0.06 {FINGER_Y} {FINGER_Z}">
-          <joint name="{n}_finger_l" type="slide" axis="0 1 0" range="-{FINGER_TRAVEL} 0"
+          <joint name="{n}_finger_l" type="slide" axis="0 1 0" range="-{FINGER_STOP} 0"
                  damping="2"/>
-          <geom name="{n}_finger_l" type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
+          <geom name="{n}_finger_l" {FINGER_CONTACT}
+                type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
                 friction="1.5 0.02 0.001" rgba=".65 .65 .65 1"/>
         </body>
         <body name="{n}_finger_r" pos="0.06 {-FINGER_Y} {FINGER_Z}">
-          <joint name="{n}_finger_r" type="slide" axis="0 1 0" range="0 {FINGER_TRAVEL}"
+          <joint name="{n}_finger_r" type="slide" axis="0 1 0" range="0 {FINGER_STOP}"
                  damping="2"/>
-          <geom name="{n}_finger_r" type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
+          <geom name="{n}_finger_r" {FINGER_CONTACT}
+                type="box" size="0.05 {FINGER_HALF_THICKNESS} 0.02" mass="0.05"
                 friction="1.5 0.02 0.001" rgba=".65 .65 .65 1"/>
         </body>
       </body>

@@ -41,6 +41,8 @@ from toolwise.world.mjcf import grasp_weld, scene_xml
 from toolwise.world.robot import FINGER_HALF_GAP, FINGER_TRAVEL, LIFT_RANGE, wheel_speeds
 from toolwise.world.scene import SceneSpec
 
+OBJECT_BIT = 1  # the collision bit of objects and the floor (world/robot.py, BODY_CONTACT)
+ROBOT_BITS = 2 | 4  # those of a robot's body and its fingers
 MAX_SPEED = 50.0  # m/s or rad/s; anything faster is a numerical blow-up
 _BAD_STATE = (
     mujoco.mjtWarning.mjWARN_BADQPOS,
@@ -117,6 +119,11 @@ class Simulator:
             for o in scene.objects
             if o.movable
         }
+        # Each movable object's geoms, whose contacts with the robots are
+        # switched off while it is held (see world/robot.py, BODY_CONTACT).
+        self._geoms = {
+            name: np.flatnonzero(np.asarray(self._owner) == name) for name in self._welds
+        }
         self._closed = False
         self._slips_left = config.slipping_grasps
         self._slipping = False
@@ -151,6 +158,8 @@ class Simulator:
         self.data.ctrl[self._act["lift"]] = float(np.clip(height, *LIFT_RANGE))
 
     def set_gripper(self, closed: bool) -> None:
+        if closed and self.held is not None:
+            return  # already holding: the fingers stay where they took hold
         self._closed = closed
         travel = FINGER_TRAVEL if closed else 0.0
         self.data.ctrl[self._act["finger_l"]] = -travel
@@ -159,6 +168,7 @@ class Simulator:
             self._slipping = False
             if self.held is not None:
                 self.data.eq_active[self._welds[self.held]] = 0
+                self._touch_robot(self.held, True)
                 self.held = None
 
     def advance(self, duration: float) -> PrimitiveState:
@@ -277,7 +287,15 @@ class Simulator:
         m.eq_data[weld, 3:6] = rel_pos
         m.eq_data[weld, 6:10] = rel_quat
         d.eq_active[weld] = 1
+        self._touch_robot(obj, False)
+        # The fingers stay where they took hold, no longer squeezing: the weld holds it.
+        for finger in ("finger_l", "finger_r"):
+            d.ctrl[self._act[finger]] = d.qpos[self._qpos[finger]]
         self.held = obj
+
+    def _touch_robot(self, obj: str, touches: bool) -> None:
+        """Let ``obj`` touch the robots (body and fingers), or not: only objects and the floor."""
+        self.model.geom_conaffinity[self._geoms[obj]] = OBJECT_BIT | (ROBOT_BITS if touches else 0)
 
     def _bad_counts(self) -> tuple[int, ...]:
         """How many times MuJoCo has found positions, velocities and accelerations bad."""
@@ -325,6 +343,8 @@ class Simulator:
         mujoco.mj_setState(self.model, self.data, snap.physics, mujoco.mjtState.mjSTATE_INTEGRATION)
         self.model.eq_data[:] = snap.welds
         self.held, self._closed, self._clock = snap.held, snap.closed, snap.clock
+        for obj in self._geoms:
+            self._touch_robot(obj, obj != self.held)
         # The warning counter is not part of the state: count from where it is.
         self._bad = self._bad_counts()
         self._slipping = False
