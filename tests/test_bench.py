@@ -96,10 +96,10 @@ def test_tray_benchmark_grades_rimmed_trays_and_the_others():
     from toolwise.bench.tray import render_table
     from toolwise.bench.tray import run_benchmark as run_tray
 
-    report = run_tray(instances=1, first_seed=2)
-    assert report["demonstrated"]  # the rival manages instance 2
-    # tray3 (the rival's own) is rimmed; tray1 has no rim, tray2 lies upside down.
-    assert report["rimmed"]["attempts"] == 1 and report["other"]["attempts"] == 2
+    report = run_tray(instances=1, first_seed=3)
+    assert report["demonstrated"]  # the rival manages instance 3
+    # tray1 (the rival's own) and tray3 are rimmed and upright; tray2 lies upside down.
+    assert report["rimmed"]["attempts"] == 2 and report["other"]["attempts"] == 1
     assert report["rimmed"]["success_rate"] == 1.0
     assert report["other"]["correct_failure_rate"] == 1.0
     assert report["median_planning_s"] > 0.0

@@ -29,10 +29,10 @@ def measured(seed, tray):
 
 
 def test_the_loads_are_put_on_the_tray_and_a_small_tray_is_refused():
-    scene = loaded(make_scene(2), "tray3")
+    scene = loaded(make_scene(2), "tray2")
     sim = Simulator(scene)
     ctx = Context(sim, scene, default_primitives(), None)
-    assert {spec.name for spec, _ in riders_on(ctx, "tray3", sim.observe())} == {
+    assert {spec.name for spec, _ in riders_on(ctx, "tray2", sim.observe())} == {
         f"item{i}" for i in range(1, 6)
     }
     tiny = make_scene(2)
@@ -48,15 +48,15 @@ def test_the_loads_are_put_on_the_tray_and_a_small_tray_is_refused():
 
 @pytest.mark.slow
 def test_a_rimmed_tray_keeps_its_loads_where_a_flat_one_loses_them():
-    _, rimmed = measured(2, "tray3")  # upright, a 3 cm rim
-    _, flat = measured(3, "tray2")  # no rim
+    _, rimmed = measured(2, "tray2")  # upright, a 3.5 cm rim
+    _, flat = measured(2, "tray1")  # no rim
     assert len(rimmed) == len(flat) == 8
     assert {p.name for p in kept(rimmed)} >= {"forward", "forward-left", "reverse"}
     assert len(kept(flat)) < len(kept(rimmed))
     # With the tray in its grip the robot still drives: a forward run moves it ahead.
     forward = next(p for p in rimmed if p.name == "forward")
     assert forward.mean.dx > 0.1 and forward.samples > 1
-    assert measured(2, "tray3")[1] == rimmed  # seeded: the same measurements again
+    assert measured(2, "tray2")[1] == rimmed  # seeded: the same measurements again
 
 
 def test_a_plate_footprint_covers_the_whole_tray():
@@ -82,9 +82,9 @@ def test_loads_not_on_the_tray_are_named():
     scene = make_scene(2)  # the loads lie about the room
     sim = Simulator(scene)
     ctx = Context(sim, scene, default_primitives(), None)
-    result = attempt_carry(ctx, "tray3", _at_room2())
+    result = attempt_carry(ctx, "tray2", _at_room2())
     assert not result.success
-    assert "item1" in result.reason and "must be on tray3 first" in result.reason
+    assert "item1" in result.reason and "must be on tray2 first" in result.reason
 
 
 def attempt(*args):
@@ -94,23 +94,25 @@ def attempt(*args):
 @pytest.mark.slow
 def test_the_rivals_tray_carries_the_loads_to_the_other_room(tmp_path):
     knowledge = tmp_path / "knowledge.json"
-    code, report, err = attempt("--seed", "2", "--tool", "tray3", "--knowledge", str(knowledge))
+    code, report, err = attempt("--seed", "2", "--tool", "tray2", "--knowledge", str(knowledge))
     assert code == 0, err
     assert report["success"] and report["effects"][0] == "at(item1,room2)"
     assert len(report["primitives"]) == 8 and "forward" in report["carrying_primitives"]
     # What it measured is kept, and read back the next time instead of measured again.
     (entry,) = json.loads(knowledge.read_text())["carry_primitives"]
-    assert entry["tool"] == "tray3" and len(entry["load_sizes_m"]) == 5
-    code, again, err = attempt("--seed", "2", "--tool", "tray3", "--knowledge", str(knowledge))
+    assert entry["tool"] == "tray2" and len(entry["load_sizes_m"]) == 5
+    code, again, err = attempt("--seed", "2", "--tool", "tray2", "--knowledge", str(knowledge))
     assert code == 0, err
     assert again["primitives"] == report["primitives"]
 
 
 @pytest.mark.slow
 def test_a_tray_with_no_rim_fails_with_the_reason():
-    code, report, err = attempt("--seed", "3", "--demo-seed", "2", "--tool", "tray2")
+    code, report, err = attempt("--seed", "2", "--tool", "tray1")
     assert code == 1 and not report["success"]
-    assert "keeps the load" in report["reason"] or "fell off" in report["reason"]
+    # The loads slide about on a smooth plate: off it while loading, or while carrying.
+    said = report["reason"]
+    assert "keeps the load" in said or "fell off" in said or "did not come to rest" in said
 
 
 def test_a_stick_is_not_a_tray():

@@ -10,7 +10,7 @@ from toolwise.observer.explain import explain
 from toolwise.observer.traces import load_trace
 from toolwise.problems import apriori_domain
 
-TRAY_SEED, TRAY = 2, "tray3"  # an instance with a suitable tray, and that tray
+TRAY_SEED, TRAY = 2, "tray2"  # an instance with a suitable tray, and that tray
 
 
 def record(tmp_path, seed, noise=0.0, problem="stick-tube"):
@@ -77,7 +77,8 @@ def test_the_tray_rivals_demonstration_is_explained(tmp_path):
     demo = record(tmp_path, TRAY_SEED, 0.0, "tray")
     result = explain(demo, apriori_domain("tray"))
     loads = [f"item{i}" for i in range(1, 6)]
-    assert result.names()[:10] == [f"{verb}({i})" for i in loads for verb in ("pickup", "drop")]
+    loading = [step for i in loads for step in (f"pickup({i})", f"put_on({i},{TRAY})")]
+    assert result.names()[:10] == loading
     (novel,) = result.novel
     assert novel.tool == TRAY
     assert {str(e) for e in novel.effects} == {f"at({i},room2)" for i in loads}

@@ -45,11 +45,13 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.executor.tasks import task_for
     from toolwise.perception.abstract import abstract_state
     from toolwise.problems import make_scene
+    from toolwise.world.objects import Kind
     from toolwise.world.sim import SimConfig, Simulator
 
     scene = make_scene(args.problem, args.seed)
     sim = Simulator(scene, SimConfig(gps_sigma=args.noise, seed=args.seed))
-    domain = apriori_domain(scene.name, rooms=bool(scene.rooms))
+    trays = any(o.kind is Kind.TRAY for o in scene.objects)
+    domain = apriori_domain(scene.name, rooms=bool(scene.rooms), trays=trays)
     with flags.naming(f"--goal {args.goal}"):
         task = task_for(scene, domain, args.goal, abstract_state(scene, sim.observe()))
     with ExitStack() as stack:

@@ -8,10 +8,10 @@
   grasp that does not hold is retried from a fresh approach, up to a bound.
 * ``drop(Obj)``: lower the lift, open the gripper and back away.
 
-Behaviours are registered in :data:`BEHAVIOURS` by the name of the action
-they carry out. They never include a tool behaviour (pushing a reward out of
-a tube, pushing a ramp, climbing, carrying on a tray): those are what the
-robot learns.
+Behaviours are registered in :data:`toolwise.executor.actions.BEHAVIOURS`
+by the name of the action they carry out. They never include a tool
+behaviour (pushing a reward out of a tube, pushing a ramp, climbing,
+carrying on a tray): those are what the robot learns.
 """
 
 from __future__ import annotations
@@ -31,14 +31,12 @@ from toolwise.executor.drive import (
     run_primitive,
     steer_to,
 )
-from toolwise.executor.models import DROP_MODEL, GOTO_MODEL, PICKUP_MODEL
 from toolwise.executor.platforms import approach_on_top, standing_on
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import escape_route, uniform_sampler
 from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
-from toolwise.strips.model import ActionModel
 from toolwise.world.interface import RobotInterface
 from toolwise.world.objects import Kind
 from toolwise.world.robot import GRIPPER_X
@@ -453,11 +451,3 @@ def drop(ctx: Context, obj: str) -> Outcome:
 
 
 Behaviour = Callable[..., Outcome]
-
-# action name -> (its STRIPS model, the behaviour that carries it out)
-BEHAVIOURS: dict[str, tuple[ActionModel, Behaviour]] = {
-    "pickup": (PICKUP_MODEL, pickup),
-    "drop": (DROP_MODEL, drop),
-    "goto": (GOTO_MODEL, goto_between_rooms),
-}
-ROOM_ACTIONS = frozenset({"goto"})  # only scenes with rooms need these

@@ -2,15 +2,16 @@
 
 Types follow the object kinds (``stick`` and ``box`` are ``item``s, which the
 gripper can hold); the actions are the models of the registered behaviours
-(:data:`~toolwise.executor.behaviours.BEHAVIOURS`), with ``goto`` between
-rooms only for scenes that have rooms. A problem may ship its own PDDL of
+(:data:`~toolwise.executor.actions.BEHAVIOURS`), with ``goto`` between
+rooms only for scenes that have rooms, and ``put_on`` only for scenes with
+trays. A problem may ship its own PDDL of
 the same actions (``problems/stick_tube/apriori.pddl``); a test keeps the
 two the same.
 """
 
 from __future__ import annotations
 
-from toolwise.executor.behaviours import BEHAVIOURS, ROOM_ACTIONS
+from toolwise.executor.actions import BEHAVIOURS, ROOM_ACTIONS, TRAY_ACTIONS
 from toolwise.strips.domain import Domain, Signature
 
 TYPES = (
@@ -28,11 +29,12 @@ TYPES = (
 )
 
 
-def apriori_domain(name: str = "toolwise", rooms: bool = False) -> Domain:
-    """Return the domain of the a-priori behaviours (with ``goto`` when there are rooms)."""
-    actions = tuple(
-        model for key, (model, _) in BEHAVIOURS.items() if rooms or key not in ROOM_ACTIONS
-    )
+def apriori_domain(name: str = "toolwise", rooms: bool = False, trays: bool = False) -> Domain:
+    """Return the domain of the a-priori behaviours (with ``goto`` when there are
+    rooms, and ``put_on`` when there are trays)."""
+    left_out = (set() if rooms else ROOM_ACTIONS) | (set() if trays else TRAY_ACTIONS)
+    actions = tuple(model for key, (model, _) in BEHAVIOURS.items() if key not in left_out)
+    on = (Signature("on", ("object", "object")),) if trays else ()
     return Domain(
         name,
         TYPES,
@@ -42,6 +44,7 @@ def apriori_domain(name: str = "toolwise", rooms: bool = False) -> Domain:
             Signature("empty", ("hand",)),
             Signature("in", ("item", "tube")),
             Signature("at", ("object", "room")),
+            *on,
         ),
         (
             Signature("length", ("object",)),

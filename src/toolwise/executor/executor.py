@@ -27,7 +27,8 @@ import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.trace import Trace, TraceStep
-from toolwise.executor.behaviours import BEHAVIOURS, Behaviour, BehaviourConfig, Context
+from toolwise.executor.actions import BEHAVIOURS
+from toolwise.executor.behaviours import Behaviour, BehaviourConfig, Context
 from toolwise.executor.drive import settled
 from toolwise.executor.recorder import RecordingRobot
 from toolwise.executor.tasks import observed_state, scene_objects

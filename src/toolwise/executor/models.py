@@ -1,6 +1,6 @@
-"""The STRIPS models of the a-priori behaviours: what pickup, drop and goto do.
+"""The STRIPS models of the a-priori behaviours: what pickup, drop, goto and put_on do.
 
-:mod:`toolwise.executor.behaviours` pairs each with the behaviour that
+:mod:`toolwise.executor.actions` pairs each with the behaviour that
 carries it out.
 """
 
@@ -40,4 +40,11 @@ GOTO_MODEL = _model(
 )
 DROP_MODEL = _model(
     "drop", "Obj - item", "holding(robot,Obj)", "empty(gripper)", "holding(robot,Obj)"
+)
+PUT_ON_MODEL = _model(
+    "put_on",
+    "Obj - item, Tray - tray",
+    "holding(robot,Obj)",
+    "on(Obj,Tray); empty(gripper)",
+    "holding(robot,Obj)",
 )

@@ -24,7 +24,10 @@ and adds what the paper says was needed in practice, and what the issue asks:
   explanation kept is one where every step supports a precondition of a later
   step (the support constraint), the shortest such;
 * a novel behaviour lasts while the rival keeps hold of, or touching, its
-  tool: the changes in that time are all its effects;
+  tool: the changes in that time are all its effects, and so is letting go
+  of it, unless one of the robot's own actions does that;
+* of explanations as short, the one whose actions account for more of the
+  changes is kept (``put_on`` over ``drop`` for a load let go on a tray);
 * several novel behaviours: a novel behaviour's own preconditions are taken to
   be what held at its start about its objects, and the scan is repeated with
   those added to ``pre_lits``, so that a change which enables a later novel
@@ -130,6 +133,11 @@ def explain(demo: Demonstration, domain: Domain, jitter_s: float = 0.5) -> Expla
     return best
 
 
+def _accounted(steps: list[Step] | tuple[Step, ...]) -> int:
+    """How many changes the known actions among ``steps`` account for."""
+    return sum(len(s.effects) for s in steps if s.kind is StepKind.ACTION)
+
+
 def _ground_actions(
     demo: Demonstration, domain: Domain, observations: tuple[Observation, ...]
 ) -> tuple[GroundAction, ...]:
@@ -203,7 +211,9 @@ class _Scanner:
             found.append(Explanation(tuple(steps), _supported(steps)))
             if len(found) >= MAX_EXPLANATIONS:
                 break
-        found.sort(key=lambda e: (not e.supported, len(e.steps)))
+        # Of two as short, the one whose actions account for more of what
+        # changed: a load put on a tray, not merely dropped there.
+        found.sort(key=lambda e: (not e.supported, len(e.steps), -_accounted(e.steps)))
         return found[0]
 
     def _applicable(self, index: int) -> list[GroundAction]:
@@ -278,9 +288,19 @@ class _Scanner:
         waiting = applicable + self._applicable(first)
         for j in range(first + 1, len(self.obs)):
             state = self.obs[j].state
+            ends = any(_terminates(a, state, self.obs[end].state) for a in waiting)
             if tool is None or not _interacts(state, tool):
+                # Letting go of the tool is the behaviour's last change, unless
+                # an action of the robot's own does it (drop the stick).
+                changed = _diff(self.obs[end].state, state) & pre_lits
+                if (
+                    tool is not None
+                    and not ends
+                    and any(lit[1].predicate not in INTERACTION for lit in changed)
+                ):
+                    end = j
                 break
-            if any(_terminates(a, state, self.obs[end].state) for a in waiting):
+            if ends:
                 break
             changed = _diff(self.obs[end].state, state) & pre_lits
             if any(lit[1].predicate not in INTERACTION for lit in changed):

@@ -1,5 +1,6 @@
 ; The tray problem: the actions the robot is given a priori. It can carry one
-; object at a time between rooms; nothing here moves five at once.
+; object at a time between rooms, and put a held object down on a tray;
+; nothing here moves five at once.
 (define (domain tray)
   (:requirements :strips :typing)
   (:types item tray room agent hand wall - object
@@ -19,6 +20,10 @@
     :parameters (?obj - item)
     :precondition (holding robot ?obj)
     :effect (and (empty gripper) (not (holding robot ?obj))))
+  (:action put_on
+    :parameters (?obj - item ?tray - tray)
+    :precondition (holding robot ?obj)
+    :effect (and (on ?obj ?tray) (empty gripper) (not (holding robot ?obj))))
   (:action goto
     :parameters (?from ?to - room)
     :precondition (at robot ?from)

@@ -2,8 +2,9 @@
 
 It is the only code that knows the trick, which is its role: it picks an
 upright tray with a rim, big enough for the five loads, puts each load on
-it, takes the tray by its handle, drags it with its load through the doorway
-in one trip, and leaves it in the other room. Nothing on the learning path
+it (with the robot's own ``put_on``), takes the tray by its handle, drags
+it with its load through the doorway in one trip, and leaves it in the
+other room. Nothing on the learning path
 imports this module (``tests/test_architecture.py`` checks it).
 """
 
@@ -18,21 +19,28 @@ from toolwise.executor.behaviours import (
     Outcome,
     pickup,
 )
-from toolwise.executor.drive import averaged, back_up, behind, pose_of, steer_to
-from toolwise.executor.handles import drive_straight_in, grip_handle
+from toolwise.executor.drive import (
+    averaged,
+    back_up,
+    behind,
+    drive_in,
+    pose_of,
+    run_primitive,
+    steer_to,
+)
+from toolwise.executor.handles import grip_handle
+from toolwise.executor.placing import put_on
 from toolwise.executor.worldmodel import holding_footprint, workspace
-from toolwise.motion.escape import uniform_sampler
-from toolwise.motion.primitives import Displacement, Pose, compose
+from toolwise.motion.escape import escape_route, uniform_sampler
+from toolwise.motion.primitives import Pose
 from toolwise.motion.rrt import PoseGoal, RRTConfig, plan_rrt
 from toolwise.world.objects import TRAY_HANDLE, Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
-MIN_LENGTH = 0.4  # m: three loads side by side along it
+MIN_LENGTH = 0.45  # m: three loads side by side along it, with room for the fingers
 MIN_WIDTH = 0.25  # m: a row of loads along each side
 MIN_RIM = 0.01  # m: the loads stay on while it is dragged
-HELD_X = 0.21  # m ahead of the robot's origin, a load's centre in the grip
-SLOT_IN = 0.07  # m in from the tray's side, where a load is put down
-DOOR_CLEAR = 0.9  # m from the wall, where the robot lines up with the doorway
+DOOR_CLEAR = 0.45  # m from the wall to the tray's front, where the robot lines up
 DRAG_TRIES = 4
 
 
@@ -54,78 +62,39 @@ def demonstrate(ctx: Context) -> Outcome:
     tray = suitable_tray(ctx.scene)
     if tray is None:
         return Outcome(False, "no tray in this instance is upright, rimmed and big enough")
-    loads = [o.name for o in ctx.scene.of_kind(Kind.BOX)]
-    for load, slot in zip(loads, _slots(tray), strict=False):
+    for load in [o.name for o in ctx.scene.of_kind(Kind.BOX)]:
         got = pickup(ctx, load)
         if not got.success:
             return Outcome(False, f"could not pick up {load}: {got.reason}")
-        placed = place_on(ctx, load, tray, slot)
+        placed = put_on(ctx, load, tray.name)
         if not placed.success:
             return placed
     return take_through(ctx, tray)
 
 
-def _slots(tray: ObjectSpec) -> list[tuple[float, float, float]]:
-    """Return (x, y, approach heading) of five load places, in the tray's frame.
-
-    Three along the -y side and two along the +y side, each reached straight
-    across the side, so the wheels stop short of the tray.
-    """
-    side = tray.width / 2 - SLOT_IN
-    return [
-        (-tray.length / 3, -side, math.pi / 2),
-        (0.0, -side, math.pi / 2),
-        (tray.length / 3, -side, math.pi / 2),
-        (-tray.length / 4, side, -math.pi / 2),
-        (tray.length / 4, side, -math.pi / 2),
-    ]
-
-
-def place_on(
-    ctx: Context, load: str, tray: ObjectSpec, slot: tuple[float, float, float]
-) -> Outcome:
-    """Put the held ``load`` down on ``tray`` at ``slot``."""
-    body = averaged(ctx.robot).body(tray.name)
-    c, s = math.cos(body.yaw), math.sin(body.yaw)
-    sx, sy = body.x + c * slot[0] - s * slot[1], body.y + s * slot[0] + c * slot[1]
-    heading = body.yaw + slot[2]
-    over = _back(sx, sy, heading, HELD_X)
-    behind = _back(sx, sy, heading, HELD_X + 0.3)
-    stuck = f"cannot reach over {tray.name} with {load}"
-    there = drive_straight_in(ctx, behind, over, tray.name, stuck)
-    if not there.success:
-        return there
-    ctx.robot.set_lift(tray.top + 0.005)
-    ctx.robot.advance(0.6)
-    ctx.robot.set_gripper(closed=False)
-    ctx.robot.advance(0.5)
-    back_up(ctx.robot, 0.3, name=ctx.scene.robot.name)
-    return Outcome(True)
-
-
 def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
-    """Take ``tray`` by its handle, drag it through the doorway, and let go of it.
+    """Take ``tray`` by its handle, push it through the doorway, and let go of it.
 
-    The robot stops with the tray and its load in the other room while it
-    is still in the doorway, lets go, and backs out.
+    The robot brings the tray, ahead of it, to a line-up point well back
+    from the doorway, follows the line through the doorway's middle until
+    the tray and its load are in the other room while it is still in the
+    doorway, lets go, and backs out.
     """
     gripped = grip_handle(ctx, tray.name)
     if not gripped.success:
         return gripped
     door = _doorway(ctx.scene)
     front = tray.length + TRAY_HANDLE[0] + STICK_END_X
-    start = (door[0] - front - DOOR_CLEAR * 0.5, door[1], 0.0)
+    start = (door[0] - front - DOOR_CLEAR, door[1], 0.0)
     dragged = _drag_to(ctx, start)
     if not dragged.success:
         return Outcome(False, f"cannot bring {tray.name} to the doorway: {dragged.reason}")
-    # Dragging its load, the robot turns sluggishly: near enough is enough here.
-    steer_to(ctx.robot, start, tolerance_m=0.04, tolerance_rad=0.05, timeout_s=20.0)
-    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
-    if abs(y - door[1]) > 0.15 or abs(th) > 0.2:
-        return Outcome(False, "cannot line up with the doorway")
     # Far enough that the whole tray is through; the robot's origin stays short of the wall.
     through = (door[0] - 0.1, door[1], 0.0)
-    steer_to(ctx.robot, through, tolerance_m=0.02, tolerance_rad=0.1, timeout_s=30.0)
+    drive_in(ctx.robot, through, tolerance_m=0.03, tolerance_rad=0.15, timeout_s=40.0)
+    x, _, _ = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    if x < through[0] - 0.1:
+        return Outcome(False, f"cannot push {tray.name} through the doorway")
     ctx.robot.set_gripper(closed=False)
     ctx.robot.advance(0.5)
     back_up(ctx.robot, 0.4, name=ctx.scene.robot.name)
@@ -135,16 +104,25 @@ def take_through(ctx: Context, tray: ObjectSpec) -> Outcome:
 def _drag_to(ctx: Context, target: Pose) -> Outcome:
     """Drag the held tray to ``target``'s position along an RRT path, by feedback.
 
-    The path is planned with the tray in the footprint; it is followed pose
-    by pose with the feedback controller, not primitive by primitive:
+    The path is planned with the whole tray in the footprint; it is followed
+    pose by pose with the feedback controller, not primitive by primitive:
     dragging a load, the robot strays too far from the primitives' model.
+    Gripping, the tray may touch something: the robot first backs clear.
     """
     for _ in range(DRAG_TRIES):
         state = averaged(ctx.robot)
         pose = pose_of(state, ctx.scene.robot.name)
         if math.dist(pose[:2], target[:2]) < 0.15:
             return Outcome(True)
-        space = workspace(ctx.scene, state, footprint=holding_footprint(ctx.scene, state))
+        footprint = holding_footprint(ctx.scene, state, plate=True)
+        space = workspace(ctx.scene, state, footprint=footprint, over_flat=False)
+        if not space.clearance_ok(*pose):
+            way_out = escape_route(ctx.primitives, space, pose)
+            if way_out is None:
+                return Outcome(False, "it is stuck against something")
+            for step in way_out:
+                run_primitive(ctx.robot, step.primitive)
+            continue
         try:
             plan = plan_rrt(
                 pose,
@@ -175,7 +153,3 @@ def _doorway(scene: SceneSpec) -> tuple[float, float]:
     wall = scene.of_kind(Kind.WALL)[0]
     c, s = math.cos(wall.yaw), math.sin(wall.yaw)
     return (wall.x + c * wall.door_offset, wall.y + s * wall.door_offset)
-
-
-def _back(x: float, y: float, heading: float, distance: float) -> Pose:
-    return compose((x, y, heading), Displacement(-distance, 0.0, 0.0))

@@ -1,32 +1,159 @@
-"""Tray scenes: two rooms joined by a doorway, five small objects and some trays.
+"""Tray scenes: two rooms joined by a doorway, small loads and some trays.
 
 The first room is x < 0, the second x > 0, with a wall along x = 0 and a
-doorway in it. Tray sizes, rims, orientation (some lie upside down) and all
-positions are drawn from the seeded generator.
+doorway in its middle. The robot starts at the back of the first room. The
+trays lie between it and the wall, each in a lane of its own across the
+room, with its handle toward the robot (within 0.15 rad): a tray is taken by
+its handle and pushed ahead, so a tray lying with its handle against a wall
+or against another tray could not be taken at all. The loads lie about the
+first room, clear of the room the robot needs beside each tray to put a load
+on it and behind it to take its handle.
+
+Tray sizes, rims and orientation (some lie upside down, some have no rim)
+are drawn from the seeded generator, so that most instances (about two in
+three, ``tests/problems/test_tray.py``) have a tray the robot can use.
+
+The experiment pool is trays of the same kind, spread wider over length,
+width and rim, some upside down, and sets of loads of varied number and size.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
 import numpy as np
 
 from toolwise.core.errors import InputError
-from toolwise.world.objects import TRAY_RIM, WALL_THICKNESS, Kind, ObjectSpec
+from toolwise.problems.sampling import named, spread
+from toolwise.world.objects import TRAY_HANDLE, TRAY_RIM, WALL_THICKNESS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import Room, SceneSpec
 
 ARENA = 4.0
-LOAD_COLOURS = ("red", "green", "blue", "yellow", "purple")
+LOAD_COLOURS = ("red", "green", "blue", "yellow", "purple", "orange", "pink")
+LOADS = 5
+LOAD_SIDES = (0.04, 0.07)  # m, each side of a load
 LOAD_GAP = 0.01  # m kept between loads on a tray, and between a load and the rim
+DOOR_WIDTHS = (0.8, 1.0)  # m
+TRAY_X = (-2.6, -2.2)  # m: the range of tray centres along x
+LANES = ((-2.0, -1.6), (-0.2, 0.2), (1.6, 2.0))  # m: ranges of tray centres along y
+TRAY_YAW = 0.15  # rad either side of the handle facing the robot (-x)
+LENGTHS = (0.28, 0.6)  # m
+WIDTHS = (0.22, 0.42)  # m
+RIMS = (0.01, 0.05)  # m, of a tray that has one
+NO_RIM = 0.25  # the chance a tray has none
+UPSIDE_DOWN = 0.25  # the chance a rimmed tray lies upside down
+SIDE_ROOM = 0.45  # m kept free of loads beside a tray: the robot comes in across its sides
+BACK_ROOM = 0.8  # m kept free of loads behind a tray's handle: the robot takes it from there
+LOAD_REGION = (-3.6, -0.5, -3.0, 3.0)  # m: x_min, x_max, y_min, y_max
+ROBOT_START = (-0.9, 1.0, math.pi)
 
 
 def make_scene(seed: int = 0, n_trays: int = 3) -> SceneSpec:
     """Return the tray instance of ``seed``."""
     rng = np.random.default_rng(seed)
-    door = round(float(rng.uniform(0.8, 1.0)), 3)
+    door = round(float(rng.uniform(*DOOR_WIDTHS)), 3)
+    loads = [_load(i, *(float(rng.uniform(*LOAD_SIDES)) for _ in range(2))) for i in range(LOADS)]
+    trays = []
+    for i in range(n_trays):
+        rim = 0.0 if rng.random() < NO_RIM else round(float(rng.uniform(*RIMS)), 3)
+        trays.append(
+            _tray(
+                f"tray{i + 1}",
+                float(rng.uniform(*LENGTHS)),
+                float(rng.uniform(*WIDTHS)),
+                rim,
+                bool(rim > 0 and rng.random() < UPSIDE_DOWN),
+            )
+        )
+    return _placed(rng, door, trays, loads)
+
+
+def experiment_pool(
+    seed: int = 0, n_trays: int = 10, n_load_sets: int = 4
+) -> dict[str, list[ObjectSpec] | list[tuple[ObjectSpec, ...]]]:
+    """Objects at hand for the robot's own experiments: trays, and sets of loads.
+
+    Trays vary in length, width and rim height (from none to high), spread
+    jointly (:func:`toolwise.problems.sampling.spread`); every third rimmed
+    one lies upside down. Load sets vary in number (two to five) and size.
+    """
+    rng = np.random.default_rng(seed)
+    sizes = spread(rng, [(0.2, 0.62), (0.18, 0.44), (-0.02, RIMS[1])], n_trays)
+    trays = []
+    rimmed = 0
+    for i, (length, width, rim) in enumerate(sizes):
+        rim = max(round(rim, 3), 0.0) if rim >= RIMS[0] / 2 else 0.0
+        rimmed += rim > 0
+        trays.append(_tray(f"tray_{chr(97 + i)}", length, width, rim, rim > 0 and rimmed % 3 == 0))
+    sets = []
+    for k, (count, side) in enumerate(spread(rng, [(2.0, LOADS + 0.999), LOAD_SIDES], n_load_sets)):
+        n = int(count)
+        sides = np.clip(side + rng.uniform(-0.008, 0.008, (n, 2)), *LOAD_SIDES)
+        sets.append(
+            tuple(
+                replace(_load(i, a, b), name=f"load_{chr(97 + k)}{i + 1}")
+                for i, (a, b) in enumerate(sides)
+            )
+        )
+    return {"tray": trays, "box": sets}
+
+
+def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
+    """An instance set up for one experiment: the given trays and loads, placed as usual.
+
+    ``objects`` maps the names the objects take in the scene (those of the
+    demonstration, so that the behaviour's effects still name them) to the
+    trays and loads to use.
+    """
+    rng = np.random.default_rng(seed)
+    trays = named(objects, Kind.TRAY)
+    loads = named(objects, Kind.BOX)
+    if not trays or len(trays) > len(LANES) or not loads:
+        raise InputError(f"a tray experiment needs 1 to {len(LANES)} trays and some loads")
+    door = round(float(rng.uniform(*DOOR_WIDTHS)), 3)
+    return _placed(rng, door, trays, loads)
+
+
+def _load(i: int, side_a: float, side_b: float) -> ObjectSpec:
+    return ObjectSpec(
+        f"item{i + 1}",
+        Kind.BOX,
+        0.0,
+        0.0,
+        round(side_a, 3),
+        round(side_b, 3),
+        0.05,
+        colour=LOAD_COLOURS[i % len(LOAD_COLOURS)],
+    )
+
+
+def _tray(name: str, length: float, width: float, rim: float, upside_down: bool) -> ObjectSpec:
+    return ObjectSpec(
+        name,
+        Kind.TRAY,
+        0.0,
+        0.0,
+        length=round(length, 3),
+        width=round(width, 3),
+        height=0.05,
+        rim=rim,
+        upside_down=upside_down,
+        colour="brown",
+    )
+
+
+def _placed(
+    rng: np.random.Generator, door: float, trays: Sequence[ObjectSpec], loads: Sequence[ObjectSpec]
+) -> SceneSpec:
+    """The wall with its doorway, each tray in a lane of its own, and the loads about.
+
+    Loads are placed with every tray stood in for by a larger keep-out
+    rectangle (room beside it and behind its handle), then the trays go back.
+    """
     wall = ObjectSpec(
         "wall1",
         Kind.WALL,
@@ -35,49 +162,52 @@ def make_scene(seed: int = 0, n_trays: int = 3) -> SceneSpec:
         2 * ARENA,
         WALL_THICKNESS,
         0.5,
-        yaw=np.pi / 2,
+        yaw=math.pi / 2,
         doorway=door,
         door_offset=0.0,
         colour="white",
     )
-    loads = []
-    for i in range(5):
-        side_a, side_b = (round(float(rng.uniform(0.04, 0.07)), 3) for _ in range(2))
-        loads.append(
-            ObjectSpec(
-                f"item{i + 1}", Kind.BOX, 0.0, 0.0, side_a, side_b, 0.05, colour=LOAD_COLOURS[i]
-            )
-        )
-    trays = []
-    for i in range(n_trays):
-        rim = 0.0 if rng.random() < 0.3 else round(float(rng.uniform(0.01, 0.05)), 3)
-        trays.append(
-            ObjectSpec(
-                f"tray{i + 1}",
-                Kind.TRAY,
-                0.0,
-                0.0,
-                length=round(float(rng.uniform(0.2, 0.5)), 3),
-                width=round(float(rng.uniform(0.2, 0.4)), 3),
-                height=0.05,
-                rim=rim,
-                upside_down=bool(rng.random() < 0.3 and rim > 0),
-                colour="brown",
-            )
-        )
     rooms = (Room("room1", -ARENA, 0.0, -ARENA, ARENA), Room("room2", 0.0, ARENA, -ARENA, ARENA))
 
     def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
         return SceneSpec(
             "tray",
             objects,
-            RobotSpec("robot", -1.0, 0.0, 0.0),
-            watch=RobotSpec("learner", 1.5, 1.5, -2.4),
+            RobotSpec("robot", *ROBOT_START),
+            watch=RobotSpec("learner", -3.4, 3.2, -0.6),
             rooms=rooms,
             arena=ARENA,
         )
 
-    return place_all(rng, make, (wall,), [*trays, *loads], (-3.0, -0.5, -2.5, 2.5))
+    if len(trays) > len(LANES):
+        raise InputError(f"at most {len(LANES)} trays fit an instance, not {len(trays)}")
+    placed: tuple[ObjectSpec, ...] = (wall,)
+    lanes = [LANES[int(k)] for k in rng.permutation(len(LANES))]
+    for tray, lane in zip(trays, lanes, strict=False):
+        yaw_range = (math.pi - TRAY_YAW, math.pi + TRAY_YAW)
+        placed = place_all(rng, make, placed, [tray], (*TRAY_X, *lane), yaw_range).objects
+    real = placed[1:]
+    keep_out = tuple(_keep_out(t) for t in real)
+    scattered = place_all(rng, make, (wall, *keep_out), list(loads), LOAD_REGION).objects
+    return make((wall, *real, *scattered[1 + len(keep_out) :]))
+
+
+def _keep_out(tray: ObjectSpec) -> ObjectSpec:
+    """A wall-like stand-in covering the tray, the room beside it and behind its handle."""
+    back = TRAY_HANDLE[0] + BACK_ROOM
+    c, s = math.cos(tray.yaw), math.sin(tray.yaw)
+    shift = back / 2  # toward the handle, at the tray's +x end
+    return ObjectSpec(
+        f"{tray.name}_room",
+        Kind.WALL,
+        tray.x + c * shift,
+        tray.y + s * shift,
+        tray.length + back,
+        tray.width + 2 * SIDE_ROOM,
+        0.05,
+        yaw=tray.yaw,
+        colour="white",
+    )
 
 
 def loaded(scene: SceneSpec, tray: str) -> SceneSpec:
