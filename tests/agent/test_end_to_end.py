@@ -148,3 +148,50 @@ def test_faults_are_injected_while_the_learned_plan_runs(learned):
         result = solve(kb, "stick-tube", 1, scene=scene, disturb=fault)
         assert fault.done, type(fault).__name__  # it happened, mid-plan
         assert result.answer in {"solved", "failed"} and result.reason
+
+
+@pytest.fixture(scope="module")
+def tray_learned(ramp_learned, tmp_path_factory):
+    """The tray learned on top of the stick and the ramp, in the same knowledge file."""
+    ramp_out, _ = ramp_learned
+    out = tmp_path_factory.mktemp("tray")
+    done = toolwise(
+        "learn", "tray", "--seed", "0", "--knowledge", str(ramp_out / "knowledge.json"),
+        "--out", str(out), "--no-video", "--json",
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    return out, json.loads(done.stdout)
+
+
+@pytest.mark.slow
+def test_learn_tray_loads_the_tray_itself_and_learns_which_trays_will_do(tray_learned):
+    out, summary = tray_learned
+    (carry,) = summary["novel_actions"]
+    assert carry["use"] == "carries"
+    assert sorted(carry["effects"])[0] == "at(Box,Room)" and len(carry["effects"]) == 5
+    said = " ".join(carry["precondition"])
+    # The loads must be on the tray first: the robot's own put_on does that.
+    assert "on(Box,Tray)" in said and "on(Box5,Tray)" in said
+    # What it learned speaks of the rim (or the orientation) and of the tray against the loads.
+    assert "rim(Tray)" in said or "orientation(Tray" in said
+    assert "total_area(Box,Box2,Box3,Box4,Box5)" in said or "largest_size(" in said
+    assert summary["n_experiments"] <= 12
+    (solved,) = summary["solved"]
+    assert solved["answer"] == "solved"
+    assert solved["plan"][:2] == ["pickup(item1)", solved["plan"][1]]
+    assert solved["plan"][1].startswith("put_on(item1,")
+    assert any(step.startswith("tray_to_at_room(") for step in solved["executed"])
+
+
+@pytest.mark.slow
+def test_one_knowledge_file_solves_all_three_problems(tray_learned, tmp_path):
+    out, _ = tray_learned
+    knowledge = out / "knowledge.json"
+    problems = {a["problem"] for a in json.loads(knowledge.read_text())["learned_actions"]}
+    assert problems == {"stick-tube", "ramp", "tray"}
+    done, result = solve_scene(out, tmp_path, tube=0.45, stick=0.95)
+    assert done.returncode == 0, result["reason"]
+    for problem, seed in (("ramp", "2"), ("tray", "3")):
+        done = toolwise("solve", problem, "--seed", seed, "--knowledge", str(knowledge), "--json")
+        result = json.loads(done.stdout)
+        assert done.returncode == 0, (problem, result["reason"])

@@ -63,3 +63,40 @@ def test_twice_without_using_the_tool_is_no_label(monkeypatch):
     outcome = run(candidate)
     assert outcome.label is None and outcome.verdict == "inconclusive"
     assert outcome.reason.startswith("inconclusive: could not pick up")
+
+
+def test_a_role_of_several_objects_is_varied_and_described_as_one_group():
+    from toolwise.agent.trials import candidates, facts_of
+    from toolwise.core.aggregates import group_values
+    from toolwise.core.syntax import parse_literal
+    from toolwise.problems.tray.scene import experiment_pool
+    from toolwise.problems.tray.scene import make_scene as tray_scene
+
+    loads = [f"item{i}" for i in range(1, 6)]
+    setting = Setting(
+        "tray",
+        tray_scene(3),
+        {"tray1": "tray", **dict.fromkeys(loads, "box"), "room2": "room"},
+        "tray1",
+        "item1",
+        tuple(parse_literal(f"at({n},room2)") for n in loads),
+        groups=frozenset({"box"}),
+    )
+    pool = experiment_pool(0)
+    offered = candidates(setting, pool)
+    assert len(offered) == len(pool["tray"]) * len(pool["box"])  # a group is one choice
+    run = Trials(setting, pool, lambda objects, seed: None, [])
+    chosen = run.by_id[offered[0].id]
+    group = pool["box"][0]
+    assert [chosen[n] for n in loads[: len(group)]] == list(group)  # item1, item2, ...
+    facts = dict(((p, a[0]), a[1]) for p, a in offered[0].facts if len(a) == 2)
+    whole = group_values([(m.length, m.width) for m in group])
+    assert facts[("area", "x0_box")] == round(whole["area"], 4)
+    assert facts[("box", "x0")] == "x0_box"  # one constant for the whole group
+    assert not any(a[0] == "x0_item1" for _, a in offered[0].facts)
+    # A trial with fewer loads than the demonstration drops the effects about the others.
+    fewer = setting.without(set(loads[len(group) :]))
+    assert len(fewer.effects) == len(group)
+    # Facts of objects that are not a group are as before.
+    single = facts_of("d", {"tray1": setting.scene.object("tray1")}, setting.roles)
+    assert ("tray", ("d", "d_tray1")) in single

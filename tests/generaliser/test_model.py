@@ -99,3 +99,58 @@ def test_a_clause_with_margins_becomes_an_action_the_planners_keep(backend):
     sticks = {"s1": (0.6, 0.04), "s2": (0.7, 0.05), "s3": (0.8, 0.09)}
     plan = get_planner(backend).solve(sticks_problem(domain, sticks), Budget(time_s=20))
     assert "stick_out_of_tube(s2,reward,tube1)" in plan.text()
+
+
+def test_a_clause_about_a_group_speaks_of_all_its_members_distinct():
+    from toolwise.core.logic import Const, Func
+    from toolwise.core.state import AbstractState
+    from toolwise.core.syntax import parse_clause
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+    from toolwise.strips.domain import Problem
+    from toolwise.strips.grounding import ground
+
+    loads = ("item1", "item2", "item3")
+    behaviour = Behaviour(
+        objects=(("tray1", "tray"), *((n, "box") for n in loads), ("room2", "room")),
+        preconditions=tuple(parse_literal(f"on({n},tray1)") for n in loads),
+        effects=tuple(parse_literal(f"at({n},room2)") for n in loads),
+        roles={"tray": "tray1", "box": "item3", "room": "room2"},
+        groups={"box": loads},
+    )
+    clause = parse_clause(
+        "useful(E) :- tray(E,T), box(E,B), area(T,At), area(B,Ab), At > Ab + 0.05, "
+        "size(B,Sb), Sb < 0.08"
+    )
+    theory = Theory("useful", (LearnedClause(clause, 4, 0, "e0"),))
+    (action,) = learned_actions("tray_to_at_room", behaviour, theory)
+    said = [str(c) for c in action.precondition]
+    assert "area(Tray) > total_area(Box,Box2,Box3) + 0.05" in said
+    assert "largest_size(Box,Box2,Box3) < 0.08" in said
+    assert sum("!=" in c for c in said) == 3  # every pair of members distinct
+    domain = incorporate(apriori_domain("tray"), [action])
+    text = domain_to_pddl(domain)
+    assert "(total_area ?box ?box2 ?box3)" in text and "(not (= ?box ?box2))" in text
+    assert read_domain(text).action("tray_to_at_room") == action
+    # The planner judges the group from its members' own sizes, and never one load thrice.
+    sizes = {
+        "tray1": (0.5, 0.3),
+        "item1": (0.05, 0.05),
+        "item2": (0.06, 0.05),
+        "item3": (0.07, 0.04),
+    }
+    values = {
+        Func(attr, (Const(o),)): v
+        for o, lw in sizes.items()
+        for attr, v in zip(("length", "width"), lw, strict=True)
+    }
+    values[Func("area", (Const("tray1"),))] = 0.15
+    init = AbstractState([parse_literal(f"on({n},tray1)").atom for n in loads], values)
+    objects = (
+        ("tray1", "tray"),
+        *((n, "box") for n in loads),
+        ("room2", "room"),
+        ("room1", "room"),
+    )
+    problem = Problem("p", domain, objects, init, ())
+    carried = [a for a in ground(problem).actions if a.name == "tray_to_at_room"]
+    assert carried and all(len(set(map(str, a.args[1:4]))) == 3 for a in carried)

@@ -18,6 +18,7 @@ learned before, for this problem or another.
 from __future__ import annotations
 
 import time
+from collections import Counter
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
@@ -231,7 +232,10 @@ class Agent:
             raise InputError(f"the novel behaviour {step.name} moves nothing the tool could push")
         if obj is None:
             raise InputError(f"the novel behaviour {step.name} is about no object but its tool")
-        return Setting(problem, scene, roles, step.tool, obj, step.effects, step.use, prior)
+        # Several objects in one role (the loads) are varied and described as a group.
+        counts = Counter(roles.values())
+        groups = frozenset(r for r, n in counts.items() if n > 1 and r != roles[step.tool])
+        return Setting(problem, scene, roles, step.tool, obj, step.effects, step.use, prior, groups)
 
     def learn_manipulation(self, setting: Setting) -> tuple[ToolPrimitive, ...]:
         """The demonstrated tool's primitives on the object (Manipulation Learner).
@@ -313,6 +317,10 @@ class Agent:
             step.preconditions,
             step.effects,
             {role: name for name, role in setting.roles.items()},
+            {
+                role: tuple(n for n in step.objects if setting.roles[n] == role)
+                for role in setting.groups
+            },
         )
         tool_type = setting.roles[setting.tool]
         name = action_name(tool_type, step.effects, setting.roles)

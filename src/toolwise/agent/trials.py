@@ -24,27 +24,32 @@ nothing about this behaviour.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from toolwise.core.errors import InputError, SimulationError, ToolwiseError
-from toolwise.core.logic import Literal
+from toolwise.core.aggregates import group_values
+from toolwise.core.errors import SimulationError, ToolwiseError
+from toolwise.core.logic import Const, Literal
 from toolwise.core.usage import ToolUse
 from toolwise.executor.behaviours import Context
 from toolwise.executor.calibration import default_primitives
 from toolwise.generaliser.examples import Example, Fact
 from toolwise.generaliser.experiments import Candidate, Outcome, Record
 from toolwise.manipulation.attempt import AttemptResult, attempt
+from toolwise.manipulation.carrying import attempt_carry
 from toolwise.manipulation.crossing import attempt_cross
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.motion.tools import ToolPrimitive
 from toolwise.world.objects import ObjectSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
+
+# Role -> the objects on offer for it: single objects, or groups for a group role.
+Pool = Mapping[str, Sequence[ObjectSpec] | Sequence[tuple[ObjectSpec, ...]]]
 
 
 @dataclass(frozen=True)
@@ -61,6 +66,9 @@ class Setting:
         effects: the behaviour's effects, over the demonstration's names.
         use: how the rival used the tool.
         prior: the demonstration's earlier novel behaviours, done first in a trial.
+        groups: the roles several of the behaviour's objects share (the loads):
+            each is varied, and described, as one group
+            (:mod:`toolwise.core.aggregates`).
     """
 
     problem: str
@@ -71,6 +79,16 @@ class Setting:
     effects: tuple[Literal, ...]
     use: ToolUse = ToolUse.HELD
     prior: tuple[Setting, ...] = ()
+    groups: frozenset[str] = frozenset()
+
+    def without(self, absent: Collection[str]) -> Setting:
+        """This behaviour in a trial that leaves ``absent`` of its group roles' objects
+        out (three loads, not five): the effects about those are dropped."""
+        if not absent:
+            return self
+        kept = tuple(e for e in self.effects if not _consts(e) & set(absent))
+        prior = tuple(p.without(absent) for p in self.prior)
+        return replace(self, effects=kept, prior=prior)
 
     def tool_tried(self, candidate: Candidate) -> str | None:
         """The name of the object a candidate tries in the tool's role."""
@@ -99,45 +117,64 @@ def facts_of(
     objects: Mapping[str, ObjectSpec],
     roles: Mapping[str, str],
     varied: Mapping[str, frozenset[str]] | None = None,
+    groups: Collection[str] = (),
 ) -> tuple[Fact, ...]:
     """Describe one example: a role fact and the attributes of each object.
 
     With ``varied``, an object's numeric attributes are those its role's
-    objects on offer differ in (see :func:`varied_attributes`).
+    objects on offer differ in (see :func:`varied_attributes`). The objects
+    of a role in ``groups`` are described together, as one group named after
+    the role (``x3_box``), by its group facts
+    (:func:`toolwise.core.aggregates.group_values`).
     """
     facts: list[Fact] = []
-    for name in objects:
-        facts.append((roles[name], (ident, f"{ident}_{name}")))
+    described: dict[str, tuple[str, dict[str, float], dict[str, str]]] = {}
     for name, spec in objects.items():
+        role = roles[name]
+        if role not in groups:
+            described[name] = (role, spec.attributes(), spec.symbols())
+    for role in sorted(set(groups) & {roles[n] for n in objects}):
+        members = [spec for name, spec in objects.items() if roles[name] == role]
+        described[role] = (role, group_values([(m.length, m.width) for m in members]), {})
+    for name, (role, _, _) in described.items():
+        facts.append((role, (ident, f"{ident}_{name}")))
+    for name, (role, values, symbols) in described.items():
         key = f"{ident}_{name}"
-        kept = None if varied is None else varied.get(roles[name])
-        for attr, value in spec.attributes().items():
+        kept = None if varied is None else varied.get(role)
+        for attr, value in values.items():
             if kept is not None and attr not in kept:
                 continue
             facts.append((attr, (key, round(float(value), 4))))
-        for attr, symbol in spec.symbols().items():
+        for attr, symbol in symbols.items():
             facts.append((attr, (key, symbol)))
     return tuple(facts)
 
 
-def varied_attributes(pool: Mapping[str, Sequence[ObjectSpec]]) -> dict[str, frozenset[str]]:
+def varied_attributes(pool: Pool) -> dict[str, frozenset[str]]:
     """For each role on offer, the numeric attributes its objects differ in.
 
     What is the same for every object of a role (every platform at hand is as
     long as the next) can tell no experiment apart, and a comparison with it
-    would be a threshold in disguise: it is not described.
+    would be a threshold in disguise: it is not described. A role offered as
+    groups of objects differs in its group facts.
     """
     out = {}
-    for role, objects in pool.items():
+    for role, offered in pool.items():
         values: dict[str, set[float]] = {}
-        for spec in objects:
-            for attr, value in spec.attributes().items():
+        for entry in offered:
+            for attr, value in _values_of(entry).items():
                 values.setdefault(attr, set()).add(round(float(value), 4))
         out[role] = frozenset(a for a, seen in values.items() if len(seen) > 1)
     return out
 
 
-def demonstrated_example(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> Example:
+def _values_of(entry: ObjectSpec | tuple[ObjectSpec, ...]) -> dict[str, float]:
+    if isinstance(entry, tuple):
+        return group_values([(m.length, m.width) for m in entry])
+    return entry.attributes()
+
+
+def demonstrated_example(setting: Setting, pool: Pool) -> Example:
     """The rival's own tool on its own instance: it worked, so a positive example.
 
     Like every candidate, it describes the objects of the roles that are varied,
@@ -145,34 +182,57 @@ def demonstrated_example(setting: Setting, pool: Mapping[str, Sequence[ObjectSpe
     reward) can tell nothing apart.
     """
     objects = {n: setting.scene.object(n) for n, role in setting.roles.items() if role in pool}
-    facts = facts_of("demo", objects, setting.roles, varied_attributes(pool))
+    facts = facts_of("demo", objects, setting.roles, varied_attributes(pool), setting.groups)
     return Example("demo", 1, facts)
 
 
-def candidates(setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]) -> list[Candidate]:
+def candidates(setting: Setting, pool: Pool) -> list[Candidate]:
     """Every combination of offered objects, one per varied role, as candidates."""
     out = []
     varied = varied_attributes(pool)
     for ident, chosen in _combinations(setting, pool):
         objects = dict(chosen)  # the varied roles only, as for the demonstration
-        about = {
-            setting.roles[n]: {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
-            for n, spec in chosen.items()
-        }
-        out.append(Candidate(ident, facts_of(ident, objects, setting.roles, varied), about))
+        about: dict[str, dict[str, Any]] = {}
+        for n, spec in chosen.items():
+            role = setting.roles[n]
+            if role in setting.groups:
+                members = [m for k, m in chosen.items() if setting.roles[k] == role]
+                about[role] = {
+                    "names": [m.name for m in members],
+                    **_rounded(group_values([(m.length, m.width) for m in members])),
+                }
+            else:
+                about[role] = {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
+        facts = facts_of(ident, objects, setting.roles, varied, setting.groups)
+        out.append(Candidate(ident, facts, about))
     return out
 
 
-def _combinations(
-    setting: Setting, pool: Mapping[str, Sequence[ObjectSpec]]
-) -> list[tuple[str, dict[str, ObjectSpec]]]:
-    """``(id, {demonstration name: offered object})`` for every combination on offer."""
-    varied = [name for name, role in setting.roles.items() if role in pool]
-    choices = [pool[setting.roles[name]] for name in varied]
-    return [
-        (f"x{k}", dict(zip(varied, combo, strict=True)))
-        for k, combo in enumerate(itertools.product(*choices))
-    ]
+def _combinations(setting: Setting, pool: Pool) -> list[tuple[str, dict[str, ObjectSpec]]]:
+    """``(id, {demonstration name: offered object})`` for every combination on offer.
+
+    A role in ``setting.groups`` takes one offered group whole: its objects
+    take the demonstration's names of that role in turn (a group of three
+    loads is ``item1`` to ``item3``). Any other role's objects are chosen one
+    by one.
+    """
+    slots: list[tuple[list[str], Sequence[Any]]] = []
+    for role, offered in pool.items():
+        names = [n for n, r in setting.roles.items() if r == role]
+        if not names:
+            continue
+        if role in setting.groups:
+            slots.append((names, offered))
+        else:
+            slots.extend(([n], [(o,) for o in offered]) for n in names)
+    out = []
+    for k, combo in enumerate(itertools.product(*(offered for _, offered in slots))):
+        chosen: dict[str, ObjectSpec] = {}
+        for (names, _), entry in zip(slots, combo, strict=True):
+            members = entry if isinstance(entry, tuple) else (entry,)
+            chosen.update(zip(names, members, strict=False))
+        out.append((f"x{k}", chosen))
+    return out
 
 
 @dataclass
@@ -190,7 +250,7 @@ class Trials:
     """
 
     setting: Setting
-    pool: Mapping[str, Sequence[ObjectSpec]]
+    pool: Pool
     make_scene: Callable[[Mapping[str, ObjectSpec], int], SceneSpec]
     primitives: list[dict[str, Any]]
     seed: int = 0
@@ -220,24 +280,31 @@ class Trials:
             return replace(again, details={**again.details, "retried": outcome.reason})
         return again
 
+    def _absent(self, chosen: Mapping[str, ObjectSpec]) -> set[str]:
+        """The group roles' demonstration names that this combination leaves out."""
+        return {n for n, role in self.setting.roles.items() if role in self.setting.groups} - set(
+            chosen
+        )
+
     def _trial(self, candidate: Candidate) -> Outcome:
         chosen = self.by_id[candidate.id]
         seed = self.seed + self.ran
         self.ran += 1
         scene = self.make_scene(chosen, seed)
+        setting = self.setting.without(self._absent(chosen))
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
         # What each earlier behaviour did on the way: an example of its own.
         earlier: list[int | None] = []
         try:
-            for before in self.setting.prior:
+            for before in setting.prior:
                 done = use_setting(ctx, self.primitives, before, seed)
                 earlier.append(int(done.success) if done.used_tool else None)
                 if not done.success:
                     reason = f"inconclusive: could not first {_said(before)}: {done.reason}"
                     said = {"seed": seed, "sim_time_s": sim.time, "prior_labels": earlier}
                     return Outcome(None, reason, said)
-            result = use_setting(ctx, self.primitives, self.setting, seed)
+            result = use_setting(ctx, self.primitives, setting, seed)
         except SimulationError as exc:
             return Outcome(None, f"inconclusive: the simulation diverged: {exc}", {"seed": seed})
         label = int(result.success) if result.used_tool else None
@@ -273,7 +340,8 @@ def prior_examples(trials: Trials, records: Sequence[Record], k: int) -> list[Ex
         chosen = trials.by_id[record.candidate.id]
         objects = {n: spec for n, spec in chosen.items() if n in before.roles}
         ident = f"{record.candidate.id}_{k + 1}"
-        out.append(Example(ident, labels[k], facts_of(ident, objects, before.roles, varied)))
+        facts = facts_of(ident, objects, before.roles, varied, before.groups)
+        out.append(Example(ident, labels[k], facts))
     return out
 
 
@@ -285,28 +353,28 @@ def use_tool(
     obj: str,
     effects: tuple[Literal, ...],
     seed: int,
-) -> AttemptResult[ToolPrimitive]:
+) -> AttemptResult[Any]:
     """Attempt ``effects`` with ``tool`` on ``obj``, used in the way ``use`` says.
 
     Held, the tool moves the object; moved (``obj`` is the tool), the robot
     pushes it with its fingers; as a support, the robot drives over it toward
-    ``obj``. Tool primitives come from (and are added to) ``primitives``, as
-    for :func:`attempt_with`. This is the one dispatch on how a tool is used:
-    experiments, ``attempt`` and ``solve`` all go through it.
+    ``obj``; carrying, the robot loads it with what the effects are about
+    and takes it by its handle where they should go. Tool primitives come
+    from (and are added to) ``primitives``, as for :func:`attempt_with`.
+    This is the one dispatch on how a tool is used: experiments,
+    ``attempt`` and ``solve`` all go through it.
     """
     if use is ToolUse.SUPPORT:
         return attempt_cross(ctx, tool, obj, effects)
     if use is ToolUse.CARRIES:
-        raise InputError(
-            f"{tool} carried what the effects are about; "
-            "the robot cannot yet load and carry a tool of its own to learn from"
-        )
+        # What rides on a carrier depends on where it lies: measured afresh each time.
+        return attempt_carry(ctx, tool, effects, seed=seed, load=True)
     return attempt_with(ctx, primitives, tool, obj, effects, seed)
 
 
 def use_setting(
     ctx: Context, primitives: list[dict[str, Any]], setting: Setting, seed: int
-) -> AttemptResult[ToolPrimitive]:
+) -> AttemptResult[Any]:
     """Attempt ``setting``'s effects with its tool, used as the rival used its own."""
     return use_tool(ctx, primitives, setting.use, setting.tool, setting.obj, setting.effects, seed)
 
@@ -344,6 +412,10 @@ def _picture(sim: Simulator, path: Path) -> str | None:
         return f"{path.parent.name}/{path.name}"  # relative to the folder the report is in
     except ToolwiseError:
         return None
+
+
+def _consts(literal: Literal) -> set[str]:
+    return {str(a.value) for a in literal.atom.args if isinstance(a, Const)}
 
 
 def _rounded(values: Mapping[str, float]) -> dict[str, float]:

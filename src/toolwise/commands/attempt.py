@@ -182,20 +182,21 @@ def _report(
 
 
 def _carry(args: argparse.Namespace, scene: Any, novel: dict[str, Any], say: Any) -> int:
-    """Carry what the effects are about on the tray ``--tool``, loaded first."""
+    """Load the tray ``--tool`` with what the effects are about, and carry it there."""
     from toolwise.manipulation.carrying import attempt_carry
     from toolwise.manipulation.knowledge import load_carrying, save_carrying
-    from toolwise.problems import loaded_scene
 
-    scene = loaded_scene(args.problem, scene, args.tool)
     tray = scene.object(args.tool)
-    loads = [o for o in scene.objects if o.on == args.tool]
+    names = {n for n in novel["arguments"] if n != args.tool}
+    loads = [o for o in scene.objects if o.name in names and o.movable]
     primitives = load_carrying(args.knowledge, tray, loads) if args.knowledge else None
-    say(f"carrying the loads on {args.tool} for {', '.join(novel['effects'])} ...")
+    say(f"loading {args.tool} and carrying it for {', '.join(novel['effects'])} ...")
     result, sim_time = _simulated(
         args,
         scene,
-        lambda ctx: attempt_carry(ctx, args.tool, novel["literals"], primitives, seed=args.seed),
+        lambda ctx: attempt_carry(
+            ctx, args.tool, novel["literals"], primitives, seed=args.seed, load=True
+        ),
     )
     if args.knowledge and primitives is None and result.primitives:
         save_carrying(args.knowledge, tray, loads, result.primitives)

@@ -10,7 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
 
+from toolwise.core.aggregates import FUNCTIONS, function_value
 from toolwise.core.logic import Atom, Const, Func
+
+GROUP_FUNCTIONS = frozenset(FUNCTIONS.values())
 
 _NO_ATOMS: frozenset[Atom] = frozenset()
 
@@ -54,7 +57,20 @@ class AbstractState:
         return self._by_pred.get(predicate, _NO_ATOMS)
 
     def value(self, term: Func) -> int | float | None:
-        """Return a numeric attribute, or ``None`` when it is not known."""
+        """Return a numeric attribute, or ``None`` when it is not known.
+
+        A group function (:data:`toolwise.core.aggregates.FUNCTIONS`) is
+        worked out from its members' lengths and widths.
+        """
+        if term.name in GROUP_FUNCTIONS:
+            sizes = []
+            for arg in term.args:
+                length = self._values.get(Func("length", (arg,)))
+                width = self._values.get(Func("width", (arg,)))
+                if length is None or width is None:
+                    return None
+                sizes.append((float(length), float(width)))
+            return function_value(term.name, sizes)
         return self._values.get(term)
 
     def attribute(self, name: str, obj: str) -> int | float | None:

@@ -7,7 +7,8 @@ must be like for it to work (the clause). Together they make an
 
 * its parameters are the behaviour's objects, typed, named after their types
   (``Stick``, ``Box``, ``Tube``);
-* its precondition is the explanation's preconditions, then the clause's
+* its precondition is the explanation's preconditions (the members of a
+  group, distinct objects), then the clause's
   tests, rewritten from the example's roles to the parameters: the role
   literal ``stick(E,S)`` says that ``S`` is the stick, ``length(S,Ls)`` that
   ``Ls`` is ``length(Stick)``, so ``Ls > Lt`` becomes
@@ -19,14 +20,17 @@ A theory of several clauses gives one action per clause.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from toolwise.core.aggregates import FUNCTIONS as GROUP_FUNCTIONS
 from toolwise.core.errors import KnowledgeError
 from toolwise.core.logic import (
     Atom,
     Clause,
     Comparison,
+    CompOp,
     Condition,
     Const,
     Func,
@@ -50,12 +54,15 @@ class Behaviour:
         preconditions: ground literals that held when it began.
         effects: ground literals it made true (negated: made false).
         roles: role predicate of the examples -> the object in that role.
+        groups: role predicate -> the objects of a role described as a group
+            (:mod:`toolwise.core.aggregates`): its facts become functions of them all.
     """
 
     objects: tuple[tuple[str, str], ...]
     preconditions: tuple[Literal, ...]
     effects: tuple[Literal, ...]
     roles: Mapping[str, str]
+    groups: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
 
 def learned_actions(name: str, behaviour: Behaviour, theory: Theory) -> list[ActionModel]:
@@ -74,35 +81,49 @@ def learned_actions(name: str, behaviour: Behaviour, theory: Theory) -> list[Act
     ]
     add = tuple(lift(e.atom) for e in behaviour.effects if e.positive)
     delete = tuple(lift(e.atom) for e in behaviour.effects if not e.positive)
+    # A group's members are distinct objects: five loads, not one load five times.
+    for members in behaviour.groups.values():
+        for a, b in itertools.combinations(members, 2):
+            pre.append(Comparison(CompOp.NE, var_of[a], var_of[b]))
     actions = []
     for k, learned in enumerate(theory.clauses):
-        tests = clause_conditions(learned.clause, behaviour.roles, var_of)
+        tests = clause_conditions(learned.clause, behaviour.roles, var_of, behaviour.groups)
         suffix = "" if k == 0 else f"_{k + 1}"
         actions.append(ActionModel(name + suffix, params, tuple(pre) + tests, add, delete))
     return actions
 
 
 def clause_conditions(
-    clause: Clause, roles: Mapping[str, str], var_of: Mapping[str, Var]
+    clause: Clause,
+    roles: Mapping[str, str],
+    var_of: Mapping[str, Var],
+    groups: Mapping[str, tuple[str, ...]] | None = None,
 ) -> tuple[Condition, ...]:
     """Rewrite a clause's body over the action's parameters.
 
     Role literals name the parameter a variable stands for; an attribute
     literal ``length(S,Ls)`` makes ``Ls`` the term ``length(S)``; what is
-    left are the tests, as comparisons and literals over the parameters.
+    left are the tests, as comparisons and literals over the parameters. A
+    variable of a group role stands for all of the group's parameters, and
+    its facts for functions of them all: ``area(B,Ab)`` makes ``Ab`` the term
+    ``total_area(Box,Box2,Box3)``.
     """
+    groups = groups or {}
     head = clause.head.args[0] if clause.head.args else None
     objects: dict[Var, Var] = {}
+    members: dict[Var, tuple[Var, ...]] = {}
     rest: list[Literal] = []
     for cond in clause.body:
         if isinstance(cond, Literal):
             args = cond.atom.args
             if len(args) == 2 and args[0] == head and isinstance(args[1], Var):
-                if cond.atom.predicate not in roles:
-                    raise KnowledgeError(
-                        f"clause role {cond.atom.predicate} names no object of the behaviour"
-                    )
-                objects[args[1]] = var_of[roles[cond.atom.predicate]]
+                role = cond.atom.predicate
+                if role in groups:
+                    members[args[1]] = tuple(var_of[n] for n in groups[role])
+                elif role in roles:
+                    objects[args[1]] = var_of[roles[role]]
+                else:
+                    raise KnowledgeError(f"clause role {role} names no object of the behaviour")
             else:
                 rest.append(cond)
 
@@ -115,7 +136,15 @@ def clause_conditions(
     out: list[Condition] = []
     for lit in rest:
         *inputs, last = lit.atom.args
-        if isinstance(last, Var) and last not in objects:
+        group = [a for a in inputs if isinstance(a, Var) and a in members]
+        if group and isinstance(last, Var) and len(inputs) == 1:
+            function = GROUP_FUNCTIONS.get(lit.atom.predicate)
+            if function is None:
+                raise KnowledgeError(f"clause literal {lit} is no fact about a group")
+            numbers[last] = Func(function, members[group[0]])
+        elif group:
+            raise KnowledgeError(f"clause literal {lit} tests a group as one object")
+        elif isinstance(last, Var) and last not in objects:
             numbers[last] = Func(lit.atom.predicate, lift(inputs, lit))
         else:
             out.append(Literal(Atom(lit.atom.predicate, lift(lit.atom.args, lit)), lit.positive))
@@ -144,6 +173,11 @@ def incorporate(domain: Domain, actions: Sequence[ActionModel]) -> Domain:
                 for term in (cond.left, cond.right):
                     if isinstance(term, Func) and domain.function(term.name) is None:
                         declare(functions, term.name, len(term.args))
+                    if isinstance(term, Func) and term.name in GROUP_FUNCTIONS.values():
+                        # worked out from its members' own (core/aggregates.py)
+                        for member in ("length", "width"):
+                            if domain.function(member) is None:
+                                declare(functions, member, 1)
                 continue
             if domain.predicate(cond.atom.predicate) is None:
                 declare(predicates, cond.atom.predicate, cond.atom.arity)

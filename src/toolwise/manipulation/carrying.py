@@ -37,9 +37,10 @@ import numpy as np
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.core.logic import Const, Literal
 from toolwise.core.primitive import PrimitiveState
-from toolwise.executor.behaviours import STICK_END_X, Context
+from toolwise.executor.behaviours import STICK_END_X, Context, pickup
 from toolwise.executor.drive import averaged, back_up, behind, pose_of, run_primitive, steer_to
 from toolwise.executor.handles import grip_handle
+from toolwise.executor.placing import put_on
 from toolwise.executor.worldmodel import carried, holding_footprint, workspace
 from toolwise.manipulation.attempt import AttemptResult
 from toolwise.motion.carrying import CarryPrimitive, plan_carry
@@ -157,20 +158,40 @@ def attempt_carry(
     effects: tuple[Literal, ...],
     primitives: tuple[CarryPrimitive, ...] | None = None,
     seed: int = 0,
+    load: bool = False,
 ) -> AttemptResult[CarryPrimitive]:
     """Make ``effects`` true by carrying what they are about on ``tool``, held by its handle.
 
     The effects may be about the loads, the tool itself and the robot: held
     and carried, all move with the robot, each where it is relative to it.
+    With ``load``, the robot first puts each load that is not on the tool
+    yet onto it, in the effects' order, with its a-priori ``pickup`` and
+    ``put_on``. A load it cannot pick up says nothing about the tool (the
+    tool is not used); one the tool has no room for, or that does not stay
+    on it, is the tool's failure.
     """
     started = time.perf_counter()
     result: AttemptResult[CarryPrimitive] = AttemptResult(False, tool)
-    state = averaged(ctx.robot)
-    riders = riders_on(ctx, tool, state)
     about = _about(effects)
     moving = {tool, ctx.scene.robot.name}
+    on = {spec.name for spec, _ in riders_on(ctx, tool, averaged(ctx.robot))}
+    if load:
+        order = dict.fromkeys(n for e in effects for n in sorted(_about((e,))))
+        for name in [n for n in order if n not in moving | on]:
+            got = pickup(ctx, name)
+            if not got.success:
+                result.reason = f"could not pick up {name}: {got.reason}"
+                return result.timed(started)
+            placed = put_on(ctx, name, tool)
+            if not placed.success:
+                result.used_tool = True
+                result.reason = placed.reason
+                return result.timed(started)
+    state = averaged(ctx.robot)
+    riders = riders_on(ctx, tool, state)
     missing = sorted(about - moving - {spec.name for spec, _ in riders})
     if missing:
+        result.used_tool = load
         result.reason = f"{', '.join(missing)} must be on {tool} first"
         return result.timed(started)
     if primitives is None:

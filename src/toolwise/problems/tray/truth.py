@@ -1,0 +1,61 @@
+"""Ground truth of the tray problem, for grading only.
+
+Nothing on the learning path imports this. A tray is usable when the robot
+can load all the loads on it with its own ``put_on`` and carry them through
+the doorway without losing one:
+
+* it lies the right way up, with a rim: on a flat plate (no rim, or a tray
+  upside down) the loads slide off as the robot starts and stops. Measured
+  with the robot's own loading and carrying (:func:`toolwise.agent.trials.use_tool`)
+  on experiment scenes, two runs a point, trays 0.45 x 0.3 m with the five
+  loads of instances 100 and 101: no rim failed 2 of 2 and upside down 2 of 2;
+  rims of 4, 8, 12, 20 mm worked 2 of 2 (one run at 20 mm diverged);
+* it has a place for every load: the places ``put_on`` lays out along the
+  tray's long sides are spaced so that the open fingers clear the next load
+  (:func:`toolwise.executor.placing.layout`), which is a limit of the body,
+  not of the area. Five loads need three places a row, about 0.43 m of tray
+  for loads 7 cm across.
+
+The doorway (0.8 m at the least) takes any tray the generator draws.
+Issue "Precise concepts" turns such sweeps into ``toolwise bench boundary``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from toolwise.core.errors import InputError
+from toolwise.executor.placing import layout
+from toolwise.problems.tray.scene import make_scene
+from toolwise.world.objects import Kind, ObjectSpec
+from toolwise.world.scene import SceneSpec
+
+MIN_RIM_M = 0.004  # the lowest rim measured to keep the loads on
+
+
+def usable(tray: ObjectSpec, loads: Sequence[ObjectSpec]) -> bool:
+    """Upright, rimmed, and with a place for every load."""
+    if tray.upside_down or tray.rim < MIN_RIM_M:
+        return False
+    size = max((max(o.length, o.width) for o in loads), default=0.0)
+    places = {(round(x, 6), round(y, 6)) for x, y, _ in layout(tray, size)}
+    return len(places) >= len(loads)
+
+
+def solvable(scene: SceneSpec) -> bool:
+    """Whether some tray of the instance is usable with its loads."""
+    loads = scene.of_kind(Kind.BOX)
+    return any(usable(t, loads) for t in scene.of_kind(Kind.TRAY))
+
+
+def evaluation_scene(seed: int, solvable_wanted: bool) -> SceneSpec:
+    """A held-out instance, drawn as :func:`make_scene` draws them, with a usable tray or none.
+
+    Instances come from seeds derived from ``seed``, in turn, until one is of
+    the kind asked for: nothing about them is filtered but that.
+    """
+    for k in range(10_000):
+        scene = make_scene(1_000_003 * (seed + 1) + k)
+        if solvable(scene) == solvable_wanted:
+            return scene
+    raise InputError(f"no evaluation instance of that kind near seed {seed}")

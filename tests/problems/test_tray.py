@@ -1,0 +1,68 @@
+"""The tray problem's instances, experiment pool, experiment scenes and truth."""
+
+import math
+
+import pytest
+
+from toolwise.core.errors import InputError
+from toolwise.problems.tray.rival import suitable_tray
+from toolwise.problems.tray.scene import experiment_pool, experiment_scene, make_scene
+from toolwise.problems.tray.truth import evaluation_scene, solvable, usable
+from toolwise.world.objects import Kind
+
+SEEDS = range(60)
+
+
+def test_about_two_in_three_instances_have_a_usable_tray():
+    scenes = [make_scene(s) for s in SEEDS]
+    assert 0.55 * len(SEEDS) <= sum(map(solvable, scenes)) <= 0.8 * len(SEEDS)
+    # Whatever the rival would use is usable by the truth too.
+    for scene in scenes:
+        tray = suitable_tray(scene)
+        if tray is not None:
+            assert usable(tray, scene.of_kind(Kind.BOX))
+
+
+def test_trays_lie_in_lanes_with_their_handles_toward_the_robot_and_room_around():
+    for scene in map(make_scene, range(10)):
+        trays = scene.of_kind(Kind.TRAY)
+        assert len({round(t.y) for t in trays}) == len(trays)  # a lane each
+        for tray in trays:
+            assert abs(math.remainder(tray.yaw - math.pi, 2 * math.pi)) <= 0.15 + 1e-9
+        for load in scene.of_kind(Kind.BOX):
+            assert all(math.dist((load.x, load.y), (t.x, t.y)) > 0.35 for t in trays)
+
+
+def test_a_tray_needs_a_rim_the_right_way_up_and_a_place_for_every_load():
+    scene = make_scene(3)
+    loads = scene.of_kind(Kind.BOX)
+    tray1, tray2, tray3 = (scene.object(f"tray{i}") for i in (1, 2, 3))
+    assert usable(tray1, loads)  # 0.47 m, a 27 mm rim
+    assert tray2.upside_down and not usable(tray2, loads)
+    assert tray3.length < 0.4 and not usable(tray3, loads)  # four places, five loads
+    assert usable(tray3, loads[:4])
+
+
+def test_the_pool_offers_trays_of_every_kind_and_load_sets_of_several_sizes():
+    pool = experiment_pool(0)
+    trays, sets = pool["tray"], pool["box"]
+    assert len(trays) == 10 and len(sets) == 4
+    assert any(t.rim == 0 for t in trays) and any(t.upside_down for t in trays)
+    assert len({len(s) for s in sets}) > 1 and all(2 <= len(s) <= 5 for s in sets)
+    assert min(t.length for t in trays) < 0.3 < 0.5 < max(t.length for t in trays)
+
+
+def test_an_experiment_scene_puts_the_given_objects_under_the_given_names():
+    pool = experiment_pool(0)
+    tray, loads = pool["tray"][2], pool["box"][0]
+    objects = {"tray2": tray, **{f"item{i + 1}": o for i, o in enumerate(loads)}}
+    scene = experiment_scene(objects, seed=4)
+    assert scene.object("tray2").length == tray.length
+    assert {o.name for o in scene.of_kind(Kind.BOX)} == {f"item{i + 1}" for i in range(len(loads))}
+    with pytest.raises(InputError, match="trays and some loads"):
+        experiment_scene({"tray2": tray}, seed=4)
+
+
+def test_evaluation_instances_are_graded_by_the_truth():
+    assert solvable(evaluation_scene(3, True))
+    assert not solvable(evaluation_scene(4, False))
