@@ -3,7 +3,8 @@
 Every fifth instance has no suitable tool by the problem's ground truth
 (``problems/*/truth.py``: for the stick and tube, every stick shorter than
 the tube or wider than its opening; for the ramp, no ramp wide, gentle and
-high enough); the others have at least one that will do. The instances are
+high enough; for the tray, no tray upright, rimmed and with a place for
+every load); the others have at least one that will do. The instances are
 drawn by the problem's generator and sorted by the ground truth, which
 grades the run and which the robot never sees. Episodes run in parallel
 processes (``--workers``), each loading the knowledge file.
@@ -22,7 +23,9 @@ UNSOLVABLE_EVERY = 5
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("problem", help="a built-in problem with a ground truth (stick-tube, ramp)")
+    parser.add_argument(
+        "problem", help="a built-in problem with a ground truth (stick-tube, ramp, tray)"
+    )
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
     )

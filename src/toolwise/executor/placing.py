@@ -132,9 +132,10 @@ def layout(spec: ObjectSpec, size: float) -> list[tuple[float, float, float]]:
     (x, y) in its frame, and the heading the robot comes in at."""
     inner_l, inner_w = _inner(spec)
     step = _reach(size) + size / 2 + GAP_M + OFF_PLACE_M
-    across = inner_w / 2 - GAP_M - size / 2
+    # Rows keep as far from the rim as an object may land off its place.
+    across = inner_w / 2 - OFF_PLACE_M - size / 2
     rows = [(-across, math.pi / 2), (across, -math.pi / 2)] if across >= size / 2 + GAP_M else []
-    if not rows and inner_w >= size + 2 * GAP_M:
+    if not rows and inner_w >= size + 2 * OFF_PLACE_M:
         rows = [(0.0, math.pi / 2), (0.0, -math.pi / 2)]
     n = max(int((inner_l - 2 * GAP_M - size) // step) + 1, 0) if inner_l >= size else 0
     return [(x, y, h) for y, h in rows for x in ((k - (n - 1) / 2) * step for k in range(n))]

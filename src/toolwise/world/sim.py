@@ -44,6 +44,9 @@ from toolwise.world.scene import SceneSpec
 OBJECT_BIT = 1  # the collision bit of objects and the floor (world/robot.py, BODY_CONTACT)
 ROBOT_BITS = 2 | 4  # those of a robot's body and its fingers
 MAX_SPEED = 50.0  # m/s or rad/s; anything faster is a numerical blow-up
+# A wheel that loses the floor (a dragged tray levers it up, or it slips)
+# spins up in a few steps: its own limit is far higher.
+MAX_WHEEL_SPEED = 500.0  # rad/s
 _BAD_STATE = (
     mujoco.mjtWarning.mjWARN_BADQPOS,
     mujoco.mjtWarning.mjWARN_BADQVEL,
@@ -113,6 +116,11 @@ class Simulator:
         self._free_rows = np.array(free_rows, dtype=int)
         self._free_dofs = np.array(free_dofs, dtype=int)
         self._free_qpos = np.array(free_qpos, dtype=int)
+        self._speed_limit = np.full(self.model.nv, MAX_SPEED)
+        for robot in (scene.robot, scene.watch if config.watcher else None):
+            for wheel in ("wheel_l", "wheel_r") if robot is not None else ():
+                dof = self.model.joint(f"{robot.name}_{wheel}").dofadr[0]
+                self._speed_limit[dof] = MAX_WHEEL_SPEED
         self._owner = self._geom_owners()
         self._welds = {
             o.name: self.model.equality(grasp_weld(scene.robot, o.name)).id
@@ -305,9 +313,10 @@ class Simulator:
         """Raise SimulationError on non-finite state or impossible speeds."""
         d = self.data
         finite = np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()
-        if finite and np.abs(d.qvel).max(initial=0.0) < MAX_SPEED:
+        if finite and (np.abs(d.qvel) < self._speed_limit).all():
             return
-        dof = int(np.nanargmax(np.where(np.isfinite(d.qvel), np.abs(d.qvel), np.inf)))
+        excess = np.abs(d.qvel) / self._speed_limit
+        dof = int(np.nanargmax(np.where(np.isfinite(excess), excess, np.inf)))
         why = "state not finite" if not finite else f"speed {abs(d.qvel[dof]):.3g}"
         self._diverged(float(d.time), dof, why)
 

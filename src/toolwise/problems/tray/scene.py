@@ -45,6 +45,7 @@ LENGTHS = (0.28, 0.6)  # m
 WIDTHS = (0.22, 0.42)  # m
 RIMS = (0.01, 0.05)  # m, of a tray that has one
 NO_RIM = 0.25  # the chance a tray has none
+POOL_KINDS = ("rimmed", "flat", "rimmed", "down")  # the turns kinds take in the pool
 UPSIDE_DOWN = 0.25  # the chance a rimmed tray lies upside down
 SIDE_ROOM = 0.45  # m kept free of loads beside a tray: the robot comes in across its sides
 BACK_ROOM = 0.8  # m kept free of loads behind a tray's handle: the robot takes it from there
@@ -77,18 +78,24 @@ def experiment_pool(
 ) -> dict[str, list[ObjectSpec] | list[tuple[ObjectSpec, ...]]]:
     """Objects at hand for the robot's own experiments: trays, and sets of loads.
 
-    Trays vary in length, width and rim height (from none to high), spread
-    jointly (:func:`toolwise.problems.sampling.spread`); every third rimmed
-    one lies upside down. Load sets vary in number (two to five) and size.
+    Trays vary in length and width, spread jointly
+    (:func:`toolwise.problems.sampling.spread`), and come in three kinds:
+    upright with a rim, flat (no rim) and upside down. Ranked by area, the
+    kinds take turns, so that each kind comes small and large: otherwise a
+    pool whose flat trays are all small could not tell the learner whether
+    the rim or the size is what matters. Rims are spread from low to high.
+    Load sets vary in number (two to five) and size.
     """
     rng = np.random.default_rng(seed)
-    sizes = spread(rng, [(0.2, 0.62), (0.18, 0.44), (-0.02, RIMS[1])], n_trays)
+    sizes = spread(rng, [(0.2, 0.62), (0.18, 0.44)], n_trays)
+    rims = iter(spread(rng, [(RIMS[0] / 2, RIMS[1])], n_trays))
+    # Every kind of tray in every size: by area, the kinds take turns.
+    by_area = sorted(range(n_trays), key=lambda k: sizes[k][0] * sizes[k][1])
+    kinds = {k: POOL_KINDS[i % len(POOL_KINDS)] for i, k in enumerate(by_area)}
     trays = []
-    rimmed = 0
-    for i, (length, width, rim) in enumerate(sizes):
-        rim = max(round(rim, 3), 0.0) if rim >= RIMS[0] / 2 else 0.0
-        rimmed += rim > 0
-        trays.append(_tray(f"tray_{chr(97 + i)}", length, width, rim, rim > 0 and rimmed % 3 == 0))
+    for i, (length, width) in enumerate(sizes):
+        rim = 0.0 if kinds[i] == "flat" else next(rims)[0]
+        trays.append(_tray(f"tray_{chr(97 + i)}", length, width, rim, kinds[i] == "down"))
     sets = []
     for k, (count, side) in enumerate(spread(rng, [(2.0, LOADS + 0.999), LOAD_SIDES], n_load_sets)):
         n = int(count)
