@@ -39,6 +39,7 @@ from toolwise.core.logic import (
     Const,
     Literal,
     Var,
+    comparison_holds,
     evaluate_term,
     substitute,
     substitute_atom,
@@ -294,6 +295,8 @@ def judge_tools(
     static = [
         c for c in model.precondition if isinstance(c, Comparison) or c.atom.predicate not in fluent
     ]
+    between_objects = [c for c in static if isinstance(c, Comparison) and _objects_only(c)]
+    numeric = [c for c in static if c not in between_objects]
     by_type = {p.var: [n for n, t in objects if t == p.type] for p in model.parameters}
     tool_var = Var(action.tool_parameter)
     others = [p.var for p in model.parameters if p.var != tool_var]
@@ -306,7 +309,9 @@ def judge_tools(
                 tool_var: Const(tool),
                 **{v: Const(o) for v, o in zip(others, combo, strict=True)},
             }
-            margin, failed = _margin(static, theta, state)
+            if not all(_holds(c, theta, state) for c in between_objects):
+                continue  # not a grounding at all: a group's members are distinct
+            margin, failed = _margin(numeric, theta, state)
             if failed is None and (best is None or margin > best[0]):
                 best = (margin, "")
             elif failed is not None:
@@ -316,6 +321,15 @@ def judge_tools(
         else:
             out.append(ToolJudgement(tool, False, 0.0, why))
     return out
+
+
+def _objects_only(comparison: Comparison) -> bool:
+    """Whether a comparison relates two objects (``Box != Box2``), not numbers."""
+    return isinstance(comparison.left, Var) and isinstance(comparison.right, Var)
+
+
+def _holds(comparison: Comparison, theta: dict[Var, Const], state: AbstractState) -> bool:
+    return comparison_holds(substitute(comparison, theta), state)  # type: ignore[arg-type]
 
 
 def _margin(
