@@ -27,3 +27,43 @@ def test_each_stick_is_judged_with_the_reason(kb):  # noqa: F811
     assert judged["s2"].satisfies and judged["s4"].satisfies
     # s4 is longer and narrower: the wider margin, so it is tried first.
     assert judged["s4"].margin > judged["s2"].margin
+
+
+def test_a_tray_is_judged_on_distinct_loads_and_by_what_it_lacks():
+    from toolwise.agent.knowledge import LearnedAction
+    from toolwise.core.syntax import parse_clause, parse_literal
+    from toolwise.core.usage import ToolUse
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+    from toolwise.generaliser.model import Behaviour, incorporate, learned_actions
+    from toolwise.problems import apriori_domain
+
+    loads = ("item1", "item2", "item3")
+    behaviour = Behaviour(
+        objects=(("tray1", "tray"), *((n, "box") for n in loads), ("room2", "room")),
+        preconditions=(),
+        effects=tuple(parse_literal(f"at({n},room2)") for n in loads),
+        roles={"tray": "tray1", "box": "item3", "room": "room2"},
+        groups={"box": loads},
+    )
+    clause = parse_clause(
+        "useful(E) :- tray(E,T), box(E,B), area(T,At), area(B,Ab), At > Ab + 0.05, "
+        "rim(T,R), R > 0.005"
+    )
+    (model,) = learned_actions(
+        "carry", behaviour, Theory("useful", (LearnedClause(clause, 3, 0, "e"),))
+    )
+    action = LearnedAction(model, "tray", "Tray", "Box", (str(clause),), ToolUse.CARRIES)
+    domain = incorporate(apriori_domain("tray"), [model])
+    values = {}
+    for name, (length, width) in {n: (0.05, 0.05) for n in loads}.items():
+        values[Func("length", (Const(name),))] = length
+        values[Func("width", (Const(name),))] = width
+    trays = {"big": (0.2, 0.02), "flat": (0.2, 0.0), "small": (0.05, 0.02)}
+    for name, (area, rim) in trays.items():
+        values[Func("area", (Const(name),))] = area
+        values[Func("rim", (Const(name),))] = rim
+    objects = (*((n, "tray") for n in trays), *((n, "box") for n in loads), ("room2", "room"))
+    judged = {j.tool: j for j in judge_tools(action, domain, objects, AbstractState((), values))}
+    assert judged["big"].satisfies and judged["big"].margin > 0
+    assert not judged["flat"].satisfies and "rim(flat) > 0.005 is false" in judged["flat"].why
+    assert not judged["small"].satisfies and "total_area(" in judged["small"].why
