@@ -86,6 +86,14 @@ def _demonstration(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[s
 
 
 def _primitives(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
+    if not summary["primitives"]:
+        return [
+            "## How the tool moves the object",
+            "",
+            "No tool primitives: the tool is driven over, or it carries what it moves, and "
+            "then what the robot's motions do with it loaded is measured at each attempt.",
+            "",
+        ]
     lines = [
         "## How the tool moves the object",
         "",
@@ -147,9 +155,10 @@ def _described(attributes: Mapping[str, Mapping[str, Any]]) -> str:
         values = [
             f"{key} {value:.3f}" if isinstance(value, float) else str(value)
             for key, value in about.items()
-            if key != "name"
+            if key not in ("name", "names")
         ]
-        parts.append(f"{role} {about.get('name', '')}: {', '.join(values)}")
+        name = about.get("name") or " ".join(about.get("names", ()))  # a group: all of them
+        parts.append(f"{role} {name}: {', '.join(values)}")
     return "; ".join(parts)
 
 
