@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 
-from toolwise.core.errors import InputError
+from toolwise.problems.grading import drawn_instance
 from toolwise.problems.ramp.scene import make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
@@ -46,13 +46,5 @@ def solvable(scene: SceneSpec) -> bool:
 
 
 def evaluation_scene(seed: int, solvable_wanted: bool) -> SceneSpec:
-    """A held-out instance, drawn as :func:`make_scene` draws them, with a usable ramp or none.
-
-    Instances come from seeds derived from ``seed``, in turn, until one is of
-    the kind asked for: nothing about them is filtered but that.
-    """
-    for k in range(10_000):
-        scene = make_scene(1_000_003 * (seed + 1) + k)
-        if solvable(scene) == solvable_wanted:
-            return scene
-    raise InputError(f"no evaluation instance of that kind near seed {seed}")
+    """A held-out instance, drawn as :func:`make_scene` draws them, with a usable tool or none."""
+    return drawn_instance(make_scene, solvable, seed, solvable_wanted)
