@@ -99,7 +99,7 @@ def episode(knowledge: str, problem: str, seed: int, solvable: bool) -> dict[str
     """Solve one held-out instance (in a worker process)."""
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import SolveResult, solve
-    from toolwise.core.errors import SimulationError
+    from toolwise.core.errors import KnowledgeError, SimulationError, ToolwiseError
     from toolwise.problems import evaluation_scene
 
     kb = KnowledgeBase.load(knowledge)
@@ -108,6 +108,10 @@ def episode(knowledge: str, problem: str, seed: int, solvable: bool) -> dict[str
         result = solve(kb, problem, seed, scene=scene)
     except SimulationError as exc:
         result = SolveResult(False, "failed", f"the simulation diverged: {exc}", seed)
+    except KnowledgeError:
+        raise
+    except ToolwiseError as exc:  # one episode's failure is that episode's, not the run's
+        result = SolveResult(False, "failed", f"{type(exc).__name__}: {exc}", seed)
     row = result.to_json()
     row.update({"episode_seed": seed, "solvable": solvable})
     return row

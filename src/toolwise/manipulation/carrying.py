@@ -34,7 +34,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.core.errors import PlanningFailure, PlanningTimeout, SpecError
 from toolwise.core.logic import Const, Literal
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.behaviours import STICK_END_X, Context, pickup
@@ -195,7 +195,12 @@ def attempt_carry(
         result.reason = f"{', '.join(missing)} must be on {tool} first"
         return result.timed(started)
     if primitives is None:
-        primitives = run_carry_experiments(ctx.scene.object(tool), riders, seed=seed)
+        try:
+            primitives = run_carry_experiments(ctx.scene.object(tool), riders, seed=seed)
+        except SpecError as exc:  # a load lies across the rim, or on another
+            result.used_tool = True
+            result.reason = f"the load does not lie flat on {tool} ({exc})"
+            return result.timed(started)
     result.primitives = primitives
     gripped = grip_handle(ctx, tool)
     if not gripped.success:
