@@ -192,7 +192,10 @@ def attempt_carry(
     missing = sorted(about - moving - {spec.name for spec, _ in riders})
     if missing:
         result.used_tool = load
-        result.reason = f"{', '.join(missing)} must be on {tool} first"
+        if load:  # each was put on it, and is not on it now
+            result.reason = f"{', '.join(missing)} fell off {tool} while it was loaded"
+        else:
+            result.reason = f"{', '.join(missing)} must be on {tool} first"
         return result.timed(started)
     if primitives is None:
         try:
