@@ -26,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=0,
         help="the demonstration's instance (default 0). On some instances the rival finds no "
         "tool that will do, or fails with the one it takes (about one in eight for the "
-        "stick and tube, one in four for the ramp, one in two for the tray): learn then "
+        "stick and tube, one in four for the ramp, one in three for the tray): learn then "
         "stops, exits 1 and says so; "
         "try another",
     )
