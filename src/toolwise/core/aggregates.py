@@ -24,6 +24,8 @@ from collections.abc import Sequence
 
 # A group fact's name -> the function of the group's members it becomes in an action.
 FUNCTIONS = {"count": "count_of", "area": "total_area", "size": "largest_size"}
+# What those functions are worked out from: each member's own attributes.
+MEMBER_ATTRIBUTES = ("length", "width")
 
 
 def group_values(sizes: Sequence[tuple[float, float]]) -> dict[str, float]:

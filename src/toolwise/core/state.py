@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
 
-from toolwise.core.aggregates import FUNCTIONS, function_value
+from toolwise.core.aggregates import FUNCTIONS, MEMBER_ATTRIBUTES, function_value
 from toolwise.core.logic import Atom, Const, Func
 
 GROUP_FUNCTIONS = frozenset(FUNCTIONS.values())
@@ -65,8 +65,7 @@ class AbstractState:
         if term.name in GROUP_FUNCTIONS:
             sizes = []
             for arg in term.args:
-                length = self._values.get(Func("length", (arg,)))
-                width = self._values.get(Func("width", (arg,)))
+                length, width = (self._values.get(Func(a, (arg,))) for a in MEMBER_ATTRIBUTES)
                 if length is None or width is None:
                     return None
                 sizes.append((float(length), float(width)))

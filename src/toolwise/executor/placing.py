@@ -3,17 +3,17 @@
 The robot comes in across one of the surface's long sides, straight, with
 the held object over a free place on it, lowers the lift until the object
 is just above the surface's highest point (its rim), lets go and backs
-away. It succeeds when the
-object is then perceived on the surface (``on(obj,surface)``).
+away. It succeeds when the object is then perceived on the surface
+(``on(obj,surface)``).
 
 The free places are laid out in two rows along the surface's long axis, one
 near each long side (one row down the middle when the surface is too narrow
 for two). Along a row they are spaced so that the open fingers, either side
 of the object let go, clear the next object: a body limit, so a short tray
 takes fewer loads than its area would suggest. A place is free when
-nothing already on the surface lies within that spacing of it. The places are tried
-nearest first, by where the robot would line up for them, and the next is
-tried when the robot cannot get to one.
+nothing already on the surface lies within that spacing of it. The places
+are tried nearest first, by where the robot would line up for them, and the
+next is tried when the robot cannot get to one.
 """
 
 from __future__ import annotations
@@ -27,16 +27,16 @@ from toolwise.executor.handles import drive_straight_in
 from toolwise.executor.worldmodel import carried
 from toolwise.motion.primitives import Displacement, Pose, compose, relative
 from toolwise.perception.predicates import PREDICATES, View
-from toolwise.world.objects import TRAY_RIM, ObjectSpec
+from toolwise.world.objects import ObjectSpec
 from toolwise.world.robot import FINGER_HALF_THICKNESS, FINGER_Y
 
 GAP_M = 0.015  # m kept between objects put down side by side, and from the edge
-# Along a row, also room for an object to land a little off its place: the
-# next place is still free when one lands that far off.
 LINE_UP_M = 0.3  # m back from the put-down pose, where the robot lines up
 ABOVE_M = 0.005  # m above the surface's top (its rim) the object is let go
 TRIES = 4  # goes at a place before giving up
-OFF_PLACE_M = 0.025  # m the object may be off its place when let go
+# The object may land this far off its place: rows keep that far from the rim,
+# and along a row the next place is still free when one lands that far off.
+OFF_PLACE_M = 0.025  # m
 
 
 def put_on(ctx: Context, obj: str, surface: str) -> Outcome:
@@ -130,7 +130,7 @@ def free_places(ctx: Context, obj: str, surface: str) -> list[Pose]:
 def layout(spec: ObjectSpec, size: float) -> list[tuple[float, float, float]]:
     """Every place on an empty ``spec`` for objects of ``size`` (their largest side):
     (x, y) in its frame, and the heading the robot comes in at."""
-    inner_l, inner_w = _inner(spec)
+    inner_l, inner_w = spec.inside
     step = _reach(size) + size / 2 + GAP_M + OFF_PLACE_M
     # Rows keep as far from the rim as an object may land off its place.
     across = inner_w / 2 - OFF_PLACE_M - size / 2
@@ -144,12 +144,6 @@ def layout(spec: ObjectSpec, size: float) -> list[tuple[float, float, float]]:
 def _reach(size: float) -> float:
     """How far either side of an object let go the open fingers reach, along the row."""
     return max(size / 2, FINGER_Y + FINGER_HALF_THICKNESS)
-
-
-def _inner(spec: ObjectSpec) -> tuple[float, float]:
-    """The length and width of the flat top: inside the rim of a tray the right way up."""
-    rim = TRAY_RIM if spec.rim > 0 and not spec.upside_down else 0.0
-    return spec.length - 2 * rim, spec.width - 2 * rim
 
 
 def _size(spec: ObjectSpec) -> float:

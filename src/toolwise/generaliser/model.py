@@ -25,6 +25,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from toolwise.core.aggregates import FUNCTIONS as GROUP_FUNCTIONS
+from toolwise.core.aggregates import MEMBER_ATTRIBUTES
 from toolwise.core.errors import KnowledgeError
 from toolwise.core.logic import (
     Atom,
@@ -175,7 +176,7 @@ def incorporate(domain: Domain, actions: Sequence[ActionModel]) -> Domain:
                         declare(functions, term.name, len(term.args))
                     if isinstance(term, Func) and term.name in GROUP_FUNCTIONS.values():
                         # worked out from its members' own (core/aggregates.py)
-                        for member in ("length", "width"):
+                        for member in MEMBER_ATTRIBUTES:
                             if domain.function(member) is None:
                                 declare(functions, member, 1)
                 continue

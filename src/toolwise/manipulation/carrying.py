@@ -174,7 +174,7 @@ def attempt_carry(
     result: AttemptResult[CarryPrimitive] = AttemptResult(False, tool)
     about = _about(effects)
     moving = {tool, ctx.scene.robot.name}
-    on = {spec.name for spec, _ in riders_on(ctx, tool, averaged(ctx.robot))}
+    on = carried(ctx.scene, averaged(ctx.robot), tool)
     if load:
         order = dict.fromkeys(n for e in effects for n in sorted(_about((e,))))
         for name in [n for n in order if n not in moving | on]:

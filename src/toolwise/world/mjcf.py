@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 
 from toolwise.world.objects import RAMP_LUGS, Kind, ObjectSpec, Part
-from toolwise.world.robot import RobotSpec, robot_actuators, robot_body
+from toolwise.world.robot import OBJECT_CONTACT, RobotSpec, robot_actuators, robot_body
 from toolwise.world.scene import SceneSpec
 
 # implicitfast stays stable at this step (tests/world); 0.004 halves the speed.
@@ -73,7 +73,7 @@ def scene_xml(scene: SceneSpec, watcher: bool = False) -> str:
     <flag sleep="enable"/>
   </option>
   <default>
-    <geom contype="1" conaffinity="7"/>
+    <geom {OBJECT_CONTACT}/>
   </default>
   <visual>
     <global offwidth="1280" offheight="960"/>

@@ -186,6 +186,13 @@ class ObjectSpec:
         return self.height
 
     @property
+    def inside(self) -> tuple[float, float]:
+        """The length and width of the flat top things rest on: inside the rim
+        of a tray the right way up, else the whole top."""
+        rim = TRAY_RIM if self.kind is Kind.TRAY and self.rim > 0 and not self.upside_down else 0.0
+        return self.length - 2 * rim, self.width - 2 * rim
+
+    @property
     def support(self) -> float:
         """Height above the object's base of the surface things rest on.
 

@@ -45,8 +45,10 @@ PALM_Z = 0.028  # m
 # grip stops touching the robots (``world/sim.py``): welded to the lift, the
 # weld and a contact with the fingers or the chassis would fight, and a
 # dragged tray levered a wheel off the floor and set it spinning.
-BODY_CONTACT = 'contype="2" conaffinity="2"'
-FINGER_CONTACT = 'contype="4" conaffinity="4"'
+OBJECT_BIT, BODY_BIT, FINGER_BIT = 1, 2, 4
+OBJECT_CONTACT = f'contype="{OBJECT_BIT}" conaffinity="{OBJECT_BIT | BODY_BIT | FINGER_BIT}"'
+BODY_CONTACT = f'contype="{BODY_BIT}" conaffinity="{BODY_BIT}"'
+FINGER_CONTACT = f'contype="{FINGER_BIT}" conaffinity="{FINGER_BIT}"'
 
 
 @dataclass(frozen=True, slots=True)

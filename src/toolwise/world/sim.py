@@ -38,11 +38,17 @@ from toolwise.core.primitive import (
 )
 from toolwise.world._mujoco import mujoco
 from toolwise.world.mjcf import grasp_weld, scene_xml
-from toolwise.world.robot import FINGER_HALF_GAP, FINGER_TRAVEL, LIFT_RANGE, wheel_speeds
+from toolwise.world.robot import (
+    BODY_BIT,
+    FINGER_BIT,
+    FINGER_HALF_GAP,
+    FINGER_TRAVEL,
+    LIFT_RANGE,
+    OBJECT_BIT,
+    wheel_speeds,
+)
 from toolwise.world.scene import SceneSpec
 
-OBJECT_BIT = 1  # the collision bit of objects and the floor (world/robot.py, BODY_CONTACT)
-ROBOT_BITS = 2 | 4  # those of a robot's body and its fingers
 MAX_SPEED = 50.0  # m/s or rad/s; anything faster is a numerical blow-up
 # A wheel that loses the floor (a dragged tray levers it up, or it slips)
 # spins up in a few steps: its own limit is far higher.
@@ -117,10 +123,10 @@ class Simulator:
         self._free_dofs = np.array(free_dofs, dtype=int)
         self._free_qpos = np.array(free_qpos, dtype=int)
         self._speed_limit = np.full(self.model.nv, MAX_SPEED)
-        for robot in (scene.robot, scene.watch if config.watcher else None):
-            for wheel in ("wheel_l", "wheel_r") if robot is not None else ():
-                dof = self.model.joint(f"{robot.name}_{wheel}").dofadr[0]
-                self._speed_limit[dof] = MAX_WHEEL_SPEED
+        watching = config.watcher and scene.watch is not None
+        for name in [robot] + ([self._tracked[-1]] if watching else []):
+            for wheel in ("wheel_l", "wheel_r"):
+                self._speed_limit[self.model.joint(f"{name}_{wheel}").dofadr[0]] = MAX_WHEEL_SPEED
         self._owner = self._geom_owners()
         self._welds = {
             o.name: self.model.equality(grasp_weld(scene.robot, o.name)).id
@@ -303,7 +309,8 @@ class Simulator:
 
     def _touch_robot(self, obj: str, touches: bool) -> None:
         """Let ``obj`` touch the robots (body and fingers), or not: only objects and the floor."""
-        self.model.geom_conaffinity[self._geoms[obj]] = OBJECT_BIT | (ROBOT_BITS if touches else 0)
+        robots = BODY_BIT | FINGER_BIT if touches else 0
+        self.model.geom_conaffinity[self._geoms[obj]] = OBJECT_BIT | robots
 
     def _bad_counts(self) -> tuple[int, ...]:
         """How many times MuJoCo has found positions, velocities and accelerations bad."""

@@ -27,7 +27,7 @@ import numpy as np
 
 from toolwise.core.errors import InputError
 from toolwise.problems.sampling import named, spread
-from toolwise.world.objects import TRAY_HANDLE, TRAY_RIM, WALL_THICKNESS, Kind, ObjectSpec
+from toolwise.world.objects import TRAY_HANDLE, WALL_THICKNESS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import Room, SceneSpec
@@ -227,8 +227,7 @@ def loaded(scene: SceneSpec, tray: str) -> SceneSpec:
     if spec.kind is not Kind.TRAY:
         raise InputError(f"{tray} is a {spec.kind.value}, not a tray")
     loads = [o for o in scene.objects if o.kind is Kind.BOX]
-    rim = TRAY_RIM if spec.rim > 0 and not spec.upside_down else 0.0
-    inner = (spec.length - 2 * rim - 2 * LOAD_GAP, spec.width - 2 * rim - 2 * LOAD_GAP)
+    inner = tuple(side - 2 * LOAD_GAP for side in spec.inside)
     side = max((max(o.length, o.width) for o in loads), default=0.0) + LOAD_GAP
     for rows in range(1, len(loads) + 1):
         columns = -(-len(loads) // rows)
