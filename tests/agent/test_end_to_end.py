@@ -25,11 +25,13 @@ def learned(tmp_path_factory):
     return out, json.loads(done.stdout)
 
 
-def solve_scene(out, tmp_path, tube, stick):
+def solve_scene(out, tmp_path, tube, stick, extra=()):
     spec = tmp_path / "scene.toml"
     spec.write_text(SCENE.format(tube=tube, stick=stick))
     knowledge = str(out / "knowledge.json")
-    done = toolwise("solve", "stick-tube", "--knowledge", knowledge, "--scene", str(spec), "--json")
+    done = toolwise(
+        "solve", "stick-tube", "--knowledge", knowledge, "--scene", str(spec), "--json", *extra
+    )
     return done, json.loads(done.stdout)
 
 
@@ -195,3 +197,64 @@ def test_one_knowledge_file_solves_all_three_problems(tray_learned, tmp_path):
         done = toolwise("solve", problem, "--seed", seed, "--knowledge", str(knowledge), "--json")
         result = json.loads(done.stdout)
         assert done.returncode == 0, (problem, result["reason"])
+
+
+@pytest.mark.slow
+def test_learn_designs_its_experiments_and_counts_them_honestly(learned):
+    _, summary = learned
+    assert summary["strategy"] == "designed"
+    assert summary["n_experiments"] <= 8
+    assert summary["n_made"] == summary["n_experiments"]  # every trial's stick was made
+    assert 0 <= summary["n_refused"] <= summary["n_experiments"]
+    made = [e for e in summary["experiments"] if e["attributes"]["stick"].get("made")]
+    assert len(made) == summary["n_experiments"]
+    # Graded by the measured truth, the last theory is right on held-out candidates.
+    assert summary["learning_curve"][-1] >= 0.95
+
+
+@pytest.mark.slow
+def test_the_learned_length_margin_is_near_the_measured_boundary(learned):
+    from toolwise.problems.stick_tube.truth import LENGTH_BAND_M, LENGTH_BOUNDARY_M
+
+    _, summary = learned
+    (action,) = summary["novel_actions"]
+    (length,) = [c for c in action["precondition"] if c.startswith("length(Stick) >")]
+    margin = float(length.rsplit("+", 1)[1]) if "+" in length else 0.0
+    low, high = LENGTH_BAND_M
+    assert abs(margin - LENGTH_BOUNDARY_M) <= 0.02 or low <= margin <= high
+
+
+@pytest.mark.slow
+def test_create_makes_a_stick_that_will_do_where_none_at_hand_would(learned, tmp_path):
+    import tomllib
+
+    out, _ = learned
+    spec = tmp_path / "scene.toml"
+    spec.write_text(SCENE.format(tube=0.6, stick=0.3))
+    knowledge = str(out / "knowledge.json")
+    done = toolwise("create", "stick-tube", "--knowledge", knowledge, "--scene", str(spec))
+    assert done.returncode == 0, done.stderr
+    (made,) = tomllib.loads(done.stdout)["objects"]
+    assert made["kind"] == "stick" and made["length"] > 0.7 and made["width"] < 0.12
+    done, result = solve_scene(out, tmp_path, tube=0.6, stick=0.3, extra=("--create",))
+    assert done.returncode == 0, result["reason"]
+    assert result["made"]["name"] == "made_tool" and result["tried"] == ["made_tool"]
+
+
+def test_create_says_when_nothing_can_be_made(tmp_path):
+    knowledge = tmp_path / "knowledge.json"
+    knowledge.write_text("{}")
+    done = toolwise("create", "ramp", "--knowledge", str(knowledge))
+    assert done.returncode == 2 and done.stderr.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_evaluate_grades_natural_instances_by_the_measured_truth(learned):
+    out, _ = learned
+    knowledge = str(out / "knowledge.json")
+    done = toolwise("evaluate", "stick-tube", "--knowledge", knowledge, "--episodes", "3", "--json")
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    assert summary["solvable"] + summary["unsolvable"] + summary["ambiguous"] == 3
+    assert {r["grade"] for r in summary["runs"]} <= {"solvable", "unsolvable", "ambiguous"}
+    assert summary["created_solved_rate"] is None

@@ -156,12 +156,13 @@ def test_the_reward_just_out_of_the_mouth_is_taken_where_the_body_fits(seed):
 
 
 def test_a_stick_lying_close_to_others_is_picked_up_without_shoving_them():
-    # Held-out instance 30: stick3 lies a hand's width from stick4, and stick2 is
-    # near the approach. Coming in askew swept stick3 off, and turning round to
-    # reach a pre-grasp pose just behind pushed the others into a heap.
-    from toolwise.problems.stick_tube.truth import evaluation_scene
+    # The generator's instance 31000093 (held-out instance 30): stick3 lies a
+    # hand's width from stick4, and stick2 is near the approach. Coming in
+    # askew swept stick3 off, and turning round to reach a pre-grasp pose just
+    # behind pushed the others into a heap.
+    from toolwise.problems import make_scene
 
-    scene = evaluation_scene(30, True)
+    scene = make_scene("stick-tube", 31_000_093)
     sim = Simulator(scene, SimConfig(seed=30))
     before = {b.name: (b.x, b.y) for b in sim.observe().bodies}
     ctx = Context(sim, scene, default_primitives(), np.random.default_rng(30))

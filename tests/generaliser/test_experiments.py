@@ -169,3 +169,31 @@ def test_among_equal_splits_the_middle_of_a_gap_is_tried():
             left, examples, ExperimentConfig(), "useful", np.random.default_rng(seed)
         )
         assert left[index].id == "0.5"
+
+
+def test_designed_experiments_run_what_is_proposed_until_nothing_is_left():
+    drawn = make_examples("stick-tube", 12, seed=7, prefix="d", balanced=True).examples
+    known, rest = drawn[:1], list(drawn[1:6])
+    proposed = [Candidate(e.id, e.facts) for e in rest]
+    truth = {e.id: e.label for e in drawn}
+    config = ExperimentConfig(strategy="designed", max_experiments=10)
+    result = experiment(
+        [],
+        lambda c: Outcome(truth[c.id]),
+        config,
+        known,
+        propose=lambda: proposed.pop(0) if proposed else None,
+    )
+    assert [r.candidate.id for r in result.records] == [e.id for e in rest]
+    assert result.settled and result.strategy == "designed"
+    assert len(result.theories) == len(rest)
+
+
+def test_designed_experiments_stop_at_the_budget_and_need_a_designer():
+    drawn = make_examples("stick-tube", 12, seed=7, prefix="d", balanced=True).examples
+    endless = iter(Candidate(f"m{k}", drawn[k % 12].facts) for k in range(100))
+    config = ExperimentConfig(strategy="designed", max_experiments=3)
+    result = experiment([], lambda c: Outcome(1), config, drawn[:1], propose=lambda: next(endless))
+    assert len(result.records) == 3 and not result.settled
+    with pytest.raises(InputError, match="designed"):
+        experiment([], lambda c: Outcome(1), config, drawn[:1])

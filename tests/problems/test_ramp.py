@@ -5,9 +5,10 @@ import math
 import pytest
 
 from toolwise.core.errors import InputError
+from toolwise.problems import evaluation_scene
 from toolwise.problems.ramp.rival import suitable_ramp
 from toolwise.problems.ramp.scene import experiment_pool, experiment_scene, make_scene
-from toolwise.problems.ramp.truth import evaluation_scene, solvable, usable
+from toolwise.problems.ramp.truth import solvable, usable
 from toolwise.world.objects import Kind
 
 SEEDS = range(60)
@@ -58,5 +59,5 @@ def test_an_experiment_scene_puts_the_given_objects_under_the_given_names():
 
 
 def test_evaluation_instances_are_graded_by_the_truth():
-    assert solvable(evaluation_scene(3, True))
-    assert not solvable(evaluation_scene(4, False))
+    assert solvable(evaluation_scene("ramp", 3, True))
+    assert not solvable(evaluation_scene("ramp", 4, False))

@@ -25,19 +25,28 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from toolwise.agent.design import Designer
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.agent.trials import (
     Setting,
     Trials,
     demonstrated_example,
     prior_examples,
+    varied_attributes,
     worked_on,
 )
 from toolwise.core.errors import InputError
 from toolwise.core.logic import Const
 from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import Example, ExampleSet
-from toolwise.generaliser.experiments import Campaign, ExperimentConfig, Record, experiment
+from toolwise.generaliser.experiments import (
+    Campaign,
+    Candidate,
+    ExperimentConfig,
+    Outcome,
+    Record,
+    experiment,
+)
 from toolwise.generaliser.ilp import ILPConfig, Theory, learn, most_general
 from toolwise.generaliser.model import Behaviour, action_name, learned_actions
 from toolwise.manipulation.experiments import run_experiments
@@ -46,7 +55,8 @@ from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.motion.tools import ToolPrimitive, contacts
 from toolwise.observer.explain import Explanation, Step, explain
 from toolwise.observer.traces import Demonstration, parse_trace
-from toolwise.problems import apriori_domain, experiment_pool, experiment_scene
+from toolwise.problems import apriori_domain, experiment_pool, experiment_scene, makeable
+from toolwise.world.objects import ObjectSpec
 from toolwise.world.scene import SceneSpec
 
 Watch = Callable[[], tuple[dict[str, Any], SceneSpec]]
@@ -58,7 +68,8 @@ class LearnConfig:
     """How the agent learns.
 
     Attributes:
-        strategy: ``informative`` or ``random`` choice of experiments.
+        strategy: ``designed``, ``informative`` or ``random`` experiments (None:
+            ``designed`` where the problem can make the tool, else ``informative``).
         max_experiments: the experiment budget, shared by the demonstration's
             novel behaviours (None: :func:`default_budget`).
         seed: seeds the experiments' instances and their choice.
@@ -67,12 +78,15 @@ class LearnConfig:
         ilp: the Generaliser's settings.
     """
 
-    strategy: str = "informative"
+    strategy: str | None = None
     max_experiments: int | None = None
     seed: int = 0
     pool_seed: int | None = None
     frames: Path | None = None
     ilp: ILPConfig = ILPConfig()
+
+
+DESIGNED_BUDGET = 8  # bisections stop sooner, once every quantity is settled
 
 
 def default_budget(behaviours: int) -> int:
@@ -159,6 +173,8 @@ class Agent:
             share = left // (len(steps) - k)
             if k + 1 < len(steps):  # every later trial redoes it: an example of it too
                 share = max(1, share // 3)
+            if budget is None and strategy_for(setting, config.strategy) == "designed":
+                share = min(share, DESIGNED_BUDGET)
             with _timed(timings, "experiment"):
                 part.trials = self.trials(setting, config)
                 part.campaign = self.experiment(part.trials, replace(config, max_experiments=share))
@@ -274,11 +290,26 @@ class Agent:
         )
 
     def experiment(self, trials: Trials, config: LearnConfig) -> Campaign:
-        """Try other tools (and objects) on instances of its own, chosen to be informative."""
+        """Try other tools (and objects) on instances of its own, chosen to be informative,
+        or made to the robot's own design (:mod:`toolwise.agent.design`)."""
         setting = trials.setting
-        budget = default_budget(1) if config.max_experiments is None else config.max_experiments
-        chosen = ExperimentConfig(config.strategy, budget, seed=config.seed, ilp=config.ilp)
+        strategy = strategy_for(setting, config.strategy)
+        budget = config.max_experiments
+        if budget is None:
+            budget = DESIGNED_BUDGET if strategy == "designed" else default_budget(1)
+        chosen = ExperimentConfig(strategy, budget, seed=config.seed, ilp=config.ilp)
         done = [0]
+        propose = None
+        if strategy == "designed":
+            designer = designer_for(setting, trials)
+
+            def propose() -> Candidate | None:
+                made = designer.next()
+                return None if made is None else trials.add(*made, made=setting.tool)
+
+            run = _told(trials, designer)
+        else:
+            run = trials
 
         def report(record: Record) -> None:
             done[0] += 1
@@ -290,12 +321,13 @@ class Agent:
             )
 
         return experiment(
-            trials.candidates(),
-            trials,
+            [] if strategy == "designed" else trials.candidates(),
+            run,
             chosen,
             known=[demonstrated_example(setting, trials.pool)],
             target=TARGET,
             on_record=report,
+            propose=propose,
         )
 
     def generalise(self, examples_seen: list[Example], config: LearnConfig) -> Theory:
@@ -340,6 +372,50 @@ class Agent:
             self.knowledge.add(action, Concept(model.name, theory, examples))
             actions.append(action)
         return actions
+
+
+def strategy_for(setting: Setting, strategy: str | None) -> str:
+    """The strategy asked for, or by default ``designed`` where the problem can make
+    the behaviour's tool, else ``informative``."""
+    if strategy is not None:
+        if strategy == "designed" and setting.roles[setting.tool] not in makeable(setting.problem):
+            raise InputError(
+                f"the {setting.problem} problem cannot make a {setting.roles[setting.tool]}: "
+                "choose --experiments informative or random"
+            )
+        return strategy
+    return "designed" if setting.roles[setting.tool] in makeable(setting.problem) else "informative"
+
+
+def designer_for(setting: Setting, trials: Trials) -> Designer:
+    """A designer of the behaviour's tool, against the objects at hand in the other roles."""
+    varied = {
+        n: setting.scene.object(n) for n, role in setting.roles.items() if role in trials.pool
+    }
+    at_hand = {
+        role: [o for o in offered if isinstance(o, ObjectSpec)]
+        for role, offered in trials.pool.items()
+        if role != setting.roles[setting.tool]
+    }
+    return Designer(
+        setting.tool,
+        varied,
+        setting.roles,
+        makeable(setting.problem),
+        at_hand,
+        varied_attributes(trials.pool),
+    )
+
+
+def _told(trials: Trials, designer: Designer) -> Callable[[Candidate], Outcome]:
+    """Run a designed candidate, and tell the designer how it went."""
+
+    def run(candidate: Candidate) -> Outcome:
+        outcome = trials(candidate)
+        designer.tell(candidate.id, outcome.label)
+        return outcome
+
+    return run
 
 
 @contextmanager

@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from toolwise.agent.create import Made, design_tool
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
 from toolwise.agent.trials import use_tool
 from toolwise.core.errors import (
@@ -53,7 +54,7 @@ from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.perception.abstract import abstract_state
 from toolwise.planning.base import Budget, Plan, get_planner
-from toolwise.problems import get_problem, make_scene
+from toolwise.problems import get_problem, make_scene, makeable, with_made
 from toolwise.strips.domain import Domain, Problem
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
@@ -97,6 +98,7 @@ class SolveResult:
     events: list[str] = field(default_factory=list)
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
+    made: dict[str, Any] | None = None  # the tool the robot made to solve it, if any
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -112,6 +114,7 @@ class SolveResult:
             "events": self.events,
             "sim_time_s": self.sim_time_s,
             "wall_time_s": self.wall_time_s,
+            "made": self.made,
         }
 
 
@@ -124,12 +127,15 @@ def solve(
     progress: Callable[[str], None] = lambda _: None,
     config: SimConfig | None = None,
     disturb: Callable[[Simulator], None] | None = None,
+    create: bool = False,
 ) -> SolveResult:
     """Solve instance ``seed`` of ``problem`` (or ``scene``) with the learned actions.
 
     ``config`` sets the simulator's sensing noise and faults (its seed is
     ``seed``); ``disturb``, when given, is called with the simulator every
     tenth of a simulated second while the plan runs (``toolwise bench faults``).
+    With ``create``, when no tool at hand will do, the robot makes one
+    (:mod:`toolwise.agent.create`), adds it to the scene and solves with it.
     """
     started = time.perf_counter()
     learned = [a for a in knowledge.learned if a.problem == problem]
@@ -158,6 +164,22 @@ def solve(
         result.reason = f"no plan reaches the goal ({exc}): " + "; ".join(
             f"{t.tool}: {t.why}" for t in tools
         )
+        if create:
+            return _with_made(
+                knowledge,
+                problem,
+                seed,
+                scene,
+                domain,
+                objects,
+                whole,
+                result,
+                video,
+                progress,
+                config,
+                disturb,
+                started,
+            )
         result.wall_time_s = time.perf_counter() - started
         return result
     types = {n: t for n, t in objects}
@@ -224,6 +246,64 @@ def solve(
             except (PlanningFailure, PlanningTimeout):
                 break
     result.sim_time_s = sim.time
+    result.wall_time_s = time.perf_counter() - started
+    return result
+
+
+def tool_for(
+    knowledge: KnowledgeBase, problem: str, seed: int, scene: SceneSpec | None = None
+) -> tuple[Made | None, str, SceneSpec]:
+    """The tool the robot would make for instance ``seed`` (or ``scene``), placed in it:
+    the tool (None when none can be made), why not, and the scene with it."""
+    scene = scene or make_scene(problem, seed)
+    domain = knowledge.domain(problem)
+    sim = Simulator(scene, SimConfig(seed=seed))
+    objects = scene_objects(scene, domain)
+    state = observed_state(domain, objects, abstract_state(scene, settled(sim)))
+    at_hand = {o.name: o for o in scene.objects}
+    made, why = design_tool(knowledge, problem, domain, objects, state, at_hand, makeable(problem))
+    if made is None:
+        return None, why, scene
+    placed = with_made(problem, scene, made.spec, seed)
+    return replace(made, spec=placed.object(made.spec.name)), "", placed
+
+
+def _with_made(
+    knowledge: KnowledgeBase,
+    problem: str,
+    seed: int,
+    scene: SceneSpec,
+    domain: Domain,
+    objects: tuple[tuple[str, str], ...],
+    whole: Problem,
+    refused: SolveResult,
+    video: str | None,
+    progress: Callable[[str], None],
+    config: SimConfig | None,
+    disturb: Callable[[Simulator], None] | None,
+    started: float,
+) -> SolveResult:
+    """Nothing at hand will do: make a tool that will, add it, and solve again."""
+    at_hand = {o.name: o for o in scene.objects}
+    made, why = design_tool(
+        knowledge, problem, domain, objects, whole.init, at_hand, makeable(problem)
+    )
+    if made is None:
+        refused.reason += f"; and none can be made: {why}"
+        refused.wall_time_s = time.perf_counter() - started
+        return refused
+    progress(f"making a {made.spec.kind.value} for {made.action}")
+    result = solve(
+        knowledge,
+        problem,
+        seed,
+        video,
+        with_made(problem, scene, made.spec, seed),
+        progress,
+        config,
+        disturb,
+    )
+    result.made = made.to_json()
     result.wall_time_s = time.perf_counter() - started
     return result
 

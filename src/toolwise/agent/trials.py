@@ -188,27 +188,33 @@ def demonstrated_example(setting: Setting, pool: Pool) -> Example:
 
 def candidates(setting: Setting, pool: Pool) -> list[Candidate]:
     """Every combination of offered objects, one per varied role, as candidates."""
-    out = []
     varied = varied_attributes(pool)
-    for ident, chosen in _combinations(setting, pool):
-        objects = dict(chosen)  # the varied roles only, as for the demonstration
-        about: dict[str, dict[str, Any]] = {}
-        for n, spec in chosen.items():
-            role = setting.roles[n]
-            if role in setting.groups:
-                members = [m for k, m in chosen.items() if setting.roles[k] == role]
-                about[role] = {
-                    "names": [m.name for m in members],
-                    **_rounded(group_values([(m.length, m.width) for m in members])),
-                }
-            else:
-                about[role] = {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
-        facts = facts_of(ident, objects, setting.roles, varied, setting.groups)
-        out.append(Candidate(ident, facts, about))
-    return out
+    return [candidate(setting, i, chosen, varied) for i, chosen in combinations(setting, pool)]
 
 
-def _combinations(setting: Setting, pool: Pool) -> list[tuple[str, dict[str, ObjectSpec]]]:
+def candidate(
+    setting: Setting,
+    ident: str,
+    chosen: Mapping[str, ObjectSpec],
+    varied: Mapping[str, frozenset[str]],
+) -> Candidate:
+    """The candidate of ``chosen`` (demonstration name -> object, the varied roles only)."""
+    about: dict[str, dict[str, Any]] = {}
+    for n, spec in chosen.items():
+        role = setting.roles[n]
+        if role in setting.groups:
+            members = [m for k, m in chosen.items() if setting.roles[k] == role]
+            about[role] = {
+                "names": [m.name for m in members],
+                **_rounded(group_values([(m.length, m.width) for m in members])),
+            }
+        else:
+            about[role] = {"name": spec.name, **_rounded(spec.attributes()), **spec.symbols()}
+    facts = facts_of(ident, dict(chosen), setting.roles, varied, setting.groups)
+    return Candidate(ident, facts, about)
+
+
+def combinations(setting: Setting, pool: Pool) -> list[tuple[str, dict[str, ObjectSpec]]]:
     """``(id, {demonstration name: offered object})`` for every combination on offer.
 
     A role in ``setting.groups`` takes one offered group whole: its objects
@@ -259,10 +265,20 @@ class Trials:
     by_id: dict[str, dict[str, ObjectSpec]] = field(default_factory=dict, init=False)
 
     def __post_init__(self) -> None:
-        self.by_id = dict(_combinations(self.setting, self.pool))
+        self.by_id = dict(combinations(self.setting, self.pool))
 
     def candidates(self) -> list[Candidate]:
         return candidates(self.setting, self.pool)
+
+    def add(self, ident: str, chosen: Mapping[str, ObjectSpec], made: str) -> Candidate:
+        """A candidate with an object not in the pool: the one named ``made`` (its
+        name in the demonstration), which the robot made for it."""
+        if ident in self.by_id:
+            raise ValueError(f"candidate {ident} exists already")
+        self.by_id[ident] = dict(chosen)
+        found = candidate(self.setting, ident, chosen, varied_attributes(self.pool))
+        found.about[self.setting.roles[made]]["made"] = True
+        return found
 
     def __call__(self, candidate: Candidate) -> Outcome:
         """Attempt the behaviour with the candidate's objects; label it by the outcome.
@@ -287,7 +303,11 @@ class Trials:
         )
 
     def _trial(self, candidate: Candidate) -> Outcome:
-        chosen = self.by_id[candidate.id]
+        return self.attempt_objects(self.by_id[candidate.id], candidate.id)
+
+    def attempt_objects(self, chosen: Mapping[str, ObjectSpec], ident: str) -> Outcome:
+        """One trial with ``chosen`` (demonstration name -> object) in the next
+        fresh instance; ``ident`` names its picture."""
         seed = self.seed + self.ran
         self.ran += 1
         scene = self.make_scene(chosen, seed)
@@ -311,6 +331,7 @@ class Trials:
         reason = result.reason if result.used_tool else f"inconclusive: {result.reason}"
         details: dict[str, Any] = {
             "seed": seed,
+            "refused": result.refused,
             "prior_labels": earlier,
             "replans": result.replans,
             "sim_time_s": sim.time,
@@ -319,7 +340,7 @@ class Trials:
         if self.frames is not None:
             # Each behaviour's trials are pictured apart: they share candidate ids.
             behaviour = len(self.setting.prior) + 1
-            details["frame"] = _picture(sim, self.frames / f"b{behaviour}_{candidate.id}.png")
+            details["frame"] = _picture(sim, self.frames / f"b{behaviour}_{ident}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details)
 
 

@@ -157,7 +157,7 @@ def run_benchmark(
             for row in pool.map(run_one, *zip(*jobs, strict=True)):
                 progress(f"faults: {row['fault']} {row['seed'] + 1}/{runs}")
                 rows.append(row)
-    summary = []
+    summary: list[dict[str, Any]] = []
     for fault in faults:
         mine = [r for r in rows if r["fault"] == fault]
         failures = [f"{r['seed']}: {r['reason']}" for r in mine if not r["success"]]

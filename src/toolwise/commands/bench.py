@@ -23,11 +23,19 @@ BENCHMARKS = (
     "ilp",
     "experiments",
     "faults",
+    "boundary",
+    "designed",
 )
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("name", choices=[*BENCHMARKS, "all"], help="which benchmark")
+    parser.add_argument(
+        "problem",
+        nargs="?",
+        default="stick-tube",  # the one default a problem-less benchmark sees
+        help="the problem a `boundary` sweep measures (default: %(default)s)",
+    )
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     parser.add_argument(
         "--repeats",
@@ -40,6 +48,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.problem != "stick-tube" and args.name != "boundary":
+        raise InputError(f"only `bench boundary` takes a problem (got {args.problem!r})")
     names = BENCHMARKS if args.name == "all" else (args.name,)
     reports: dict[str, Any] = {}
     for name in names:
@@ -63,6 +73,18 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
     if name not in BENCHMARKS:
         raise InputError(f"unknown benchmark {name!r}")
     module = importlib.import_module(f"toolwise.bench.{name}")
+    if name == "boundary":
+        from toolwise.problems import get_problem
+
+        get_problem(args.problem)  # a bad name fails before any work
+        report = _with_progress(
+            lambda say: module.run_benchmark(args.problem, progress=say),
+            args.quiet,
+            total=1 + module.sweep_size(args.problem),
+        )
+        if not args.json:
+            print(module.render_table(report))
+        return report
     total = {
         "executor": 100,
         "attempt": 90,
@@ -72,6 +94,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "experiments": 6,
         "ground": 4,
         "faults": 1 + 6 * 30,
+        "designed": 4 + 12,
     }.get(name, 3)
     report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
     if not args.json:

@@ -1,13 +1,18 @@
 """``toolwise evaluate PROBLEM --knowledge FILE --episodes N``: solve held-out instances.
 
-Every fifth instance has no suitable tool by the problem's ground truth
-(``problems/*/truth.py``: for the stick and tube, every stick shorter than
-the tube or wider than its opening; for the ramp, no ramp wide, gentle and
-high enough; for the tray, no tray upright, rimmed and with a place for
-every load); the others have at least one that will do. The instances are
-drawn by the problem's generator and sorted by the ground truth, which
-grades the run and which the robot never sees. Episodes run in parallel
-processes (``--workers``), each loading the knowledge file.
+The instances are drawn as the problem's generator draws them, one seed
+after another, with nothing filtered out (:func:`toolwise.problems.natural_instance`).
+Each is graded by the problem's measured truth (``problems/*/truth.py``,
+measured by ``toolwise bench boundary``), which the robot never sees:
+
+* ``solvable``: some tool at hand will do; success is solving it;
+* ``unsolvable``: no tool at hand will do; the right answer is "no suitable
+  tool";
+* ``ambiguous``: the best tool at hand lies inside the truth's uncertainty
+  band, so neither answer is graded. Its outcomes are reported apart.
+
+Episodes run in parallel processes (``--workers``), each loading the
+knowledge file.
 """
 
 from __future__ import annotations
@@ -18,8 +23,6 @@ import statistics
 from typing import Any
 
 from toolwise.commands import flags
-
-UNSOLVABLE_EVERY = 5
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -34,6 +37,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--workers", type=flags.count(1, 64), default=2, metavar="K", help="processes"
     )
+    parser.add_argument(
+        "--create",
+        action="store_true",
+        help="where no tool at hand will do, let the robot make one (see `toolwise create`)",
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -43,15 +51,19 @@ def run(args: argparse.Namespace) -> int:
 
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.core.errors import InputError
-    from toolwise.problems import evaluation_scene
+    from toolwise.problems import grade, natural_instance
 
     kb = KnowledgeBase.load(args.knowledge)  # fail here, once, if it is bad
     if not any(a.problem == args.problem for a in kb.learned):
         raise InputError(f"{args.knowledge}: nothing is learned for {args.problem} in it")
-    evaluation_scene(args.problem, args.seed, True)  # and here if it cannot be graded
+    grade(args.problem, natural_instance(args.problem, args.seed))  # and here if ungradable
+    if args.create:
+        from toolwise.problems import makeable
+
+        if not makeable(args.problem):
+            raise InputError(f"--create: the {args.problem} problem cannot make tools")
     jobs = [
-        (args.knowledge, args.problem, args.seed + k, (k + 1) % UNSOLVABLE_EVERY != 0)
-        for k in range(args.episodes)
+        (args.knowledge, args.problem, args.seed + k, args.create) for k in range(args.episodes)
     ]
     rows: list[dict[str, Any]] = []
     progress = None if (args.quiet or args.json) else _bar(len(jobs))
@@ -62,22 +74,32 @@ def run(args: argparse.Namespace) -> int:
             if progress is not None:
                 progress()
     rows.sort(key=lambda r: r["episode_seed"])
-    solvable = [r for r in rows if r["solvable"]]
-    unsolvable = [r for r in rows if not r["solvable"]]
+    solvable = [r for r in rows if r["grade"] == "solvable"]
+    unsolvable = [r for r in rows if r["grade"] == "unsolvable"]
+    ambiguous = [r for r in rows if r["grade"] == "ambiguous"]
     summary = {
         "problem": args.problem,
         "episodes": len(rows),
         "solvable": len(solvable),
         "unsolvable": len(unsolvable),
+        "ambiguous": len(ambiguous),
         "success_rate": _rate([r["success"] for r in solvable]),
         "correct_no_tool_rate": _rate([r["answer"] == "no suitable tool" for r in unsolvable]),
+        "ambiguous_solved_rate": _rate([r["success"] for r in ambiguous]),
+        # With --create: of the instances where nothing at hand would do, the share
+        # solved with a tool the robot made.
+        "created_solved_rate": (
+            _rate([r["success"] and r["made"] is not None for r in unsolvable])
+            if args.create
+            else None
+        ),
+        "made": sum(r["made"] is not None for r in rows),
         "mean_wall_time_s": statistics.fmean(r["wall_time_s"] for r in rows),
         "mean_sim_time_s": statistics.fmean(r["sim_time_s"] for r in rows),
         "failures": [
-            f"{r['episode_seed']}: {r['answer']}: {r['reason']}"
-            for r in rows
-            if r["success"] != r["solvable"]
-            or (not r["solvable"] and r["answer"] != "no suitable tool")
+            f"{r['episode_seed']} ({r['grade']}): {r['answer']}: {r['reason']}"
+            for r in solvable + unsolvable
+            if _failed(r, args.create)
         ],
         "runs": rows,
     }
@@ -85,27 +107,35 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(summary))
     else:
         print(
-            f"{len(solvable)} solvable instances: success rate {summary['success_rate']:.2f}\n"
+            f"{len(solvable)} solvable instances: success rate {_shown(summary['success_rate'])}\n"
             f"{len(unsolvable)} with no suitable tool: correct 'no suitable tool' "
-            f"{summary['correct_no_tool_rate']:.2f}\n"
-            f"mean wall time {summary['mean_wall_time_s']:.1f} s per instance"
+            f"{_shown(summary['correct_no_tool_rate'])}\n"
+            f"{len(ambiguous)} ambiguous (the best tool inside the truth's band): solved "
+            f"{_shown(summary['ambiguous_solved_rate'])}\n"
+            + (
+                f"with --create, solved with a made tool where none at hand would do: "
+                f"{_shown(summary['created_solved_rate'])} ({summary['made']} tools made)\n"
+                if args.create
+                else ""
+            )
+            + f"mean wall time {summary['mean_wall_time_s']:.1f} s per instance"
         )
         for line in summary["failures"]:
             print(f"  {line}")
     return 0
 
 
-def episode(knowledge: str, problem: str, seed: int, solvable: bool) -> dict[str, Any]:
-    """Solve one held-out instance (in a worker process)."""
+def episode(knowledge: str, problem: str, seed: int, create: bool = False) -> dict[str, Any]:
+    """Solve held-out instance ``seed`` and grade it (in a worker process)."""
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import SolveResult, solve
     from toolwise.core.errors import KnowledgeError, SimulationError, ToolwiseError
-    from toolwise.problems import evaluation_scene
+    from toolwise.problems import grade, natural_instance
 
     kb = KnowledgeBase.load(knowledge)
-    scene = evaluation_scene(problem, seed, solvable)
+    scene = natural_instance(problem, seed)
     try:
-        result = solve(kb, problem, seed, scene=scene)
+        result = solve(kb, problem, seed, scene=scene, create=create)
     except SimulationError as exc:
         result = SolveResult(False, "failed", f"the simulation diverged: {exc}", seed)
     except KnowledgeError:
@@ -113,8 +143,20 @@ def episode(knowledge: str, problem: str, seed: int, solvable: bool) -> dict[str
     except ToolwiseError as exc:  # one episode's failure is that episode's, not the run's
         result = SolveResult(False, "failed", f"{type(exc).__name__}: {exc}", seed)
     row = result.to_json()
-    row.update({"episode_seed": seed, "solvable": solvable})
+    row.update({"episode_seed": seed, "grade": grade(problem, scene)})
     return row
+
+
+def _failed(row: dict[str, Any], create: bool) -> bool:
+    """Whether a graded episode went wrong: a solvable one not solved; an unsolvable
+    one not answered "no suitable tool" (with ``create``: not solved with a made tool)."""
+    if row["grade"] == "solvable" or create:
+        return not row["success"]
+    return bool(row["answer"] != "no suitable tool")
+
+
+def _shown(rate: float | None) -> str:
+    return "-" if rate is None else f"{rate:.2f}"
 
 
 def _rate(flags: list[bool]) -> float | None:

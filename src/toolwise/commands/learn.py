@@ -46,16 +46,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--experiments",
-        choices=("informative", "random"),
-        default="informative",
-        help="how experiments are chosen (default %(default)s)",
+        choices=("designed", "informative", "random"),
+        default=None,
+        help="designed: the robot makes each trial's tool to halve what is still uncertain; "
+        "informative: it picks among the objects at hand; random (default: designed where "
+        "the problem can make the tool, else informative)",
     )
     parser.add_argument(
         "--max-experiments",
         type=flags.count(1, 1000),
         metavar="K",
         help="experiment budget, shared by the novel behaviours (default: 10 for one, 6 each "
-        "for more)",
+        "for more; designed experiments stop at 8 a behaviour, or sooner when settled)",
     )
     parser.add_argument(
         "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"
@@ -99,6 +101,7 @@ def learn_into(
     """Run the whole learning pipeline for ``args``; return the summary and the knowledge."""
     from toolwise.agent.agent import Agent, LearnConfig
     from toolwise.agent.knowledge import KnowledgeBase
+    from toolwise.bench.curve import held_out_curve
     from toolwise.core.errors import ToolwiseError
     from toolwise.core.files import write_text
     from toolwise.problems import get_problem, make_scene
@@ -140,7 +143,10 @@ def learn_into(
     summary: dict[str, Any] = {
         "problem": args.problem,
         "seed": args.seed,
-        "strategy": args.experiments,
+        "strategy": ", ".join(
+            dict.fromkeys(p.campaign.strategy for p in lesson.parts if p.campaign)
+        )
+        or str(args.experiments),
         "explanation": [s.to_json() for s in lesson.explanation.steps],
         "novel_actions": [
             {
@@ -157,9 +163,23 @@ def learn_into(
         "behaviours": [_part_json(part) for part in lesson.parts],
         "experiments": [e for part in lesson.parts for e in _experiments(part)],
         "n_experiments": sum(len(p.campaign.records) for p in lesson.parts if p.campaign),
+        # Trials the motion planner refused before the tool moved teach the robot its
+        # own geometry, but nothing was tried in the world: counted apart.
+        "n_refused": sum(
+            bool(r.outcome.details.get("refused"))
+            for p in lesson.parts
+            if p.campaign
+            for r in p.campaign.records
+        ),
+        "n_made": sum(
+            any(a.get("made") for a in r.candidate.about.values())
+            for p in lesson.parts
+            if p.campaign
+            for r in p.campaign.records
+        ),
         "settled": all(p.campaign is not None and p.campaign.settled for p in lesson.parts),
         "primitives": [p.to_json() for part in lesson.parts for p in part.primitives],
-        "learning_curve": held_out_curve(lesson),
+        "learning_curve": held_out_curve(lesson),  # graded: see toolwise.bench.curve
         "out": str(out),
         "videos": videos,
         "timings": dict(lesson.timings),
@@ -226,38 +246,14 @@ def _experiments(part: Any) -> list[dict[str, Any]]:
             "label": r.outcome.label,
             "reason": r.outcome.reason,
             "disagreement": r.disagreement,
-            **{k: v for k, v in r.outcome.details.items() if k in ("frame", "seed", "wall_time_s")},
+            **{
+                k: v
+                for k, v in r.outcome.details.items()
+                if k in ("frame", "seed", "wall_time_s", "refused")
+            },
         }
         for r in part.campaign.records
     ]
-
-
-def held_out_curve(lesson: Any) -> list[float]:
-    """Accuracy of the theory after each experiment on 200 held-out candidates.
-
-    Graded against the problem's ground truth, which the learner never sees.
-    """
-    from toolwise.agent.trials import candidates
-
-    if lesson.problem != "stick-tube" or not lesson.parts or lesson.parts[0].campaign is None:
-        return []
-    part = lesson.parts[0]
-    from toolwise.problems.stick_tube.scene import experiment_pool
-    from toolwise.problems.stick_tube.truth import useful
-
-    pool = experiment_pool(7_777, n_sticks=20, n_tubes=10)
-    specs = {o.name: o for objects in pool.values() for o in objects}
-    held = candidates(part.setting, pool)
-    labels = [
-        int(useful(specs[c.about["stick"]["name"]], specs[c.about["tube"]["name"]])) for c in held
-    ]
-    curve = []
-    for theory in part.campaign.theories:
-        right = sum(
-            int(theory.covers(c.example(0))) == y for c, y in zip(held, labels, strict=True)
-        )
-        curve.append(right / len(held))
-    return curve
 
 
 def rendering_available() -> bool:
@@ -315,9 +311,13 @@ def _print(summary: dict[str, Any]) -> None:
     )
     for step in summary["explanation"]:
         print(f"  {step['name']}")
-    print(f"{summary['n_experiments']} experiments:")
+    from toolwise.viz.report import counted
+
+    print(f"{counted(summary)}:")
     for e in summary["experiments"]:
-        print(f"  {e['tool']}: {verdict(e['label'])} {e['reason']}")
+        made = " (made)" if any(a.get("made") for a in e["attributes"].values()) else ""
+        refused = ", refused" if e.get("refused") else ""
+        print(f"  {e['tool']}{made}: {verdict(e['label'])}{refused} {e['reason']}")
     for action in summary["novel_actions"]:
         print(f"\n{action['clause'][0]}.\n\n{action['pddl']}")
     for s in summary["solved"]:

@@ -4,6 +4,8 @@ The instance (``--seed``) has four candidate sticks. The robot judges each
 against the learned action's precondition, plans with one that satisfies it
 (the widest margin first), and executes with monitoring and repair; when no
 stick satisfies the precondition it says so, and why, and does not try.
+With ``--create`` it makes one that does instead (:mod:`toolwise.agent.create`),
+places it where the problem's tools lie, and solves with it.
 """
 
 from __future__ import annotations
@@ -25,6 +27,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the run"
     )
+    parser.add_argument(
+        "--create",
+        action="store_true",
+        help="when no tool at hand will do, make one that meets the learned precondition",
+    )
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
     parser.add_argument("--quiet", action="store_true", help="no progress messages")
 
@@ -44,12 +51,17 @@ def run(args: argparse.Namespace) -> int:
         from toolwise.problems import make_scene
 
         scene = make_scene(args.scene)
-    result = solve(kb, args.problem, args.seed, video=args.video, scene=scene, progress=say)
+    result = solve(
+        kb, args.problem, args.seed, video=args.video, scene=scene, progress=say, create=args.create
+    )
     if args.json:
         print(json.dumps(result.to_json()))
     else:
         for t in result.tools:
             print(f"{t.tool}: {t.why}" + (f" (margin {t.margin:.2f})" if t.satisfies else ""))
+        if result.made is not None:
+            sizes = ", ".join(f"{k} {v:.3f}" for k, v in result.made["attributes"].items())
+            print(f"made {result.made['name']}, a {result.made['kind']}: {sizes}")
         if result.success:
             print(f"solved with {result.tried[-1]}: {', '.join(result.plan)}")
             print(f"{result.sim_time_s:.1f} s simulated, {result.repairs} repairs")

@@ -32,6 +32,9 @@ does, is asked too: a candidate it alone disagrees on is tried next.
 Experiments stop when nobody disagrees on any candidate left, or when the
 budget is spent.
 ``strategy="random"`` picks uniformly instead, as a baseline.
+``strategy="designed"`` chooses from no pool: the caller's ``propose``
+designs each candidate (the agent makes the tool, :mod:`toolwise.agent.design`),
+and experiments stop when it has nothing left to ask.
 """
 
 from __future__ import annotations
@@ -52,7 +55,7 @@ from toolwise.generaliser.examples import Example, ExampleSet, Fact
 from toolwise.generaliser.ilp import ILPConfig, LearnedClause, Theory, learn
 from toolwise.generaliser.modes import infer_modes
 
-STRATEGIES = ("informative", "random")
+STRATEGIES = ("informative", "random", "designed")
 ALONE = 0.1  # the split of a candidate only the learner's theory disagrees on
 PLACEMENTS = (0.25, 0.5, 0.75)  # where in a gap the tie-breaking committee puts an end
 MARGIN_SLACK = 1e-9
@@ -138,6 +141,7 @@ class Campaign:
     examples: list[Example]
     theories: list[Theory]
     settled: bool
+    strategy: str = "informative"
 
     @property
     def theory(self) -> Theory | None:
@@ -151,26 +155,40 @@ def experiment(
     known: Sequence[Example] = (),
     target: str = "useful",
     on_record: Callable[[Record], None] | None = None,
+    propose: Callable[[], Candidate | None] | None = None,
 ) -> Campaign:
     """Run experiments on candidates from ``pool`` until the hypotheses settle.
 
     ``known`` are examples the robot already has, such as the rival's own
-    tool from the demonstration (a positive).
+    tool from the demonstration (a positive). With the ``designed``
+    strategy, ``propose`` gives each next candidate, or None when it is done.
     """
     config = config or ExperimentConfig()
     rng = np.random.default_rng(config.seed)
     examples = list(known)
     left = [c for c in pool if c.id not in {e.id for e in examples}]
-    campaign = Campaign([], examples, [], settled=False)
-    while left and len(campaign.records) < config.max_experiments:
-        if config.strategy == "random":
-            index, split = int(rng.integers(len(left))), 0.0
-        else:
-            index, split = _most_informative(left, examples, config, target, rng, campaign.theory)
-            if split == 0.0 and _has_both(examples):
+    campaign = Campaign([], examples, [], settled=False, strategy=config.strategy)
+    designed = config.strategy == "designed"
+    if designed and propose is None:
+        raise InputError("designed experiments need a way to design them (propose)")
+    while len(campaign.records) < config.max_experiments and (left or designed):
+        if propose is not None and designed:
+            chosen = propose()
+            if chosen is None:
                 campaign.settled = True
                 break
-        chosen = left.pop(index)
+            split = 0.5  # a bisection: by design, half of what is uncertain either way
+        else:
+            if config.strategy == "random":
+                index, split = int(rng.integers(len(left))), 0.0
+            else:
+                index, split = _most_informative(
+                    left, examples, config, target, rng, campaign.theory
+                )
+                if split == 0.0 and _has_both(examples):
+                    campaign.settled = True
+                    break
+            chosen = left.pop(index)
         outcome = run(chosen)
         record = Record(chosen, outcome, split)
         campaign.records.append(record)

@@ -72,6 +72,7 @@ class AttemptResult(Generic[P]):
     tool: str
     reason: str = ""
     used_tool: bool = False  # whether the tool was ever in use (held, or pushed)
+    refused: bool = False  # the motion planner found no tool motion before any was made
     primitives: tuple[P, ...] = ()
     replans: int = 0
     planning_s: list[float] = field(default_factory=list)
@@ -166,6 +167,7 @@ def attempt(
             )
         except (PlanningFailure, PlanningTimeout) as exc:
             result.reason = str(exc)
+            result.refused = not result.planning_s  # nothing was tried with the tool
             break
         result.planning_s.append(plan.planning_s)
         if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned):

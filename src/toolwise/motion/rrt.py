@@ -96,7 +96,8 @@ class PoseGoal:
         if self.theta is None:
             return near
         turn = np.abs(np.remainder(poses[..., 2] - self.theta + np.pi, 2 * np.pi) - np.pi)
-        return near & (turn <= self.tolerance_rad)
+        within: np.ndarray = near & (turn <= self.tolerance_rad)
+        return within
 
     def sample(self, rng: np.random.Generator) -> Pose:
         theta = self.theta if self.theta is not None else float(rng.uniform(-np.pi, np.pi))

@@ -70,27 +70,72 @@ def experiment_scene(problem: str, objects: Mapping[str, ObjectSpec], seed: int 
     return _scene_module(problem, "experiment_scene")(objects, seed)  # type: ignore[no-any-return]
 
 
+def makeable(problem: str) -> dict[str, dict[str, tuple[float, float, float]]]:
+    """What ``problem`` can make for designed experiments: role -> attribute ->
+    (least, greatest, tolerance) in metres. Empty when it makes nothing."""
+    get_problem(problem)
+    module = importlib.import_module(PROBLEMS[problem] + ".scene")
+    return {role: dict(attrs) for role, attrs in getattr(module, "MAKEABLE", {}).items()}
+
+
+def with_made(problem: str, scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
+    """``scene`` with a tool the robot made (``made``) placed where the problem's tools lie."""
+    place = _scene_module(problem, "with_made", "place a tool it made")
+    return place(scene, made, seed)  # type: ignore[no-any-return]
+
+
 def loaded_scene(problem: str, scene: SceneSpec, carrier: str) -> SceneSpec:
     """Return ``scene`` with the problem's loads already on ``carrier`` (a tray)."""
     return _scene_module(problem, "loaded")(scene, carrier)  # type: ignore[no-any-return]
 
 
-def evaluation_scene(problem: str, seed: int, solvable: bool) -> SceneSpec:
-    """A held-out instance of ``problem`` for grading, solvable or not by its ground truth.
+GRADES = ("solvable", "unsolvable", "ambiguous")
 
-    For grading only (``toolwise evaluate``): the truth is never on the learning path.
-    """
+
+def _truth(problem: str) -> ModuleType:
     get_problem(problem)
     try:
-        truth = importlib.import_module(PROBLEMS[problem] + ".truth")
+        return importlib.import_module(PROBLEMS[problem] + ".truth")
     except ModuleNotFoundError:
         raise InputError(f"the {problem} problem has no ground truth to grade with yet") from None
-    return truth.evaluation_scene(seed, solvable)  # type: ignore[no-any-return]
 
 
-def _scene_module(problem: str, function: str) -> Any:
+def natural_instance(problem: str, seed: int) -> SceneSpec:
+    """Held-out instance ``seed`` of ``problem``, drawn as its generator draws them,
+    from a seed of its own (not one ``learn`` or ``solve`` would take)."""
+    _truth(problem)  # only a problem that can be graded has held-out instances
+    return make_scene(problem, 1_000_003 * (seed + 1))
+
+
+def grade(problem: str, scene: SceneSpec) -> str:
+    """What the measured truth says of an instance: one of :data:`GRADES`.
+
+    ``ambiguous`` when its best tool lies inside the truth's uncertainty band.
+    For grading only (``toolwise evaluate``): the truth is never on the learning path.
+    """
+    said = _truth(problem).grade(scene)
+    assert said in GRADES, said
+    return str(said)
+
+
+def evaluation_scene(problem: str, seed: int, solvable: bool) -> SceneSpec:
+    """The first held-out instance from ``seed`` on that the truth grades solvable
+    (or unsolvable) without doubt: for benchmarks that need one kind only.
+
+    For grading only: the truth is never on the learning path.
+    """
+    from toolwise.problems.grading import drawn_instance
+
+    truth = _truth(problem)
+    wanted = "solvable" if solvable else "unsolvable"
+    return drawn_instance(
+        lambda s: make_scene(problem, s), lambda scene: truth.grade(scene) == wanted, seed
+    )
+
+
+def _scene_module(problem: str, function: str, what: str = "set up experiments") -> Any:
     get_problem(problem)
     module = importlib.import_module(PROBLEMS[problem] + ".scene")
     if not hasattr(module, function):
-        raise InputError(f"the {problem} problem does not set up experiments yet")
+        raise InputError(f"the {problem} problem cannot {what} yet")
     return getattr(module, function)

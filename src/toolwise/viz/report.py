@@ -33,8 +33,8 @@ def write_report(
     out = Path(out_dir)
     lines: list[str] = [f"# What the robot learned: {summary['problem']}", ""]
     lines += [
-        f"Seed {summary['seed']}, experiments chosen {summary['strategy']}ly, "
-        f"{summary['n_experiments']} experiments, {summary['timings']['total_s']:.0f} s in all.",
+        f"Seed {summary['seed']}: {counted(summary)}, {summary['timings']['total_s']:.0f} s "
+        "in all.",
         "",
     ]
     lines += _demonstration(summary, pictures)
@@ -118,12 +118,28 @@ def _primitives(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]
     return lines
 
 
+def counted(summary: Mapping[str, Any]) -> str:
+    """How many experiments, how many of them refused before the tool moved, how many made."""
+    said = f"{summary['n_experiments']} {summary.get('strategy', '')} experiments".replace(
+        "  ", " "
+    )
+    extra = []
+    if summary.get("n_refused"):
+        extra.append(f"{summary['n_refused']} refused by the motion planner before the tool moved")
+    if summary.get("n_made"):
+        extra.append(f"{summary['n_made']} with a tool made for them")
+    return said + (f" ({'; '.join(extra)})" if extra else "")
+
+
 def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]]) -> list[str]:
     lines = [
         "## Experiments",
         "",
         "Each row is one attempt with other objects, on an instance the robot set up. "
-        "*Split* is how evenly the hypotheses disagreed on it when it was chosen.",
+        "*Split* is how evenly the hypotheses disagreed on it when it was chosen (a designed "
+        "trial halves what is uncertain: 0.50). A tool marked *made* was made for the "
+        "trial; a trial marked *refused* ended when the motion planner found no way to use "
+        "the tool, before it moved.",
         "",
         "| # | behaviour | objects tried (sizes in m, angles in rad) | outcome | reason "
         "| split | picture |",
@@ -133,7 +149,8 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
         picture = f"![]({e['frame']})" if e.get("frame") else ""
         lines.append(
             f"| {k} | {e.get('behaviour', '')} | {_described(e['attributes'])} | "
-            f"{_VERDICTS.get(e['label'], 'inconclusive')} | {e['reason']} | "
+            f"{_VERDICTS.get(e['label'], 'inconclusive')}{' (refused)' if e.get('refused') else ''}"
+            f" | {e['reason']} | "
             f"{e.get('disagreement', 0):.2f} | {picture} |"
         )
     lines.append("")
@@ -155,9 +172,11 @@ def _described(attributes: Mapping[str, Mapping[str, Any]]) -> str:
         values = [
             f"{key} {value:.3f}" if isinstance(value, float) else str(value)
             for key, value in about.items()
-            if key not in ("name", "names")
+            if key not in ("name", "names", "made")
         ]
         name = about.get("name") or " ".join(about.get("names", ()))  # a group: all of them
+        if about.get("made"):
+            name += " (made)"
         parts.append(f"{role} {name}: {', '.join(values)}")
     return "; ".join(parts)
 

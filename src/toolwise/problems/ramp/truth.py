@@ -19,9 +19,8 @@ boundary ramp``, with its uncertainty band.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
-from toolwise.problems.grading import drawn_instance
-from toolwise.problems.ramp.scene import make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -45,6 +44,12 @@ def solvable(scene: SceneSpec) -> bool:
     return any(usable(r, platform) for r in scene.of_kind(Kind.RAMP))
 
 
-def evaluation_scene(seed: int, solvable_wanted: bool) -> SceneSpec:
-    """A held-out instance, drawn as :func:`make_scene` draws them, with a usable tool or none."""
-    return drawn_instance(make_scene, solvable, seed, solvable_wanted)
+def judge(objects: Mapping[str, ObjectSpec]) -> bool:
+    """:func:`usable` of the objects by role (``ramp`` and ``platform``)."""
+    return usable(objects["ramp"], objects["platform"])
+
+
+def grade(scene: SceneSpec) -> str:
+    """``solvable`` when some tool of the instance is usable, else ``unsolvable``
+    (no band is measured yet, so nothing is ambiguous)."""
+    return "solvable" if solvable(scene) else "unsolvable"

@@ -21,6 +21,12 @@ from toolwise.world.scene import SceneSpec
 
 STICK_COLOURS = ("red", "green", "blue", "yellow", "orange", "purple", "brown")
 TUBE_X = 1.6
+TUBE_LENGTHS = (0.4, 0.7)  # m: an instance's tube
+TUBE_WIDTHS = (0.08, 0.14)  # m: its opening
+STICK_REGION = (-0.6, 1.0, -1.8, 1.8)  # m: x_min, x_max, y_min, y_max where sticks lie
+# What designed experiments may make: a stick's length and width, each as
+# (least, greatest, the bracket at which a bisection stops), in metres.
+MAKEABLE = {"stick": {"length": (0.25, 1.4, 0.04), "width": (0.015, 0.16, 0.01)}}
 
 
 def make_scene(seed: int = 0, n_sticks: int = 4) -> SceneSpec:
@@ -70,11 +76,22 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
     return _placed(rng, replace(tube, x=TUBE_X, y=0.0, yaw=np.pi / 2), sticks)
 
 
+def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
+    """``scene`` with ``made`` (a stick the robot made) placed where sticks lie."""
+    rng = np.random.default_rng(seed)
+    fixed = scene.objects
+
+    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
+        return replace(scene, objects=objects)
+
+    return place_all(rng, make, fixed, [made], STICK_REGION)
+
+
 def _tube(
     rng: np.random.Generator,
     name: str,
-    lengths: tuple[float, float] = (0.4, 0.7),
-    widths: tuple[float, float] = (0.08, 0.14),
+    lengths: tuple[float, float] = TUBE_LENGTHS,
+    widths: tuple[float, float] = TUBE_WIDTHS,
 ) -> ObjectSpec:
     length = round(float(rng.uniform(*lengths)), 3)
     width = round(float(rng.uniform(*widths)), 3)
@@ -112,4 +129,4 @@ def _placed(rng: np.random.Generator, tube: ObjectSpec, sticks: list[ObjectSpec]
             arena=4.0,
         )
 
-    return place_all(rng, make, (tube, reward), sticks, (-0.6, 1.0, -1.8, 1.8))
+    return place_all(rng, make, (tube, reward), sticks, STICK_REGION)

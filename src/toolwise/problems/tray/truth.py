@@ -22,11 +22,10 @@ Issue "Precise concepts" turns such sweeps into ``toolwise bench boundary``.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from toolwise.executor.placing import layout
-from toolwise.problems.grading import drawn_instance
-from toolwise.problems.tray.scene import make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -48,6 +47,12 @@ def solvable(scene: SceneSpec) -> bool:
     return any(usable(t, loads) for t in scene.of_kind(Kind.TRAY))
 
 
-def evaluation_scene(seed: int, solvable_wanted: bool) -> SceneSpec:
-    """A held-out instance, drawn as :func:`make_scene` draws them, with a usable tool or none."""
-    return drawn_instance(make_scene, solvable, seed, solvable_wanted)
+def judge(objects: Mapping[str, Any]) -> bool:
+    """:func:`usable` of the objects by role (a ``tray`` and its group of ``box`` loads)."""
+    return usable(objects["tray"], tuple(objects["box"]))
+
+
+def grade(scene: SceneSpec) -> str:
+    """``solvable`` when some tool of the instance is usable, else ``unsolvable``
+    (no band is measured yet, so nothing is ambiguous)."""
+    return "solvable" if solvable(scene) else "unsolvable"

@@ -1,0 +1,204 @@
+"""Making a tool to solve: when nothing at hand will do, design one that will.
+
+The learned precondition says what a tool must be like against the objects
+it is used with: ``length(Stick) > length(Tube) + 0.1``,
+``width(Stick) < width(Tube)``. Each comparison of one of the tool's own
+attributes with something known in the scene is a bound on that attribute.
+The tool is made to meet every bound with room to spare: the room is the
+bracket at which the designed experiments stopped for that attribute
+(``MAKEABLE``'s tolerance), the uncertainty that is left about where the
+boundary lies. An attribute the precondition says nothing of is the same as
+on the first tool of that kind at hand. Nothing is made when the
+precondition tests the tool in a way that cannot be made (its colour, an
+attribute the problem does not make), when the bounds leave no room within
+what can be made, or when there is no tool of that kind at hand to copy.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+
+from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
+from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal, Var, substitute
+from toolwise.core.state import AbstractState
+from toolwise.strips.domain import Domain
+from toolwise.world.objects import ObjectSpec
+
+MADE_NAME = "made_tool"
+
+
+@dataclass(frozen=True)
+class Made:
+    """A tool designed to meet a learned action's precondition, and for what."""
+
+    spec: ObjectSpec
+    action: str
+    used_with: dict[str, str]  # the action's other parameters -> the objects they stand for
+    bounds: dict[str, tuple[float, float]]  # attribute -> (least, greatest) it had to be in
+
+    def to_json(self) -> dict[str, object]:
+        return {
+            "name": self.spec.name,
+            "kind": self.spec.kind.value,
+            "attributes": {k: round(v, 4) for k, v in self.spec.attributes().items()},
+            "action": self.action,
+            "used_with": self.used_with,
+            "bounds_m": {k: [round(a, 4), round(b, 4)] for k, (a, b) in self.bounds.items()},
+        }
+
+
+def design_tool(
+    knowledge: KnowledgeBase,
+    problem: str,
+    domain: Domain,
+    objects: tuple[tuple[str, str], ...],
+    state: AbstractState,
+    at_hand: Mapping[str, ObjectSpec],
+    makeable: Mapping[str, Mapping[str, tuple[float, float, float]]],
+) -> tuple[Made | None, str]:
+    """The tool to make for ``problem``'s learned actions, or None, and why.
+
+    ``objects`` and ``state`` are the scene as perceived; ``at_hand`` the
+    scene's objects by name (a template for what the precondition leaves
+    open).
+    """
+    reasons = []
+    for action in (a for a in knowledge.learned if a.problem == problem):
+        made, why = _design_for(action, domain, objects, state, at_hand, makeable)
+        if made is not None:
+            return made, ""
+        reasons.append(f"{action.model.name}: {why}")
+    return None, "; ".join(reasons) or f"nothing is learned for {problem}"
+
+
+def _design_for(
+    action: LearnedAction,
+    domain: Domain,
+    objects: tuple[tuple[str, str], ...],
+    state: AbstractState,
+    at_hand: Mapping[str, ObjectSpec],
+    makeable: Mapping[str, Mapping[str, tuple[float, float, float]]],
+) -> tuple[Made | None, str]:
+    model = action.model
+    tool_var = Var(action.tool_parameter)
+    kind = next(p.type for p in model.parameters if p.var == tool_var)
+    if kind not in makeable:
+        return None, f"the problem cannot make a {kind}"
+    ranges = makeable[kind]
+    fluent = domain.fluent_predicates()
+    tests = [
+        c
+        for c in model.precondition
+        if (isinstance(c, Comparison) and tool_var in c.variables())
+        or (
+            isinstance(c, Literal)
+            and c.atom.predicate not in fluent
+            and tool_var in {a for a in c.atom.args if isinstance(a, Var)}
+        )
+    ]
+    others = [p for p in model.parameters if p.var != tool_var]
+    by_type = {p.var: [n for n, t in objects if t == p.type] for p in others}
+    why = "no objects to use it with"
+    for combo in itertools.product(*(by_type[p.var] for p in others)):
+        theta = {p.var: Const(o) for p, o in zip(others, combo, strict=True)}
+        if len(set(combo)) < len(combo):
+            continue  # a group's members are distinct objects
+        bounds, why = _bounds(tests, tool_var, theta, state, ranges)
+        if bounds is None:
+            continue
+        spec = _made(kind, bounds, ranges, at_hand)
+        if spec is None:
+            why = f"the bounds leave no room within what can be made, or no {kind} is at hand"
+            continue
+        used_with = {p.var.name: o for p, o in zip(others, combo, strict=True)}
+        return Made(spec, model.name, used_with, bounds), ""
+    return None, why
+
+
+def _bounds(
+    tests: list[Comparison | Literal],
+    tool: Var,
+    theta: dict[Var, Const],
+    state: AbstractState,
+    ranges: Mapping[str, tuple[float, float, float]],
+) -> tuple[dict[str, tuple[float, float]] | None, str]:
+    """Each made attribute's (least, greatest) from the tests, given the other objects."""
+    bounds = {a: (low, high) for a, (low, high, _) in ranges.items()}
+    for test in tests:
+        if isinstance(test, Literal):
+            return None, f"{test} is about the tool, and cannot be made"
+        ground = substitute(test, theta)
+        assert isinstance(ground, Comparison)
+        side = _tool_attribute(ground.left, tool)
+        other, op, offset = ground.right, ground.op, ground.offset
+        if side is None:  # the tool on the right: turn it round
+            side = _tool_attribute(ground.right, tool)
+            other, op, offset = ground.left, _flipped(ground.op), -ground.offset
+            if side is None:
+                return None, f"{test} cannot be made true by making the tool"
+            value = state.value(other) if isinstance(other, Func) else _number(other)
+            if value is None:
+                return None, f"{test}: {other} is not known"
+            limit = value - offset  # tool OP' other - offset
+        else:
+            value = state.value(other) if isinstance(other, Func) else _number(other)
+            if value is None:
+                return None, f"{test}: {other} is not known"
+            limit = value + offset
+        if side not in bounds or not isinstance(limit, int | float):
+            return None, f"{test}: the problem does not make the {side} of a tool"
+        low, high = bounds[side]
+        tolerance = ranges[side][2]
+        if op in (CompOp.GT, CompOp.GE):
+            low = max(low, limit + tolerance)
+        elif op in (CompOp.LT, CompOp.LE):
+            high = min(high, limit - tolerance)
+        else:
+            return None, f"{test} cannot be made true by making the tool"
+        bounds[side] = (low, high)
+    return bounds, ""
+
+
+def _made(
+    kind: str,
+    bounds: Mapping[str, tuple[float, float]],
+    ranges: Mapping[str, tuple[float, float, float]],
+    at_hand: Mapping[str, ObjectSpec],
+) -> ObjectSpec | None:
+    """The tool within ``bounds``: each bounded attribute at its nearest safe value."""
+    template = next((o for _, o in sorted(at_hand.items()) if o.kind.value == kind), None)
+    if template is None:
+        return None
+    values: dict[str, float] = {}
+    for attribute, (low, high) in bounds.items():
+        if low > high + 1e-9:
+            return None
+        kept = getattr(template, attribute)
+        # The range the tests allow, from what can be made: as near the template as it may be.
+        values[attribute] = round(min(max(kept, low), high), 4)
+    return replace(template, name=MADE_NAME, **values)  # type: ignore[arg-type]
+
+
+def _tool_attribute(term: object, tool: Var) -> str | None:
+    if isinstance(term, Func) and term.args == (tool,):
+        return term.name
+    return None
+
+
+def _number(term: object) -> float | None:
+    if isinstance(term, Const) and isinstance(term.value, int | float):
+        value = float(term.value)
+        return value if math.isfinite(value) else None
+    return None
+
+
+def _flipped(op: CompOp) -> CompOp:
+    return {
+        CompOp.GT: CompOp.LT,
+        CompOp.GE: CompOp.LE,
+        CompOp.LT: CompOp.GT,
+        CompOp.LE: CompOp.GE,
+    }.get(op, op)

@@ -1,0 +1,237 @@
+"""Designed experiments: the robot specifies the tool of its next trial, and makes it.
+
+Choosing among the objects at hand (``informative``) can only halve a gap
+where some object happens to lie. Where the problem can make objects (its
+``MAKEABLE`` ranges: a stick's length and width), the robot designs each
+trial's tool instead, one compared quantity at a time, by bisection:
+
+* a **quantity** is one made attribute of the tool, taken against the
+  attribute of the same name of another object the experiments vary (the
+  stick's length less the tube's), or on its own where there is none;
+* its **bracket** runs from the value nearest the boundary that worked (at
+  first, the demonstration's) to the value nearest it that failed (at
+  first, the far end of what can be made). The failing side is the one the
+  demonstration was away from: the rival's stick was longer than the tube,
+  so what is unknown is how much shorter it may be;
+* the **next trial** sets that quantity to naught first, where the tool
+  equals the other object (when naught lies inside the bracket). Boundaries
+  of "fits in" and "reaches past" lie near naught, so from there the trials
+  gallop away from it, the step doubling from the quantity's tolerance,
+  until the outcome changes; then they halve the bracket. Without another
+  object to compare with, they halve it from the start. Every other
+  quantity keeps the demonstration's value, so that a failure is that
+  quantity's;
+* a quantity is **settled** when its bracket is narrower than the
+  tolerance its attribute was given, or when the far end of what can be
+  made worked (it does not matter).
+
+The other objects (the tube) are taken from those at hand in turn, one
+trial after another. Trials with tubes of different sizes tell a margin
+(``Ls > Lt + 0.08``) from a threshold (``Ls > 0.7``), so that every
+comparison the clause could use is checked. Nothing here knows what a
+stick or a tube is: roles, attribute names and ranges come from the
+setting and the problem.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+from toolwise.core.errors import InputError
+from toolwise.world.objects import ObjectSpec
+
+# role -> attribute -> (least, greatest, tolerance), in metres
+Makeable = Mapping[str, Mapping[str, tuple[float, float, float]]]
+
+
+@dataclass
+class Quantity:
+    """One made attribute of the tool, against the same attribute of ``other`` (if any)."""
+
+    attribute: str
+    other: str | None  # the demonstration name of the object it is compared with
+    least: float
+    greatest: float
+    tolerance: float
+    good: float  # the value nearest the boundary that worked
+    bad: float | None = None  # the value nearest it that failed
+    down: bool = True  # failures lie below ``good``
+    tried: list[float] = field(default_factory=list)
+    zero: bool | None = None  # how the trial at naught went, once made
+    gallop: int = 0  # trials since naught that went as naught did
+    flipped: bool = False  # a trial since naught went the other way
+
+    def far_end(self, offset: float) -> float:
+        """The end of what can be made on the failing side, as a value of the quantity."""
+        return (self.least if self.down else self.greatest) - offset
+
+    def settled(self, offset: float) -> bool:
+        end = self.far_end(offset)
+        bad = end if self.bad is None else self.bad  # when the far end is near, it does not matter
+        return abs(self.good - bad) <= self.tolerance * (1 + 1e-6)
+
+    def next_value(self, offset: float) -> float:
+        bad = self.far_end(offset) if self.bad is None else self.bad
+        low, high = sorted((self.good, bad))
+        if self.other is not None and low < 0.0 < high and 0.0 not in self.tried:
+            return 0.0
+        if self.zero is not None and not self.flipped:
+            # Gallop away from naught, doubling the step, until the outcome changes.
+            start, toward = (self.good, bad) if self.zero else (bad, self.good)
+            step = self.tolerance * float(2**self.gallop)
+            value = start + step if toward > start else start - step
+            if abs(toward - value) > self.tolerance / 2 and (value - start) * (toward - value) > 0:
+                return value
+        return (self.good + bad) / 2
+
+    def tell(self, value: float, worked: bool) -> None:
+        self.tried.append(value)
+        if self.other is not None and value == 0.0:
+            self.zero = worked
+        elif self.zero is not None and not self.flipped:
+            if worked == self.zero:
+                self.gallop += 1
+            else:
+                self.flipped = True
+        nearer = (value < self.good) if self.down else (value > self.good)
+        if worked and nearer:
+            self.good = value
+        elif not worked and (
+            self.bad is None or abs(value - self.good) < abs(self.bad - self.good)
+        ):
+            self.bad = value
+
+
+class Designer:
+    """Designs the tool of each trial (see the module docstring).
+
+    Args:
+        tool: the demonstration's name of the tool, which is what is made.
+        demonstrated: the demonstration's objects of the varied roles, by name.
+        roles: each name's role.
+        makeable: what the problem can make, by role.
+        at_hand: the objects on offer for the other varied roles, by role.
+        varied: the attributes each role's objects on offer differ in, by role
+            (None: all). Only those are compared with: the rest are the same
+            in every trial.
+    """
+
+    def __init__(
+        self,
+        tool: str,
+        demonstrated: Mapping[str, ObjectSpec],
+        roles: Mapping[str, str],
+        makeable: Makeable,
+        at_hand: Mapping[str, Sequence[ObjectSpec]],
+        varied: Mapping[str, frozenset[str]] | None = None,
+    ) -> None:
+        role = roles[tool]
+        if role not in makeable:
+            raise InputError(f"the problem cannot make a {role}")
+        self.tool = tool
+        self.demonstrated = dict(demonstrated)
+        self.roles = dict(roles)
+        self.others = [n for n in demonstrated if n != tool]
+        self.at_hand = {roles[n]: list(at_hand.get(roles[n], ())) for n in self.others}
+        self.made = 0
+        self.pending: dict[str, tuple[Quantity, float]] = {}
+        self.quantities: list[Quantity] = []
+        made = _values(demonstrated[tool])
+        for attribute, (least, greatest, tolerance) in makeable[role].items():
+            other = next(
+                (
+                    n
+                    for n in self.others
+                    if attribute in _values(demonstrated[n])
+                    and (varied is None or attribute in varied.get(roles[n], frozenset()))
+                ),
+                None,
+            )
+            offset = _values(demonstrated[other])[attribute] if other is not None else 0.0
+            good = made[attribute] - offset
+            if other is not None:
+                down = good > 0  # the demonstration's tool was the larger: how much less will do?
+            else:
+                down = good - (least - offset) > (greatest - offset) - good  # toward the far end
+            self.quantities.append(
+                Quantity(attribute, other, least, greatest, tolerance, good, down=down)
+            )
+
+    def next(self) -> tuple[str, dict[str, ObjectSpec]] | None:
+        """The next trial's objects (demonstration name -> object), or None when settled."""
+        for quantity in self.quantities:
+            offset = self._offset(quantity, self.demonstrated)
+            if quantity.settled(offset):
+                continue
+            value = quantity.next_value(offset)
+            self.made += 1
+            ident = f"m{self.made}"
+            tool, others = self._design(quantity, value)
+            # What was made, within what can be: the value the trial really tries.
+            tried = _values(tool)[quantity.attribute] - self._offset(quantity, others)
+            self.pending[ident] = (quantity, tried)
+            return ident, {self.tool: tool, **others}
+        return None
+
+    def tell(self, ident: str, label: int | None) -> None:
+        """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
+        quantity, value = self.pending.pop(ident)
+        if label is None:
+            return  # said nothing: the next trial designs it again
+        quantity.tell(value, bool(label))
+
+    def _design(
+        self, varied: Quantity, value: float
+    ) -> tuple[ObjectSpec, dict[str, ObjectSpec]]:
+        """The tool with ``varied`` at ``value``, every other quantity at the
+        demonstration's, and the other objects for it: the next of those at hand,
+        in turn, with which that tool can be made (else the demonstration's own)."""
+        choices = [self._others(k) for k in range(self.made, self.made + self._turns())]
+        for others in [*choices, dict((n, self.demonstrated[n]) for n in self.others)]:
+            tool, clamped = self._made(varied, value, others)
+            if not clamped:
+                return tool, others
+        return tool, others
+
+    def _turns(self) -> int:
+        return max((len(v) for v in self.at_hand.values()), default=0) or 1
+
+    def _others(self, turn: int) -> dict[str, ObjectSpec]:
+        """The other objects of turn ``turn``: those at hand in turn, by role."""
+        out = {}
+        for name in self.others:
+            offered = self.at_hand.get(self.roles[name]) or [self.demonstrated[name]]
+            out[name] = offered[turn % len(offered)]
+        return out
+
+    def _offset(self, quantity: Quantity, objects: Mapping[str, ObjectSpec]) -> float:
+        if quantity.other is None:
+            return 0.0
+        return _values(objects[quantity.other]).get(quantity.attribute, 0.0)
+
+    def _made(
+        self, varied: Quantity, value: float, others: Mapping[str, ObjectSpec]
+    ) -> tuple[ObjectSpec, bool]:
+        """The tool with ``varied`` at ``value`` and every other quantity at the
+        demonstration's, within what can be made; and whether it had to be cut to fit."""
+        base = self.demonstrated[self.tool]
+        fields: dict[str, float] = {}
+        clamped = False
+        for quantity in self.quantities:
+            if quantity is varied:
+                margin = value
+            else:
+                margin = _values(base)[quantity.attribute] - self._offset(
+                    quantity, self.demonstrated
+                )
+            wanted = margin + self._offset(quantity, others)
+            made = min(max(wanted, quantity.least), quantity.greatest)
+            clamped = clamped or abs(made - wanted) > 1e-9
+            fields[quantity.attribute] = round(made, 4)
+        made_tool = replace(base, name=f"made{self.made}", **fields)  # type: ignore[arg-type]
+        return made_tool, clamped
+
+
+def _values(spec: ObjectSpec) -> dict[str, float]:
+    return {k: float(v) for k, v in spec.attributes().items()}
