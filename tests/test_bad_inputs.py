@@ -52,6 +52,7 @@ SEEDED = [
     ["induce", "train.json"],
     ["solve", "stick-tube", "--knowledge", "k.json"],
     ["evaluate", "stick-tube", "--knowledge", "k.json"],
+    ["create", "stick-tube", "--knowledge", "k.json"],
     ["problems"],
     ["render", "stick-tube", "--out", "x.png"],
 ]
@@ -87,12 +88,30 @@ def test_a_bad_seed_is_refused_by_every_command(command, value, capsys, tmp_path
         (["plan", "d", "p", "--max-nodes", "0"], "--max-nodes"),
         (["render", "ramp", "--out", "x.png", "--width", "99999"], "--width"),
         (["bench", "plan", "--repeats", "0"], "--repeats"),
+        (["learn", "ramp", "--experiments", "nope"], "--experiments"),
     ],
 )
 def test_numeric_flags_must_be_finite_and_in_range(argv, flag, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     code, _, err = toolwise(*argv, capsys=capsys)
     assert refused(code, err, flag), err
+
+
+@pytest.mark.parametrize(
+    "argv,names",
+    [
+        (["bench", "boundary", "nope"], ["nope"]),
+        (["bench", "boundary", "tray"], ["tray", "sweep"]),
+        (["bench", "plan", "ramp"], ["boundary"]),
+        (["create", "nope", "--knowledge", "k.json"], ["nope"]),
+    ],
+)
+def test_a_problem_that_cannot_be_measured_or_made_for_is_named(
+    argv, names, capsys, tmp_path, monkeypatch
+):
+    monkeypatch.chdir(tmp_path)
+    code, _, err = toolwise(*argv, capsys=capsys)
+    assert refused(code, err, *names), err
 
 
 @pytest.fixture

@@ -171,3 +171,28 @@ def test_a_stick_lying_close_to_others_is_picked_up_without_shoving_them():
     after = {b.name: (b.x, b.y) for b in sim.observe().bodies}
     for other in ("stick2", "stick4"):
         assert math.dist(before[other], after[other]) < 0.02, other
+
+
+def test_a_robot_wedged_beside_a_tube_backs_out_and_reaches_the_reward():
+    # Held-out instance 52, after the push: the robot stands clear of the tube's
+    # wall by 6 mm, and every primitive from there grazes it, so a path planned from
+    # there never grew. It backs out to where it has room first.
+    from dataclasses import replace
+
+    from toolwise.problems import natural_instance
+
+    scene = natural_instance("stick-tube", 52)
+    moved = {"reward": (1.598, 0.377, 0.0), "stick1": (1.611, -0.704, math.radians(89.6))}
+    objects = tuple(
+        replace(o, x=moved[o.name][0], y=moved[o.name][1], yaw=moved[o.name][2])
+        if o.name in moved
+        else o
+        for o in scene.objects
+    )
+    robot = replace(scene.robot, x=1.319, y=0.185, yaw=math.radians(-96.0))
+    scene = replace(scene, objects=objects, robot=robot)
+    sim = Simulator(scene, SimConfig(seed=52))
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(52))
+    outcome = pickup(ctx, "reward")
+    assert outcome.success, outcome.reason
+    assert sim.observe().gripper.held == "reward"

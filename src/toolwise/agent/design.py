@@ -74,7 +74,7 @@ class Quantity:
     def next_value(self, offset: float) -> float:
         bad = self.far_end(offset) if self.bad is None else self.bad
         low, high = sorted((self.good, bad))
-        if self.other is not None and low < 0.0 < high and 0.0 not in self.tried:
+        if self.other is not None and low < 0.0 < high and not any(map(_naught, self.tried)):
             return 0.0
         if self.zero is not None and not self.flipped:
             # Gallop away from naught, doubling the step, until the outcome changes.
@@ -87,7 +87,7 @@ class Quantity:
 
     def tell(self, value: float, worked: bool) -> None:
         self.tried.append(value)
-        if self.other is not None and value == 0.0:
+        if self.other is not None and _naught(value):
             self.zero = worked
         elif self.zero is not None and not self.flipped:
             if worked == self.zero:
@@ -231,6 +231,11 @@ class Designer:
             fields[quantity.attribute] = round(made, 4)
         made_tool = replace(base, name=f"made{self.made}", **fields)  # type: ignore[arg-type]
         return made_tool, clamped
+
+
+def _naught(value: float) -> bool:
+    """Whether a made value is naught (the tool as large as the other object), to rounding."""
+    return abs(value) < 1e-6
 
 
 def _values(spec: ObjectSpec) -> dict[str, float]:

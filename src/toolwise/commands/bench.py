@@ -77,6 +77,8 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         from toolwise.problems import get_problem
 
         get_problem(args.problem)  # a bad name fails before any work
+        if not module.sweep_size(args.problem):
+            raise InputError(f"the {args.problem} problem has no boundary sweep yet")
         report = _with_progress(
             lambda say: module.run_benchmark(args.problem, progress=say),
             args.quiet,

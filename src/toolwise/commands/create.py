@@ -33,8 +33,9 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import tool_for
     from toolwise.core.errors import InputError
-    from toolwise.problems import make_scene, makeable
+    from toolwise.problems import get_problem, make_scene, makeable
 
+    get_problem(args.problem)
     kb = KnowledgeBase.load(args.knowledge)
     if not any(a.problem == args.problem for a in kb.learned):
         raise InputError(f"{args.knowledge}: nothing is learned for {args.problem} in it")

@@ -34,7 +34,7 @@ from toolwise.executor.drive import (
 from toolwise.executor.platforms import approach_on_top, standing_on
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.escape import escape_route, uniform_sampler
-from toolwise.motion.geometry import FINGER_FOOTPRINT, Workspace
+from toolwise.motion.geometry import FINGER_FOOTPRINT, Footprint, Workspace
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, relative, wrap
 from toolwise.motion.rrt import GoalRegion, PoseGoal, RegionGoal, RRTConfig, plan_rrt
 from toolwise.world.interface import RobotInterface
@@ -124,7 +124,18 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
         try:
             plan = plan_rrt(pose, goal, ctx.primitives, space.valid, sample, ctx.rng, cfg.rrt)
         except (PlanningFailure, PlanningTimeout) as exc:
-            return Outcome(False, f"no path there: {exc}", replans)
+            # Clear, but wedged (beside a tube's wall, every move grazes it): the tree
+            # never grew. Back out to where there is room, then plan again.
+            roomier = space.with_footprint(_roomier(space.footprint))
+            route = (
+                escape_route(ctx.primitives, roomier, pose) if exc.info.get("nodes") == 1 else None
+            )
+            if route is None or escapes >= cfg.max_escapes:
+                return Outcome(False, f"no path there: {exc}", replans)
+            for prim in route:
+                run_primitive(ctx.robot, prim.primitive)
+            escapes += 1
+            continue
         by_name = {p.name: p.primitive for p in ctx.primitives}
         drifted = False
         for name, expected in zip(plan.primitives, plan.poses[1:], strict=True):
@@ -143,6 +154,12 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
 
 
 LOW_OBJECT_M = 0.05  # m; the robot can drive off objects this low (a stick lying flat)
+ROOM_M = 0.05  # m more than its footprint that a wedged robot backs out to
+
+
+def _roomier(footprint: Footprint) -> Footprint:
+    """``footprint`` with every disc ``ROOM_M`` wider: a pose with room to move."""
+    return Footprint(tuple((x, y, r + ROOM_M) for x, y, r in footprint.discs))
 
 
 def _is_low(scene: SceneSpec, part: str) -> bool:
