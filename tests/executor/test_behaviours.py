@@ -142,6 +142,24 @@ def test_an_escape_takes_two_primitives_where_one_is_not_enough():
     assert escape_route(prims, boxed, (0.0, 0.0, 0.0)) is None
 
 
+def test_an_escape_takes_three_primitives_where_two_are_not_enough():
+    from toolwise.motion.escape import MAX_ESCAPE, escape_route
+    from toolwise.motion.primitives import uncalibrated
+
+    prims = uncalibrated()
+    reverse = next(p for p in prims if p.name == "reverse")
+
+    class FarBehind:
+        """Clear only once the robot has gone three reverses back."""
+
+        def clearance_ok(self, x, y, yaw):
+            return x <= 3 * reverse.mean.dx + 1e-9
+
+    route = escape_route(prims, FarBehind(), (0.0, 0.0, 0.0))
+    assert MAX_ESCAPE == 3 and route is not None and len(route) == 3
+    assert all(p.name == "reverse" for p in route)
+
+
 @pytest.mark.parametrize("seed", [5, 6, 7, 8])
 def test_the_reward_just_out_of_the_mouth_is_taken_where_the_body_fits(seed):
     # 4 cm past the tube's end, the nearest grasp poses put the robot's body on the

@@ -21,6 +21,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
+from toolwise.agent.design import Makeable
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal, Var, substitute
 from toolwise.core.state import AbstractState
@@ -57,7 +58,7 @@ def design_tool(
     objects: tuple[tuple[str, str], ...],
     state: AbstractState,
     at_hand: Mapping[str, ObjectSpec],
-    makeable: Mapping[str, Mapping[str, tuple[float, float, float]]],
+    makeable: Makeable,
 ) -> tuple[Made | None, str]:
     """The tool to make for ``problem``'s learned actions, or None, and why.
 
@@ -80,7 +81,7 @@ def _design_for(
     objects: tuple[tuple[str, str], ...],
     state: AbstractState,
     at_hand: Mapping[str, ObjectSpec],
-    makeable: Mapping[str, Mapping[str, tuple[float, float, float]]],
+    makeable: Makeable,
 ) -> tuple[Made | None, str]:
     model = action.model
     tool_var = Var(action.tool_parameter)

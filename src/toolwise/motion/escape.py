@@ -3,7 +3,7 @@
 A plan cannot start from a pose in collision, and a robot ends up in one
 often: beside what it just pushed, or over a stick it just dropped. The way
 out is found, not planned: one primitive that ends clear, or failing that
-two. Reversing is tried first, since a robot is usually too close to what is
+two, or three. Reversing is tried first, since a robot is usually too close to what is
 ahead. The free-floor behaviours (``goto``) and the tool-motion generator
 both start this way.
 """
@@ -19,6 +19,8 @@ import numpy as np
 
 from toolwise.motion.primitives import CalibratedPrimitive, Pose, compose
 
+MAX_ESCAPE = 3  # primitives in a row, at most, to get clear
+
 
 class Clearance(Protocol):
     """Anything that says whether a robot pose keeps its distance from obstacles."""
@@ -29,18 +31,20 @@ class Clearance(Protocol):
 def escape_route(
     primitives: Sequence[CalibratedPrimitive], space: Clearance, pose: Pose
 ) -> tuple[CalibratedPrimitive, ...] | None:
-    """One primitive, or failing that two, that end clear of everything; or None.
+    """The shortest run of primitives, up to ``MAX_ESCAPE`` long, that ends clear of
+    everything; or None.
 
-    Two are needed where one leaves the robot as close to something else, as
-    beside a tube's mouth with a stick just dropped behind it.
+    More than one is needed where one leaves the robot as close to something
+    else, as beside a tube's mouth with a stick just dropped behind it.
     """
     order = sorted(primitives, key=lambda p: (p.mean.dx >= 0, abs(p.mean.dtheta)))
-    for prim in order:
-        if space.clearance_ok(*compose(pose, prim.mean)):
-            return (prim,)
-    for first, second in itertools.product(order, order):
-        if space.clearance_ok(*compose(compose(pose, first.mean), second.mean)):
-            return (first, second)
+    for length in range(1, MAX_ESCAPE + 1):
+        for route in itertools.product(order, repeat=length):
+            end = pose
+            for prim in route:
+                end = compose(end, prim.mean)
+            if space.clearance_ok(*end):
+                return route
     return None
 
 
