@@ -55,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         out=out,
         noise=0.0,
-        experiments="informative",
+        experiments=None,  # learn's default: designed where the problem can make the tool
         max_experiments=None,
         knowledge=None,
         no_video=args.no_video,
@@ -72,7 +72,9 @@ def run(args: argparse.Namespace) -> int:
             f"\nNovel behaviour seen: {novel['name']}, effects {', '.join(novel['effects'])} "
             f"(tool use: {novel['use']})"
         )
-    print(f"{len(summary['primitives'])} tool primitives, {summary['n_experiments']} experiments")
+    from toolwise.viz.report import counted
+
+    print(f"{len(summary['primitives'])} tool primitives, {counted(summary)}")
     for action in summary["novel_actions"]:
         print(f"\nLearned clause for {action['name']}:  {action['clause'][0]}")
         print(f"\n{action['pddl']}")
