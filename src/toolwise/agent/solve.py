@@ -164,22 +164,17 @@ def solve(
         result.reason = f"no plan reaches the goal ({exc}): " + "; ".join(
             f"{t.tool}: {t.why}" for t in tools
         )
-        if create:
-            return _with_made(
-                knowledge,
-                problem,
-                seed,
-                scene,
-                domain,
-                objects,
-                whole,
-                result,
-                video,
-                progress,
-                config,
-                disturb,
-                started,
+        if create:  # nothing at hand will do: make a tool that will, and solve again
+            made, why, placed = _made_and_placed(
+                knowledge, problem, seed, scene, domain, objects, whole.init
             )
+            if made is not None:
+                progress(f"making a {made.spec.kind.value} for {made.action}")
+                again = solve(knowledge, problem, seed, video, placed, progress, config, disturb)
+                again.made = made.to_json()
+                again.wall_time_s = time.perf_counter() - started
+                return again
+            result.reason += f"; and none can be made: {why}"
         result.wall_time_s = time.perf_counter() - started
         return result
     types = {n: t for n, t in objects}
@@ -260,52 +255,26 @@ def tool_for(
     sim = Simulator(scene, SimConfig(seed=seed))
     objects = scene_objects(scene, domain)
     state = observed_state(domain, objects, abstract_state(scene, settled(sim)))
-    at_hand = {o.name: o for o in scene.objects}
-    made, why = design_tool(knowledge, problem, domain, objects, state, at_hand, makeable(problem))
-    if made is None:
-        return None, why, scene
-    placed = with_made(problem, scene, made.spec, seed)
-    return replace(made, spec=placed.object(made.spec.name)), "", placed
+    return _made_and_placed(knowledge, problem, seed, scene, domain, objects, state)
 
 
-def _with_made(
+def _made_and_placed(
     knowledge: KnowledgeBase,
     problem: str,
     seed: int,
     scene: SceneSpec,
     domain: Domain,
     objects: tuple[tuple[str, str], ...],
-    whole: Problem,
-    refused: SolveResult,
-    video: str | None,
-    progress: Callable[[str], None],
-    config: SimConfig | None,
-    disturb: Callable[[Simulator], None] | None,
-    started: float,
-) -> SolveResult:
-    """Nothing at hand will do: make a tool that will, add it, and solve again."""
+    state: AbstractState,
+) -> tuple[Made | None, str, SceneSpec]:
+    """The tool to make for ``scene`` as perceived (``state``), and the scene with it
+    placed where the problem's tools lie; or None, why, and ``scene`` as it is."""
     at_hand = {o.name: o for o in scene.objects}
-    made, why = design_tool(
-        knowledge, problem, domain, objects, whole.init, at_hand, makeable(problem)
-    )
+    made, why = design_tool(knowledge, problem, domain, objects, state, at_hand, makeable(problem))
     if made is None:
-        refused.reason += f"; and none can be made: {why}"
-        refused.wall_time_s = time.perf_counter() - started
-        return refused
-    progress(f"making a {made.spec.kind.value} for {made.action}")
-    result = solve(
-        knowledge,
-        problem,
-        seed,
-        video,
-        with_made(problem, scene, made.spec, seed),
-        progress,
-        config,
-        disturb,
-    )
-    result.made = made.to_json()
-    result.wall_time_s = time.perf_counter() - started
-    return result
+        return None, why, scene
+    placed = with_made(problem, scene, made.spec, seed)
+    return replace(made, spec=placed.object(made.spec.name)), "", placed
 
 
 def _tools_in(plan: Plan, learned: list[LearnedAction]) -> list[str]:

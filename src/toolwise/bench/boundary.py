@@ -26,11 +26,12 @@ for the stick and tube): on how many points it agrees with the physics.
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Any
+
+from toolwise.problems import truth_of
 
 RUNS = 3
 FIRST_SEED = 70_000
@@ -79,13 +80,6 @@ def fit_axis(points: Sequence[tuple[float, Sequence[bool]]]) -> Fit:
     return Fit(boundary, (low, high), monotone)
 
 
-def _truth(problem: str) -> Any:
-    from toolwise.problems import PROBLEMS, get_problem
-
-    get_problem(problem)
-    return importlib.import_module(PROBLEMS[problem] + ".truth")
-
-
 def behaviour(problem: str, seeds: Sequence[int] = range(24)) -> Any:
     """The last novel behaviour of the rival's first demonstration among ``seeds``,
     as the learner sets it up (its earlier behaviours before it)."""
@@ -117,7 +111,7 @@ def run_point(setting: Any, axis: str, value: float, run: int, seed: int) -> dic
     from toolwise.agent.trials import Trials
     from toolwise.problems import experiment_scene
 
-    truth = _truth(setting.problem)
+    truth = truth_of(setting.problem)
     by_role = truth.sweep_objects(axis, value, run)
     names = {role: name for name, role in setting.roles.items()}
     chosen = {names[role]: spec for role, spec in by_role.items()}
@@ -149,7 +143,7 @@ def run_benchmark(
 ) -> dict[str, Any]:
     """Sweep every axis of ``problem``'s truth module (``runs`` a point: by default its
     ``SWEEP_RUNS``); the fits, the runs and the peer."""
-    truth = _truth(problem)
+    truth = truth_of(problem)
     runs = runs or getattr(truth, "SWEEP_RUNS", RUNS)
     if not hasattr(truth, "SWEEPS"):
         from toolwise.core.errors import InputError
@@ -228,6 +222,6 @@ def render_table(report: dict[str, Any]) -> str:
 
 def sweep_size(problem: str) -> int:
     """How many runs the sweep of ``problem`` makes (for the progress bar)."""
-    truth = _truth(problem)
+    truth = truth_of(problem)
     runs = getattr(truth, "SWEEP_RUNS", RUNS)
     return runs * sum(len(v) for v in getattr(truth, "SWEEPS", {}).values())

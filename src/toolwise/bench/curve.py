@@ -21,17 +21,16 @@ def held_out_curve(lesson: Any) -> list[float]:
     ``truth.judge``), which the learner never sees. A candidate inside the
     truth's band is left out: neither answer would be wrong.
     """
-    import importlib
-
     import numpy as np
 
     from toolwise.agent.trials import candidate, combinations, varied_attributes
-    from toolwise.problems import PROBLEMS, experiment_pool
+    from toolwise.core.errors import InputError
+    from toolwise.problems import experiment_pool, truth_of
 
     part = lesson.parts[-1] if lesson.parts else None
     try:
-        truth = importlib.import_module(PROBLEMS[lesson.problem] + ".truth")
-    except (KeyError, ModuleNotFoundError):
+        truth = truth_of(lesson.problem)
+    except InputError:  # a problem with no truth to grade by
         return []
     if part is None or part.campaign is None or part.trials is None or not hasattr(truth, "judge"):
         return []

@@ -92,7 +92,8 @@ def loaded_scene(problem: str, scene: SceneSpec, carrier: str) -> SceneSpec:
 GRADES = ("solvable", "unsolvable", "ambiguous")
 
 
-def _truth(problem: str) -> ModuleType:
+def truth_of(problem: str) -> ModuleType:
+    """The module of ``problem``'s measured truth (``truth.py``). For grading only."""
     get_problem(problem)
     try:
         return importlib.import_module(PROBLEMS[problem] + ".truth")
@@ -103,7 +104,7 @@ def _truth(problem: str) -> ModuleType:
 def natural_instance(problem: str, seed: int) -> SceneSpec:
     """Held-out instance ``seed`` of ``problem``, drawn as its generator draws them,
     from a seed of its own (not one ``learn`` or ``solve`` would take)."""
-    _truth(problem)  # only a problem that can be graded has held-out instances
+    truth_of(problem)  # only a problem that can be graded has held-out instances
     return make_scene(problem, 1_000_003 * (seed + 1))
 
 
@@ -113,7 +114,7 @@ def grade(problem: str, scene: SceneSpec) -> str:
     ``ambiguous`` when its best tool lies inside the truth's uncertainty band.
     For grading only (``toolwise evaluate``): the truth is never on the learning path.
     """
-    said = _truth(problem).grade(scene)
+    said = truth_of(problem).grade(scene)
     assert said in GRADES, said
     return str(said)
 
@@ -126,7 +127,7 @@ def evaluation_scene(problem: str, seed: int, solvable: bool) -> SceneSpec:
     """
     from toolwise.problems.grading import drawn_instance
 
-    truth = _truth(problem)
+    truth = truth_of(problem)
     wanted = "solvable" if solvable else "unsolvable"
     return drawn_instance(
         lambda s: make_scene(problem, s), lambda scene: truth.grade(scene) == wanted, seed
