@@ -1,5 +1,6 @@
 """Bad scene specs are SpecErrors that name the file, the field and the value."""
 
+import math
 import subprocess
 import sys
 
@@ -108,3 +109,16 @@ def test_the_watch_place_must_be_free():
     box = ObjectSpec("box1", Kind.BOX, 2.0, 2.0, 0.1, 0.1, 0.1)
     with pytest.raises(SpecError, match="'box1' and 'learner' overlap"):
         SceneSpec("s", (box,), watch=RobotSpec("learner", 2.0, 2.0, 0.0))
+
+
+def test_attributes_are_set_by_name_a_ramps_slope_through_its_length():
+    ramp = ObjectSpec("ramp1", Kind.RAMP, 0.0, 0.0, 0.6, 0.5, 0.15)
+    made = ramp.with_attributes("made1", height=0.2, slope=math.radians(20.0))
+    assert made.name == "made1" and made.height == 0.2 and made.width == 0.5
+    assert made.slope == pytest.approx(math.radians(20.0), abs=1e-3)
+    with pytest.raises(SpecError, match="cannot set area"):
+        ramp.with_attributes("made2", area=0.3)
+    with pytest.raises(SpecError, match="cannot set slope"):
+        ObjectSpec("stick1", Kind.STICK, 0, 0, 0.5, 0.03, 0.03).with_attributes("s", slope=0.2)
+    with pytest.raises(SpecError, match="slope must lie"):
+        ramp.with_attributes("made3", slope=2.0)

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import Enum
 
 from toolwise.core.errors import SpecError
@@ -51,6 +51,17 @@ class Kind(Enum):
 
 
 _NAME = re.compile(r"[a-z][a-z0-9_]*")
+
+# The SI unit of each numeric attribute (:meth:`ObjectSpec.attributes`).
+ATTRIBUTE_UNITS = {
+    "length": "m",
+    "width": "m",
+    "height": "m",
+    "rim": "m",
+    "slope": "rad",
+    "area": "m2",
+    "mass": "kg",
+}
 
 TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
 TRAY_PLATE = 0.01  # m, thickness of a tray's plate
@@ -239,6 +250,30 @@ class ObjectSpec:
             out["rim"] = self.rim
             out["area"] = self.length * self.width
         return out
+
+    def with_attributes(self, name: str, **values: float) -> ObjectSpec:
+        """A copy named ``name`` with the given numeric attributes (those of
+        :meth:`attributes`). A ramp's ``slope`` is set through its length, at its
+        new height; ``area`` and ``mass`` cannot be set."""
+        settable = {"length", "width", "height", "rim"}
+        fields = {k: v for k, v in values.items() if k != "slope"}
+        unknown = sorted(set(fields) - settable)
+        if unknown or ("slope" in values and self.kind is not Kind.RAMP):
+            raise SpecError(
+                f"object {self.name!r}: cannot set {', '.join(unknown) or 'slope'}",
+                field=(unknown or ["slope"])[0],
+                value=values.get((unknown or ["slope"])[0]),
+            )
+        if "slope" in values:
+            slope = values["slope"]
+            if not (finite_number(slope) and 0 < slope < math.pi / 2):
+                raise SpecError(
+                    f"object {self.name!r}: slope must lie between 0 and pi/2, not {slope!r}",
+                    field="slope",
+                    value=slope,
+                )
+            fields["length"] = round(fields.get("height", self.height) / math.tan(slope), 4)
+        return replace(self, name=name, **fields)  # type: ignore[arg-type]
 
     def symbols(self) -> dict[str, str]:
         """Return the symbolic attributes: colour and, for trays, orientation."""
