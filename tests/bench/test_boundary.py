@@ -37,6 +37,17 @@ def test_points_without_outcomes_are_left_out_and_a_sweep_that_never_crosses_is_
         fit_axis([(0.0, [True]), (0.1, [True])])
 
 
+def test_an_axis_where_success_falls_with_the_value_is_fitted_mirrored():
+    fit = fit_axis([(0.3, [True] * 3), (0.4, [True, False]), (0.5, [False] * 3)])
+    assert fit.band == (0.3, 0.5) and not fit.rising and not fit.monotone
+    assert fit.boundary == pytest.approx(0.4)
+
+
+def test_a_sweep_whose_ends_never_worked_every_time_is_an_error_not_a_crash():
+    with pytest.raises(ValueError, match="no end of the sweep"):
+        fit_axis([(0.0, [False]), (0.1, [True, False]), (0.2, [True, False])])
+
+
 @pytest.mark.slow
 def test_a_point_runs_the_robots_own_trial_on_the_objects_the_truth_makes():
     from toolwise.bench.boundary import behaviour, run_point
@@ -61,3 +72,27 @@ def test_a_point_runs_the_robots_own_trial_on_the_objects_the_truth_makes():
         },
     }
     assert "agrees with the physics on 2 of 2" in render_table(report)
+
+
+@pytest.mark.slow
+def test_the_ramps_sweep_climbs_what_is_gentle_and_fails_what_is_steep():
+    from toolwise.bench.boundary import behaviour, run_point
+
+    setting = behaviour("ramp", seeds=(0,))
+    gentle = run_point(setting, "slope", 0.35, 1, 70_000)
+    steep = run_point(setting, "slope", 0.6, 1, 70_001)
+    assert gentle["label"] == 1 and steep["label"] == 0
+    assert gentle["idealised"] and steep["idealised"]  # the peer cannot tell them apart
+    fit = {"unit": "rad", "error": "no end of the sweep worked every time: widen it"}
+    report = {
+        "problem": "ramp",
+        "runs_per_point": 1,
+        "axes": {"slope": {**fit, "points": [], "inconclusive": []}},
+        "peer": {
+            "name": "ideal",
+            "agrees_with_physics": 1,
+            "judged_runs": 2,
+            "agreement_rate": 0.5,
+        },
+    }
+    assert "slope              no fit: no end" in render_table(report)

@@ -43,28 +43,43 @@ class Fit:
 
     boundary: float
     band: tuple[float, float]
-    monotone: bool  # every value below the band failed and every one above it worked
+    monotone: bool  # every value on the failing side of the band failed, every other worked
+    rising: bool = True  # success grows with the value
 
     def to_json(self, unit: str) -> dict[str, Any]:
         return {
             f"boundary_{unit}": round(self.boundary, 4),
             f"band_{unit}": [round(self.band[0], 4), round(self.band[1], 4)],
             "monotone": self.monotone,
+            "success_grows_with_value": self.rising,
         }
 
 
 def fit_axis(points: Sequence[tuple[float, Sequence[bool]]]) -> Fit:
-    """Fit one axis from ``(value, outcomes)`` pairs, success growing with the value.
+    """Fit one axis from ``(value, outcomes)`` pairs.
 
-    Values with no outcomes are left out. Raises ``ValueError`` when every
-    run failed or every run worked: the sweep did not cross the boundary.
+    Success may grow with the value (a stick's length) or fall with it (a
+    ramp's slope): the end that worked more is the success side. Values with
+    no outcomes are left out. Raises ``ValueError`` when every run failed or
+    every run worked, or when no end of the sweep worked every time: the
+    sweep did not cross the boundary.
     """
     rows = sorted((v, sum(o) / len(o)) for v, o in points if o)
     if not rows or all(share == 0 for _, share in rows) or all(share == 1 for _, share in rows):
         raise ValueError("the sweep did not cross the boundary: widen it")
+    if rows[0][1] > rows[-1][1]:  # success falls with the value: fit it mirrored
+        mirrored = _fit_rising([(-v, share) for v, share in reversed(rows)])
+        low, high = mirrored.band
+        return Fit(-mirrored.boundary, (-high, -low), mirrored.monotone, rising=False)
+    return _fit_rising(rows)
+
+
+def _fit_rising(rows: Sequence[tuple[float, float]]) -> Fit:
     values = [v for v, _ in rows]
     shares = [s for _, s in rows]
-    first_sure = next(i for i in range(len(rows)) if all(s == 1 for s in shares[i:]))
+    first_sure = next((i for i in range(len(rows)) if all(s == 1 for s in shares[i:])), None)
+    if first_sure is None:
+        raise ValueError("no end of the sweep worked every time: widen it")
     last_fail = max(
         (i for i in range(first_sure) if all(s == 0 for s in shares[: i + 1])), default=-1
     )
@@ -170,11 +185,16 @@ def run_benchmark(
             (v, [bool(r["label"]) for r in mine if r["value"] == v and r["label"] is not None])
             for v in values
         ]
-        fit = fit_axis(points)
         judged = [r for r in mine if r["label"] is not None]
+        unit = unit_of(truth, axis)
+        try:
+            fitted: dict[str, Any] = fit_axis(points).to_json(unit)
+        except ValueError as e:  # the runs are still worth reporting
+            fitted = {"error": str(e)}
         axes[axis] = {
-            **fit.to_json("m"),
-            "points": [{"value_m": v, "worked": sum(o), "runs": len(o)} for v, o in points],
+            "unit": unit,
+            **fitted,
+            "points": [{f"value_{unit}": v, "worked": sum(o), "runs": len(o)} for v, o in points],
             "inconclusive": [
                 f"{r['value']:+.3f} run {r['run']}: {r['reason']}"
                 for r in mine
@@ -203,12 +223,19 @@ def run_benchmark(
 def render_table(report: dict[str, Any]) -> str:
     lines = [f"boundary of {report['problem']}, {report['runs_per_point']} runs a point"]
     for axis, fit in report["axes"].items():
-        low, high = fit["band_m"]
-        lines.append(
-            f"{axis:<18} boundary {fit['boundary_m']:+.3f} m   band [{low:+.3f}, {high:+.3f}] m"
-            + ("" if fit["monotone"] else "   (runs disagree inside the band)")
+        unit = fit.get("unit", "m")
+        if "error" in fit:
+            lines.append(f"{axis:<18} no fit: {fit['error']}")
+        else:
+            low, high = fit[f"band_{unit}"]
+            lines.append(
+                f"{axis:<18} boundary {fit[f'boundary_{unit}']:+.3f} {unit}   "
+                f"band [{low:+.3f}, {high:+.3f}] {unit}"
+                + ("" if fit["monotone"] else "   (runs disagree inside the band)")
+            )
+        cells = "  ".join(
+            f"{p[f'value_{unit}']:+.3f}:{p['worked']}/{p['runs']}" for p in fit["points"]
         )
-        cells = "  ".join(f"{p['value_m']:+.3f}:{p['worked']}/{p['runs']}" for p in fit["points"])
         lines.append(f"  worked/runs  {cells}")
         for said in fit["inconclusive"]:
             lines.append(f"  inconclusive {said}")
@@ -218,6 +245,11 @@ def render_table(report: dict[str, Any]) -> str:
         f"of {peer['judged_runs']} runs ({peer['agreement_rate']:.2f})"
     )
     return "\n".join(lines)
+
+
+def unit_of(truth: Any, axis: str) -> str:
+    """The SI unit of a sweep axis (the truth module's ``UNITS``; metres by default)."""
+    return str(getattr(truth, "UNITS", {}).get(axis, "m"))
 
 
 def sweep_size(problem: str) -> int:
