@@ -312,3 +312,36 @@ def test_unknown_keys_are_ignored_and_ids_may_repeat_only_once():
     assert data.examples[0].id == "a"
     with pytest.raises(InputError, match="used twice"):
         parse_examples({"examples": [{"id": "a", "label": 1, "facts": []}] * 2})
+
+
+def test_no_constant_is_placed_between_values_closer_than_the_resolution():
+    # Made ramps meant to stand 3.8 cm above their platforms, to rounding, split only by
+    # their slope; a margin cut in the rounding would fit them as well, and be wrong.
+    rows = [  # (ramp height, platform height, slope, label)
+        (0.1598, 0.122, 0.407, 1), (0.122, 0.122, 0.407, 1), (0.185, 0.2, 0.408, 1),
+        (0.116, 0.161, 0.407, 0), (0.092, 0.122, 0.408, 0), (0.2378, 0.2, 0.07, 1),
+        (0.1992, 0.161, 0.698, 0), (0.1603, 0.122, 0.553, 0), (0.2379, 0.2, 0.48, 1),
+        (0.1994, 0.161, 0.516, 0),
+    ]  # fmt: skip
+    examples = [
+        {
+            "id": f"e{k}",
+            "label": label,
+            "facts": [
+                ["ramp", f"e{k}", f"r{k}"],
+                ["platform", f"e{k}", f"p{k}"],
+                ["height", f"r{k}", hr],
+                ["height", f"p{k}", hp],
+                ["slope", f"r{k}", slope],
+            ],
+        }
+        for k, (hr, hp, slope, label) in enumerate(rows)
+    ]
+    theory = learn(parse_examples({"target": "useful", "examples": examples}))
+    found = comparisons(theory)
+    assert ("slope", "ramp", "<", "const", None) in found
+    assert not any(c[2] == "<" and c[3] == "height" for c in found)
+    loose = learn(
+        parse_examples({"target": "useful", "examples": examples}), ILPConfig(resolution=0.0)
+    )
+    assert any(c[2] == "<" and c[3] == "height" for c in comparisons(loose))  # the rounding cut

@@ -161,6 +161,7 @@ def place_threshold(
     negative: Bool,
     seed: int,
     negative_weight: float = 1.0,
+    resolution: float = 0.0,
 ) -> float | None:
     """Return the constant for threshold or margin test ``index`` that best separates,
     or ``None``.
@@ -168,7 +169,10 @@ def place_threshold(
     ``rows`` are the rows the clause keeps so far; ``positive`` and
     ``negative`` mark the examples that count for and against (a negative
     weighs ``negative_weight`` positives). The seed
-    example (index ``seed``) must stay covered.
+    example (index ``seed``) must stay covered. A constant is only placed in
+    a gap between values at least ``resolution`` wide: values closer than
+    that are the same to the learner, and a cut between them would fit
+    rounding, not the world.
     """
     test = table.bottom.tests[index]
     assert test.kind.placed and test.left is not None
@@ -193,6 +197,10 @@ def place_threshold(
         best[negative & finite], levels
     )
     gaps = upper - levels
+    wide = gaps >= resolution
+    if not wide.any():
+        return None
+    score = np.where(wide, score, np.iinfo(np.int64).min // 2)
     order = np.lexsort((-gaps, -score))
     k = int(order[0])
     cut = round_between(float(levels[k]), float(upper[k]))

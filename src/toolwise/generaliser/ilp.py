@@ -79,6 +79,9 @@ class ILPConfig:
             exact. At a threshold's cost, a length threshold (``Ls > 0.54``)
             that fitted the robot's experiments as well as the margin did
             tied with it, and could win.
+        resolution: the least gap between two values a constant is placed in
+            (metres, radians, kilograms alike): values closer than that are
+            rounding, such as two made objects meant to be the same.
         depth: layers of the bottom clause.
         max_clauses: clauses in the theory at most.
         seeds_per_clause: seeds tried for each clause; the best clause wins.
@@ -94,6 +97,7 @@ class ILPConfig:
     test_cost: float = 0.5
     threshold_cost: float = 1.5
     margin_cost: float = 1.0
+    resolution: float = 0.002
     depth: int = 3
     max_clauses: int = 4
     seeds_per_clause: int = 3
@@ -300,7 +304,7 @@ def _refine(
     cost = _cost(table, index, config)
     if test.kind.placed:
         threshold = place_threshold(
-            table, index, base, active, negative, seed, config.negative_weight
+            table, index, base, active, negative, seed, config.negative_weight, config.resolution
         )
         if threshold is None:
             return None
@@ -339,7 +343,14 @@ def _refit(
             others = _rows(table, [t for j, t in enumerate(tests) if j != k])
             base = others & table.rows_for(table.bottom.tests[index].support)
             placed = place_threshold(
-                table, index, base, active, negative, seed, config.negative_weight
+                table,
+                index,
+                base,
+                active,
+                negative,
+                seed,
+                config.negative_weight,
+                config.resolution,
             )
             if placed is None or placed == constant:
                 continue
