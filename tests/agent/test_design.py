@@ -104,9 +104,65 @@ def test_what_cannot_be_made_is_refused_and_a_role_it_cannot_make_too():
         designer(makeable={"ramp": {"height": (0.1, 0.3, 0.01)}})
 
 
-def test_a_quantity_without_a_counterpart_is_halved_from_the_start():
+def test_a_quantity_without_a_counterpart_tries_the_end_of_what_can_be_made_first():
     q = Quantity("mass", None, 0.1, 3.0, 0.1, good=2.0, down=True)
-    assert q.next_value(0.0) == pytest.approx((2.0 + 0.1) / 2)
+    assert q.next_value(0.0) == pytest.approx(0.1)  # the side with more room
+    q.tell(0.1, False)
+    assert q.next_value(0.0) == pytest.approx((2.0 + 0.1) / 2)  # then it halves
     q.tell(1.05, True)
     assert q.good == pytest.approx(1.05)
     assert q.next_value(0.0) == pytest.approx((1.05 + 0.1) / 2)
+
+
+def test_when_one_end_works_a_lone_quantity_looks_the_other_way():
+    q = Quantity("mass", None, 0.1, 3.0, 0.1, good=2.0, down=True)
+    q.tell(q.next_value(0.0), True, far=True)  # the light end worked
+    assert not q.settled(0.0) and not q.down and q.good == pytest.approx(2.0)
+    assert q.next_value(0.0) == pytest.approx(3.0)
+    q.tell(3.0, True, far=True)  # and the heavy one: the mass does not matter
+    assert q.settled(0.0)
+
+
+def test_where_naught_and_the_end_beyond_it_work_the_failures_are_sought_the_other_way():
+    # The demonstration's ramp was 1.3 cm below the platform: which side fails is unknown.
+    q = Quantity("height", "platform1", 0.06, 0.34, 0.015, good=-0.013, down=False)
+    assert q.next_value(0.16) == pytest.approx(0.0)
+    q.tell(0.0, True)
+    assert q.next_value(0.16) == pytest.approx(0.34 - 0.16)  # the highest that can be made
+    q.tell(0.18, True, far=True)
+    assert q.down and q.good == pytest.approx(-0.013)
+    assert q.next_value(0.16) == pytest.approx(-0.028)  # galloping down from the demonstration
+    q.tell(-0.028, False)
+    assert q.settled(0.16)  # bracketed to the tolerance
+
+
+RAMP_MAKEABLE = {"ramp": {"height": (0.04, 0.34, 0.015), "slope": (0.07, 0.7, 0.044)}}
+
+
+def platform(name, height):
+    return ObjectSpec(name, Kind.PLATFORM, 2.4, 0.0, 1.2, 4.4, height)
+
+
+def test_a_slope_is_made_through_the_length_and_bracketed_like_any_quantity():
+    ramp = ObjectSpec("ramp1", Kind.RAMP, 0.0, 0.0, 0.8, 0.5, 0.18)
+    d = Designer(
+        "ramp1",
+        {"ramp1": ramp, "platform1": platform("platform1", 0.16)},
+        {"ramp1": "ramp", "platform1": "platform"},
+        RAMP_MAKEABLE,
+        {"platform": [platform("platform_a", 0.13), platform("platform_b", 0.19)]},
+        {"platform": frozenset({"height"})},
+    )
+    trials = []
+    while (made := d.next()) is not None and len(trials) < 20:
+        ident, chosen = made
+        r, p = chosen["ramp1"], chosen["platform1"]
+        trials.append((r.height - p.height, r.slope))
+        d.tell(ident, int(r.height - p.height >= -0.025 and r.slope <= 0.47))
+    rise, slope = d.quantities
+    assert rise.other == "platform1" and slope.other is None
+    assert rise.bad < -0.025 <= rise.good and rise.good - rise.bad <= 0.015 + 1e-9
+    assert slope.good <= 0.47 < slope.bad and slope.bad - slope.good <= 0.044 + 1e-9
+    assert len(trials) <= 10
+    for r_, s_ in trials:  # one quantity varied at a time
+        assert r_ == pytest.approx(0.02, abs=1e-3) or s_ == pytest.approx(ramp.slope, abs=1e-3)

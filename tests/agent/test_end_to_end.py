@@ -114,6 +114,9 @@ def test_learn_ramp_learns_the_push_and_the_climb(ramp_learned):
     # The climb needs the ramp against the platform, and a ramp high enough for it.
     assert "against(Ramp,Platform)" in climb["precondition"]
     assert any("height(Ramp)" in c and "height(Platform)" in c for c in climb["precondition"])
+    # and bounds its steepness: the robot made the ramps it climbed, of every slope.
+    assert any(c.startswith("slope(Ramp) <") for c in climb["precondition"])
+    assert summary["strategy"] == "designed" and summary["n_made"] == summary["n_experiments"]
     assert summary["n_experiments"] <= 12
     (solved,) = summary["solved"]
     assert solved["answer"] == "solved"
@@ -244,7 +247,7 @@ def test_create_makes_a_stick_that_will_do_where_none_at_hand_would(learned, tmp
 def test_create_says_when_nothing_can_be_made(tmp_path):
     knowledge = tmp_path / "knowledge.json"
     knowledge.write_text("{}")
-    done = toolwise("create", "ramp", "--knowledge", str(knowledge))
+    done = toolwise("create", "tray", "--knowledge", str(knowledge))
     assert done.returncode == 2 and done.stderr.count("\n") == 1
 
 

@@ -86,7 +86,7 @@ class LearnConfig:
     ilp: ILPConfig = ILPConfig()
 
 
-DESIGNED_BUDGET = 8  # bisections stop sooner, once every quantity is settled
+DESIGNED_BUDGET = 10  # at most; bisections stop sooner, once every quantity is settled
 
 
 def default_budget(behaviours: int) -> int:

@@ -19,14 +19,14 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from toolwise.agent.design import Makeable
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal, Var, substitute
 from toolwise.core.state import AbstractState
 from toolwise.strips.domain import Domain
-from toolwise.world.objects import ObjectSpec
+from toolwise.world.objects import ATTRIBUTE_UNITS, ObjectSpec
 
 MADE_NAME = "made_tool"
 
@@ -47,7 +47,10 @@ class Made:
             "attributes": {k: round(v, 4) for k, v in self.spec.attributes().items()},
             "action": self.action,
             "used_with": self.used_with,
-            "bounds_m": {k: [round(a, 4), round(b, 4)] for k, (a, b) in self.bounds.items()},
+            "bounds": {
+                f"{k}_{ATTRIBUTE_UNITS.get(k, 'm')}": [round(a, 4), round(b, 4)]
+                for k, (a, b) in self.bounds.items()
+            },
         }
 
 
@@ -67,7 +70,11 @@ def design_tool(
     open).
     """
     reasons = []
-    for action in (a for a in knowledge.learned if a.problem == problem):
+    learned = [a for a in knowledge.learned if a.problem == problem]
+    # The action that tests the tool most says most of what it must be: design for it first.
+    # (The planner then checks the made tool against every action, as any other.)
+    learned.sort(key=lambda a: -len(_tool_tests(a, domain)))
+    for action in learned:
         made, why = _design_for(action, domain, objects, state, at_hand, makeable)
         if made is not None:
             return made, ""
@@ -89,17 +96,7 @@ def _design_for(
     if kind not in makeable:
         return None, f"the problem cannot make a {kind}"
     ranges = makeable[kind]
-    fluent = domain.fluent_predicates()
-    tests = [
-        c
-        for c in model.precondition
-        if (isinstance(c, Comparison) and tool_var in c.variables())
-        or (
-            isinstance(c, Literal)
-            and c.atom.predicate not in fluent
-            and tool_var in {a for a in c.atom.args if isinstance(a, Var)}
-        )
-    ]
+    tests = _tool_tests(action, domain)
     others = [p for p in model.parameters if p.var != tool_var]
     by_type = {p.var: [n for n, t in objects if t == p.type] for p in others}
     why = "no objects to use it with"
@@ -117,6 +114,22 @@ def _design_for(
         used_with = {p.var.name: o for p, o in zip(others, combo, strict=True)}
         return Made(spec, model.name, used_with, bounds), ""
     return None, why
+
+
+def _tool_tests(action: LearnedAction, domain: Domain) -> list[Comparison | Literal]:
+    """What the action's precondition tests of its tool: comparisons, and static facts."""
+    tool_var = Var(action.tool_parameter)
+    fluent = domain.fluent_predicates()
+    return [
+        c
+        for c in action.model.precondition
+        if (isinstance(c, Comparison) and tool_var in c.variables())
+        or (
+            isinstance(c, Literal)
+            and c.atom.predicate not in fluent
+            and tool_var in {a for a in c.atom.args if isinstance(a, Var)}
+        )
+    ]
 
 
 def _bounds(
@@ -180,7 +193,7 @@ def _made(
         kept = getattr(template, attribute)
         # The range the tests allow, from what can be made: as near the template as it may be.
         values[attribute] = round(min(max(kept, low), high), 4)
-    return replace(template, name=MADE_NAME, **values)  # type: ignore[arg-type]
+    return template.with_attributes(MADE_NAME, **values)
 
 
 def _tool_attribute(term: object, tool: Var) -> str | None:

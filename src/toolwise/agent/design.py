@@ -2,8 +2,9 @@
 
 Choosing among the objects at hand (``informative``) can only halve a gap
 where some object happens to lie. Where the problem can make objects (its
-``MAKEABLE`` ranges: a stick's length and width), the robot designs each
-trial's tool instead, one compared quantity at a time, by bisection:
+``MAKEABLE`` ranges: a stick's length and width, a ramp's height and
+slope), the robot designs each trial's tool instead, one compared quantity
+at a time, by bisection:
 
 * a **quantity** is one made attribute of the tool, taken against the
   attribute of the same name of another object the experiments vary (the
@@ -17,10 +18,17 @@ trial's tool instead, one compared quantity at a time, by bisection:
   equals the other object (when naught lies inside the bracket). Boundaries
   of "fits in" and "reaches past" lie near naught, so from there the trials
   gallop away from it, the step doubling from the quantity's tolerance,
-  until the outcome changes; then they halve the bracket. Without another
-  object to compare with, they halve it from the start. Every other
-  quantity keeps the demonstration's value, so that a failure is that
-  quantity's;
+  until the outcome changes, and try the end of what can be made where the
+  gallop would pass it; then they halve the bracket. Where naught worked
+  (the rival's ramp stood just below the platform, and one level with it
+  climbs as well), the far end is tried first: if it works too, the
+  failures lie the other way, and the search turns round. Without another
+  object to compare with, the first trial is the end of what can be made
+  on the side with more room, and when that works, the other end; the
+  bracket is halved from there. Every other quantity keeps the
+  demonstration's value, so that a failure is that quantity's. A quantity
+  may be one the problem makes through others (a ramp's slope, through its
+  length at its height: :meth:`~toolwise.world.objects.ObjectSpec.with_attributes`);
 * a quantity is **settled** when its bracket is narrower than the
   tolerance its attribute was given, or when the far end of what can be
   made worked (it does not matter).
@@ -36,7 +44,7 @@ setting and the problem.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from toolwise.core.errors import InputError
 from toolwise.world.objects import ObjectSpec
@@ -61,18 +69,32 @@ class Quantity:
     zero: bool | None = None  # how the trial at naught went, once made
     gallop: int = 0  # trials since naught that went as naught did
     flipped: bool = False  # a trial since naught went the other way
+    looked_back: bool = False  # an end of what can be made worked: it looks the other way
+    end_worked: bool = False  # and the other end worked too
+    start: float | None = None  # the demonstration's value
+
+    def __post_init__(self) -> None:
+        if self.start is None:
+            self.start = self.good
 
     def far_end(self, offset: float) -> float:
         """The end of what can be made on the failing side, as a value of the quantity."""
         return (self.least if self.down else self.greatest) - offset
 
     def settled(self, offset: float) -> bool:
+        if self.bad is None and self.end_worked:
+            return True
         end = self.far_end(offset)
         bad = end if self.bad is None else self.bad  # when the far end is near, it does not matter
         return abs(self.good - bad) <= self.tolerance * (1 + 1e-6)
 
     def next_value(self, offset: float) -> float:
         bad = self.far_end(offset) if self.bad is None else self.bad
+        if self.bad is None and (self.other is None or (self.zero and not self.looked_back)):
+            # Alone, or where naught worked: the end of what can be made first. It may
+            # not matter; or the failures may lie the other way (then, alone, that end
+            # next; against another object, a gallop from the demonstration's value).
+            return bad
         low, high = sorted((self.good, bad))
         if self.other is not None and low < 0.0 < high and not any(map(_naught, self.tried)):
             return 0.0
@@ -83,13 +105,16 @@ class Quantity:
             value = start + step if toward > start else start - step
             if abs(toward - value) > self.tolerance / 2 and (value - start) * (toward - value) > 0:
                 return value
+            if self.bad is None:
+                return toward  # the gallop would pass the end of what can be made: try the end
         return (self.good + bad) / 2
 
-    def tell(self, value: float, worked: bool) -> None:
+    def tell(self, value: float, worked: bool, far: bool = False) -> None:
+        """How the trial at ``value`` went; ``far``: it was the end of what can be made."""
         self.tried.append(value)
         if self.other is not None and _naught(value):
             self.zero = worked
-        elif self.zero is not None and not self.flipped:
+        elif self.zero is not None and not self.flipped and not far:
             if worked == self.zero:
                 self.gallop += 1
             else:
@@ -101,6 +126,13 @@ class Quantity:
             self.bad is None or abs(value - self.good) < abs(self.bad - self.good)
         ):
             self.bad = value
+        if far and worked and self.bad is None:
+            if self.looked_back:
+                self.end_worked = True  # both ends worked: it does not matter
+            else:  # one end of what can be made worked: the failures may lie the other way
+                assert self.start is not None
+                self.looked_back, self.down, self.good = True, not self.down, self.start
+                self.gallop, self.flipped = 0, False
 
 
 class Designer:
@@ -135,7 +167,7 @@ class Designer:
         self.others = [n for n in demonstrated if n != tool]
         self.at_hand = {roles[n]: list(at_hand.get(roles[n], ())) for n in self.others}
         self.made = 0
-        self.pending: dict[str, tuple[Quantity, float]] = {}
+        self.pending: dict[str, tuple[Quantity, float, bool]] = {}
         self.quantities: list[Quantity] = []
         made = _values(demonstrated[tool])
         for attribute, (least, greatest, tolerance) in makeable[role].items():
@@ -165,25 +197,24 @@ class Designer:
             if quantity.settled(offset):
                 continue
             value = quantity.next_value(offset)
+            far = quantity.bad is None and abs(value - quantity.far_end(offset)) < 1e-9
             self.made += 1
             ident = f"m{self.made}"
             tool, others = self._design(quantity, value)
             # What was made, within what can be: the value the trial really tries.
             tried = _values(tool)[quantity.attribute] - self._offset(quantity, others)
-            self.pending[ident] = (quantity, tried)
+            self.pending[ident] = (quantity, tried, far)
             return ident, {self.tool: tool, **others}
         return None
 
     def tell(self, ident: str, label: int | None) -> None:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
-        quantity, value = self.pending.pop(ident)
+        quantity, value, far = self.pending.pop(ident)
         if label is None:
             return  # said nothing: the next trial designs it again
-        quantity.tell(value, bool(label))
+        quantity.tell(value, bool(label), far)
 
-    def _design(
-        self, varied: Quantity, value: float
-    ) -> tuple[ObjectSpec, dict[str, ObjectSpec]]:
+    def _design(self, varied: Quantity, value: float) -> tuple[ObjectSpec, dict[str, ObjectSpec]]:
         """The tool with ``varied`` at ``value``, every other quantity at the
         demonstration's, and the other objects for it: the next of those at hand,
         in turn, with which that tool can be made (else the demonstration's own)."""
@@ -229,8 +260,7 @@ class Designer:
             made = min(max(wanted, quantity.least), quantity.greatest)
             clamped = clamped or abs(made - wanted) > 1e-9
             fields[quantity.attribute] = round(made, 4)
-        made_tool = replace(base, name=f"made{self.made}", **fields)  # type: ignore[arg-type]
-        return made_tool, clamped
+        return base.with_attributes(f"made{self.made}", **fields), clamped
 
 
 def _naught(value: float) -> bool:

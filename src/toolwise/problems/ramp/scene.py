@@ -1,20 +1,21 @@
 """Ramp scenes: a platform with a reward on top, candidate ramps on the floor.
 
 The platform's height and each ramp's size, position and heading are drawn
-from the seeded generator. A ramp's height is drawn around the platform's, so
-that some ramps reach it and some do not. The robot climbs slopes up to 26
-degrees onto a platform no higher than the ramp (see
-:mod:`toolwise.world.robot`).
+from the seeded generator. A ramp's height is drawn around the platform's
+and its slope from gentle to too steep, across the boundaries the robot's
+own climb was measured to have (:mod:`.truth`), so that some ramps will do
+and some will not; its length follows from the two.
 
 The platform is a long step across the far end of the room, and ramps lie
 between the robot's start and it, each in a lane of its own across the
 room, with their tall ends roughly toward it (within 0.1 rad). A 4 kg ramp
 hardly turns while it is pushed (about 0.1 rad per metre, see docs/world.md),
 so a ramp is pushed straight, and the long platform is there to meet it;
-the reward lies somewhere along the top. Sizes are drawn so that most
-instances (about seven in ten, ``tests/problems/test_ramp.py``) have a
-ramp the robot can use: one wide enough for both wheels, gentle enough to
-climb and about as high as the platform.
+the reward lies somewhere along the top. Of 300 instances drawn, about
+seven in ten have a ramp the robot can use (wide enough for both wheels,
+gentle enough to climb and about as high as the platform), one in eight
+has none, and in the rest the best ramp lies within the measured
+uncertainty of the boundary (``tests/problems/test_ramp.py``).
 
 The experiment pool is odds and ends of the same kind, spread wider: ramps
 of every height, length and width around platforms of several heights.
@@ -44,29 +45,42 @@ RAMP_X = (-1.4, 0.6)  # m: the range of ramp centres along x
 LANES = ((-1.5, -1.0), (-0.25, 0.25), (1.0, 1.5))  # m: ranges of ramp centres along y
 RAMP_YAW = 0.1  # rad either side of facing the platform
 HEIGHTS = (0.12, 0.2)  # m: the platform's
-RISE = (-0.06, 0.06)  # m: a ramp's height above the platform's, in an instance
+RISE = (-0.09, 0.05)  # m: a ramp's height above the platform's, in an instance
+SLOPES = (math.radians(10.0), math.radians(32.0))  # of a ramp in an instance: its length follows
 WIDTHS = (0.37, 0.75)  # m: all wide enough for the wheels (0.355 m, truth.py)
-LENGTHS = (0.35, 1.0)  # m
 POOL_SLOPES = (math.radians(6.0), math.radians(36.0))  # of the ramps at hand
+# What the robot can make, for designed experiments and for instances none
+# at hand will do: a ramp's height and its slope (its length follows), with
+# the tolerance each is designed to.
+MAKEABLE = {
+    "ramp": {
+        "height": (0.06, 0.34, 0.015),
+        "slope": (round(math.radians(4.0), 4), round(math.radians(40.0), 4), 0.044),
+    }
+}
+MADE_REGION = (RAMP_X[0], RAMP_X[1], LANES[0][0], LANES[-1][1])  # where a made ramp is put
 
 
 def make_scene(seed: int = 0, n_ramps: int = 3) -> SceneSpec:
     """Return the ramp instance of ``seed``."""
     rng = np.random.default_rng(seed)
     platform = _platform("platform1", round(float(rng.uniform(*HEIGHTS)), 3))
-    ramps = [
-        ObjectSpec(
-            f"ramp{i + 1}",
-            Kind.RAMP,
-            0.0,
-            0.0,
-            length=round(float(rng.uniform(*LENGTHS)), 3),
-            width=round(float(rng.uniform(*WIDTHS)), 3),
-            height=round(platform.height + float(rng.uniform(*RISE)), 3),
-            colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
+    ramps = []
+    for i in range(n_ramps):
+        height = round(platform.height + float(rng.uniform(*RISE)), 3)
+        slope = float(rng.uniform(*SLOPES))
+        ramps.append(
+            ObjectSpec(
+                f"ramp{i + 1}",
+                Kind.RAMP,
+                0.0,
+                0.0,
+                length=round(height / math.tan(slope), 3),
+                width=round(float(rng.uniform(*WIDTHS)), 3),
+                height=height,
+                colour=RAMP_COLOURS[int(rng.integers(len(RAMP_COLOURS)))],
+            )
         )
-        for i in range(n_ramps)
-    ]
     return _placed(rng, platform, ramps)
 
 
@@ -117,6 +131,16 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
         raise InputError(f"a ramp experiment needs one platform and 1 to {len(LANES)} ramps")
     (platform,) = platforms
     return _placed(rng, replace(platform, x=PLATFORM_X, y=0.0, yaw=0.0), ramps)
+
+
+def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
+    """``scene`` with ``made`` (a ramp the robot made) put where ramps lie, facing the platform."""
+    rng = np.random.default_rng(seed)
+
+    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
+        return replace(scene, objects=objects)
+
+    return place_all(rng, make, scene.objects, [made], MADE_REGION, (-RAMP_YAW, RAMP_YAW))
 
 
 def _platform(name: str, height: float) -> ObjectSpec:
