@@ -244,6 +244,25 @@ def test_create_makes_a_stick_that_will_do_where_none_at_hand_would(learned, tmp
     assert result["made"]["name"] == "made_tool" and result["tried"] == ["made_tool"]
 
 
+@pytest.mark.slow
+def test_create_makes_a_ramp_the_robot_can_climb_where_none_at_hand_would(ramp_learned):
+    from toolwise.problems import make_scene
+    from toolwise.problems.ramp.truth import grade, judged
+    from toolwise.world.objects import Kind, ObjectSpec
+
+    out, _ = ramp_learned
+    assert grade(make_scene("ramp", 9)) == "unsolvable"  # grading only: the robot never sees it
+    knowledge = str(out / "knowledge.json")
+    done = toolwise("create", "ramp", "--knowledge", knowledge, "--seed", "9", "--json")
+    assert done.returncode == 0, done.stderr
+    made = json.loads(done.stdout)["made"]
+    assert made["action"] == "ramp_to_on_platform" and set(made["bounds"]) >= {"slope_rad"}
+    size = made["attributes"]
+    ramp = ObjectSpec("made_tool", Kind.RAMP, 0, 0, size["length"], size["width"], size["height"])
+    (platform,) = make_scene("ramp", 9).of_kind(Kind.PLATFORM)
+    assert judged(ramp, platform) is True
+
+
 def test_create_says_when_nothing_can_be_made(tmp_path):
     knowledge = tmp_path / "knowledge.json"
     knowledge.write_text("{}")

@@ -97,3 +97,17 @@ def test_a_ramp_inside_a_measured_band_is_judged_neither_way():
     assert judged(at(0.0, 0.49), platform) is None  # within the slope band
     assert judged(at(-0.04, 0.3), platform) is False
     assert judged(at(0.0, 0.55), platform) is False
+
+
+def test_a_made_ramp_takes_the_lane_of_one_at_hand_facing_the_platform():
+    from toolwise.problems.ramp.scene import with_made
+
+    scene = make_scene(9)
+    like = scene.of_kind(Kind.RAMP)[0]
+    made = like.with_attributes("made_tool", height=0.2, slope=0.4)
+    placed = with_made(scene, made, seed=1)
+    ramps = {r.name: r for r in placed.of_kind(Kind.RAMP)}
+    assert "made_tool" in ramps and len(ramps) == len(scene.of_kind(Kind.RAMP))
+    assert ramps["made_tool"].yaw == 0.0 and ramps["made_tool"].height == 0.2
+    with pytest.raises(InputError, match="no lane"):
+        with_made(scene, like.with_attributes("made_tool", height=0.3, slope=0.05), seed=1)

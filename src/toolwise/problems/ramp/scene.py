@@ -29,10 +29,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from toolwise.core.errors import InputError
+from toolwise.core.errors import InputError, SpecError
 from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import Kind, ObjectSpec
-from toolwise.world.placement import place_all
+from toolwise.world.placement import CLEARANCE, place_all
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import SceneSpec
 
@@ -58,7 +58,7 @@ MAKEABLE = {
         "slope": (round(math.radians(4.0), 4), round(math.radians(40.0), 4), 0.044),
     }
 }
-MADE_REGION = (RAMP_X[0], RAMP_X[1], LANES[0][0], LANES[-1][1])  # where a made ramp is put
+PUSHER_ROOM = 0.5  # m of free floor behind a made ramp, for the robot that pushes it
 
 
 def make_scene(seed: int = 0, n_ramps: int = 3) -> SceneSpec:
@@ -134,13 +134,33 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
 
 
 def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
-    """``scene`` with ``made`` (a ramp the robot made) put where ramps lie, facing the platform."""
+    """``scene`` with ``made`` (a ramp the robot made) in the lane of a ramp at hand.
+
+    The lanes fill the room's width, one ramp each, so the made ramp takes the
+    place of one at hand (the first, by name, from whose lane it can be pushed
+    straight to the platform), which is taken away: the robot makes a ramp only
+    where none at hand will do. It faces the platform, with the floor free
+    from a robot's length behind it to the platform's face.
+    """
     rng = np.random.default_rng(seed)
+    (platform,) = scene.of_kind(Kind.PLATFORM)
+    face = platform.x - platform.length / 2 - CLEARANCE
 
     def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
         return replace(scene, objects=objects)
 
-    return place_all(rng, make, scene.objects, [made], MADE_REGION, (-RAMP_YAW, RAMP_YAW))
+    for old in sorted(scene.of_kind(Kind.RAMP), key=lambda r: r.name):
+        rest = tuple(o for o in scene.objects if o.name != old.name)
+        back = old.x - made.length / 2 - PUSHER_ROOM
+        if face - back <= made.length + PUSHER_ROOM:
+            continue
+        swept = replace(made, x=(back + face) / 2, length=face - back)
+        try:  # the ramp, the robot behind it and the way to the platform: all free floor
+            place_all(rng, make, rest, [swept], (swept.x, swept.x, old.y, old.y), (0.0, 0.0))
+        except SpecError:
+            continue
+        return make((*rest, replace(made, x=old.x, y=old.y, yaw=0.0)))
+    raise InputError(f"no lane for {made.name!r} with a clear push to the platform")
 
 
 def _platform(name: str, height: float) -> ObjectSpec:
