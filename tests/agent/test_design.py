@@ -166,3 +166,17 @@ def test_a_slope_is_made_through_the_length_and_bracketed_like_any_quantity():
     assert len(trials) <= 10
     for r_, s_ in trials:  # one quantity varied at a time
         assert r_ == pytest.approx(0.02, abs=1e-3) or s_ == pytest.approx(ramp.slope, abs=1e-3)
+
+
+def test_an_end_of_what_can_be_made_that_told_nothing_is_not_made_again():
+    # A stick as wide as the opening worked; the widest that can be made cannot be gripped.
+    d = designer(demo_stick=stick(0.935, 0.09))
+    d.quantities[0].settled = lambda offset: True  # the length is known: look at the width
+    ident, first = d.next()
+    assert first["tube1"].width - first["stick1"].width == pytest.approx(0.0)
+    d.tell(ident, 1)
+    ident, widest = d.next()
+    assert widest["stick1"].width - widest["tube1"].width == pytest.approx(0.16 - 0.096)
+    d.tell(ident, None)
+    _, then = d.next()
+    assert then["tube1"].width - then["stick1"].width == pytest.approx(-0.01)  # a gallop instead

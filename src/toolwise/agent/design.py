@@ -71,6 +71,7 @@ class Quantity:
     flipped: bool = False  # a trial since naught went the other way
     looked_back: bool = False  # an end of what can be made worked: it looks the other way
     end_worked: bool = False  # and the other end worked too
+    far_said_nothing: bool = False  # a trial at the end of what can be made told nothing
     start: float | None = None  # the demonstration's value
 
     def __post_init__(self) -> None:
@@ -90,7 +91,11 @@ class Quantity:
 
     def next_value(self, offset: float) -> float:
         bad = self.far_end(offset) if self.bad is None else self.bad
-        if self.bad is None and (self.other is None or (self.zero and not self.looked_back)):
+        if (
+            self.bad is None
+            and not self.far_said_nothing
+            and (self.other is None or (self.zero and not self.looked_back))
+        ):
             # Alone, or where naught worked: the end of what can be made first. It may
             # not matter; or the failures may lie the other way (then, alone, that end
             # next; against another object, a gallop from the demonstration's value).
@@ -211,7 +216,10 @@ class Designer:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
         quantity, value, far = self.pending.pop(ident)
         if label is None:
-            return  # said nothing: the next trial designs it again
+            # Said nothing: the next trial designs it again, but not at the end of what
+            # can be made (a stick too wide to grip tells nothing however often it is made).
+            quantity.far_said_nothing = quantity.far_said_nothing or far
+            return
         quantity.tell(value, bool(label), far)
 
     def _design(self, varied: Quantity, value: float) -> tuple[ObjectSpec, dict[str, ObjectSpec]]:
