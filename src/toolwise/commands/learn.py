@@ -26,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=0,
         help="the demonstration's instance (default 0). On some instances the rival finds no "
         "tool that will do, or fails with the one it takes (about one in eight for the "
-        "stick and tube, one in four for the ramp, one in three for the tray): learn then "
+        "stick and tube, one in three for the ramp, one in three for the tray): learn then "
         "stops, exits 1 and says so; "
         "try another",
     )
@@ -57,7 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=flags.count(1, 1000),
         metavar="K",
         help="experiment budget, shared by the novel behaviours (default: 10 for one, 6 each "
-        "for more; designed experiments stop at 8 a behaviour, or sooner when settled)",
+        "for more; designed experiments stop at 10 a behaviour, or sooner when settled)",
     )
     parser.add_argument(
         "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"
