@@ -6,7 +6,7 @@ problem sorts them by is never on the learning path.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 
 from toolwise.core.errors import InputError
 from toolwise.world.scene import SceneSpec
@@ -22,3 +22,13 @@ def drawn_instance(
         if wanted(scene):
             return scene
     raise InputError(f"no evaluation instance of that kind near seed {seed}")
+
+
+def graded(said: Iterable[bool | None]) -> str:
+    """An instance's grade from what the truth said of each of its tools (True will do,
+    False will not, None inside a band): ``solvable`` when some tool will do,
+    ``unsolvable`` when every one will not, else ``ambiguous``."""
+    said = list(said)
+    if any(s is True for s in said):
+        return "solvable"
+    return "unsolvable" if all(s is False for s in said) else "ambiguous"

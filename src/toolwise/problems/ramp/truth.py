@@ -37,6 +37,7 @@ from collections.abc import Mapping
 from dataclasses import replace
 
 from toolwise.core.errors import InputError
+from toolwise.problems.grading import graded
 from toolwise.problems.ramp.scene import HEIGHTS, make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
@@ -96,10 +97,7 @@ def grade(scene: SceneSpec) -> str:
     """``solvable`` when some ramp is judged to do, ``unsolvable`` when every one is
     judged not to, else ``ambiguous``."""
     (platform,) = scene.of_kind(Kind.PLATFORM)
-    said = [judged(ramp, platform) for ramp in scene.of_kind(Kind.RAMP)]
-    if any(s is True for s in said):
-        return "solvable"
-    return "unsolvable" if all(s is False for s in said) else "ambiguous"
+    return graded(judged(ramp, platform) for ramp in scene.of_kind(Kind.RAMP))
 
 
 def sweep_objects(axis: str, value: float, run: int) -> dict[str, ObjectSpec]:

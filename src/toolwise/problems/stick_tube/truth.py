@@ -32,6 +32,7 @@ from collections.abc import Mapping
 from dataclasses import replace
 
 from toolwise.core.errors import InputError
+from toolwise.problems.grading import graded
 from toolwise.problems.stick_tube.scene import TUBE_LENGTHS, TUBE_WIDTHS, make_scene
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
@@ -81,10 +82,7 @@ def grade(scene: SceneSpec) -> str:
     """``solvable`` when some stick is judged to do, ``unsolvable`` when every one is
     judged not to, else ``ambiguous``."""
     (tube,) = scene.of_kind(Kind.TUBE)
-    said = [judged(stick, tube) for stick in scene.of_kind(Kind.STICK)]
-    if any(s is True for s in said):
-        return "solvable"
-    return "unsolvable" if all(s is False for s in said) else "ambiguous"
+    return graded(judged(stick, tube) for stick in scene.of_kind(Kind.STICK))
 
 
 def sweep_objects(axis: str, value: float, run: int) -> dict[str, ObjectSpec]:
