@@ -104,6 +104,8 @@ def test_numeric_flags_must_be_finite_and_in_range(argv, flag, capsys, tmp_path,
         (["bench", "boundary", "tray"], ["tray", "sweep"]),
         (["bench", "plan", "ramp"], ["boundary"]),
         (["create", "nope", "--knowledge", "k.json"], ["nope"]),
+        (["learn", "tray", "--experiments", "designed", "--out", "o"], ["tray", "informative"]),
+        (["render", ".", "--out", "x.png"], [".", ".toml"]),
     ],
 )
 def test_a_problem_that_cannot_be_measured_or_made_for_is_named(

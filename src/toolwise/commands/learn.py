@@ -102,17 +102,22 @@ def learn_into(
     from toolwise.agent.agent import Agent, LearnConfig
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.bench.curve import held_out_curve
-    from toolwise.core.errors import ToolwiseError
+    from toolwise.core.errors import InputError, ToolwiseError
     from toolwise.core.files import write_text
-    from toolwise.problems import get_problem, make_scene
+    from toolwise.problems import get_problem, make_scene, makeable
     from toolwise.problems.demonstration import demonstrate
     from toolwise.strips.pddl_write import action_to_pddl
 
     started = time.perf_counter()
+    get_problem(args.problem)
+    if args.experiments == "designed" and not makeable(args.problem):
+        raise InputError(
+            f"the {args.problem} problem makes nothing, so its experiments cannot be "
+            "designed: choose --experiments informative or random"
+        )
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     say = _progress(args)
-    get_problem(args.problem)
     videos: dict[str, str] = {}
     render = not args.no_video and rendering_available()
 

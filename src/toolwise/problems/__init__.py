@@ -8,6 +8,7 @@ by name; nothing scans for them.
 from __future__ import annotations
 
 import importlib
+from pathlib import Path
 from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
@@ -57,6 +58,8 @@ def make_scene(problem: str, seed: int = 0) -> SceneSpec:
         from toolwise.world.spec import load_scene
 
         return load_scene(problem)
+    if problem not in PROBLEMS and ("/" in problem or Path(problem).exists()):
+        raise InputError(f"{problem}: a scene spec is a .toml file")
     return _scene_module(problem, "make_scene")(seed)  # type: ignore[no-any-return]
 
 
