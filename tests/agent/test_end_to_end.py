@@ -251,15 +251,15 @@ def test_create_makes_a_ramp_the_robot_can_climb_where_none_at_hand_would(ramp_l
     from toolwise.world.objects import Kind, ObjectSpec
 
     out, _ = ramp_learned
-    assert grade(make_scene("ramp", 9)) == "unsolvable"  # grading only: the robot never sees it
+    assert grade(make_scene("ramp", 10)) == "unsolvable"  # grading only: the robot never sees it
     knowledge = str(out / "knowledge.json")
-    done = toolwise("create", "ramp", "--knowledge", knowledge, "--seed", "9", "--json")
+    done = toolwise("create", "ramp", "--knowledge", knowledge, "--seed", "10", "--json")
     assert done.returncode == 0, done.stderr
     made = json.loads(done.stdout)["made"]
     assert made["action"] == "ramp_to_on_platform" and set(made["bounds"]) >= {"slope_rad"}
     size = made["attributes"]
     ramp = ObjectSpec("made_tool", Kind.RAMP, 0, 0, size["length"], size["width"], size["height"])
-    (platform,) = make_scene("ramp", 9).of_kind(Kind.PLATFORM)
+    (platform,) = make_scene("ramp", 10).of_kind(Kind.PLATFORM)
     assert judged(ramp, platform) is True
 
 
