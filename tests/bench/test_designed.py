@@ -9,18 +9,7 @@ def fake_learn(seed, strategy):
         "informative": [0.6, 0.7, 0.8, 0.96],
         "random": [0.5, 0.6, 0.7, 0.8, 0.9, 0.9],
     }
-    curve = curves[strategy]
-    reached = next((k + 1 for k, a in enumerate(curve) if a >= designed.TARGET_ACCURACY), None)
-    return {
-        "seed": seed,
-        "strategy": strategy,
-        "demonstrated": True,
-        "experiments": len(curve),
-        "curve": curve,
-        "to_target": reached,
-        "final_accuracy": curve[-1],
-        "clause": [],
-    }
+    return designed.learned_row(seed, strategy, curves[strategy], [])
 
 
 class Shown:

@@ -43,7 +43,13 @@ def learn_one(seed: int, strategy: str) -> dict[str, Any]:
         lambda: (shown.trace, make_scene(PROBLEM, seed)),
         LearnConfig(strategy=strategy, max_experiments=budget, seed=seed),
     )
-    curve = held_out_curve(lesson)
+    return learned_row(
+        seed, strategy, held_out_curve(lesson), [c for a in lesson.actions for c in a.clauses]
+    )
+
+
+def learned_row(seed: int, strategy: str, curve: list[float], clause: list[str]) -> dict[str, Any]:
+    """One demonstrated run's row: its curve, and the experiments it took to the target."""
     reached = next((k + 1 for k, a in enumerate(curve) if a >= TARGET_ACCURACY), None)
     return {
         "seed": seed,
@@ -53,7 +59,7 @@ def learn_one(seed: int, strategy: str) -> dict[str, Any]:
         "curve": curve,
         "to_target": reached,
         "final_accuracy": curve[-1] if curve else 0.0,
-        "clause": [c for a in lesson.actions for c in a.clauses],
+        "clause": clause,
     }
 
 
