@@ -72,11 +72,10 @@ class Quantity:
     looked_back: bool = False  # an end of what can be made worked: it looks the other way
     end_worked: bool = False  # and the other end worked too
     far_said_nothing: bool = False  # a trial at the end of what can be made told nothing
-    start: float | None = None  # the demonstration's value
+    start: float = field(init=False)  # the demonstration's value
 
     def __post_init__(self) -> None:
-        if self.start is None:
-            self.start = self.good
+        self.start = self.good
 
     def far_end(self, offset: float) -> float:
         """The end of what can be made on the failing side, as a value of the quantity."""
@@ -135,7 +134,6 @@ class Quantity:
             if self.looked_back:
                 self.end_worked = True  # both ends worked: it does not matter
             else:  # one end of what can be made worked: the failures may lie the other way
-                assert self.start is not None
                 self.looked_back, self.down, self.good = True, not self.down, self.start
                 self.gallop, self.flipped = 0, False
 

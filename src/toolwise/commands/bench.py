@@ -77,12 +77,13 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         from toolwise.problems import get_problem
 
         get_problem(args.problem)  # a bad name fails before any work
-        if not module.sweep_size(args.problem):
+        size = module.sweep_size(args.problem)
+        if not size:
             raise InputError(f"the {args.problem} problem has no boundary sweep yet")
         report = _with_progress(
             lambda say: module.run_benchmark(args.problem, progress=say),
             args.quiet,
-            total=1 + module.sweep_size(args.problem),
+            total=1 + size,
         )
         if not args.json:
             print(module.render_table(report))

@@ -197,12 +197,10 @@ def place_threshold(
         best[negative & finite], levels
     )
     gaps = upper - levels
-    wide = gaps >= resolution
-    if not wide.any():
+    wide = np.flatnonzero(gaps >= resolution)
+    if not wide.size:
         return None
-    score = np.where(wide, score, np.iinfo(np.int64).min // 2)
-    order = np.lexsort((-gaps, -score))
-    k = int(order[0])
+    k = int(wide[np.lexsort((-gaps[wide], -score[wide]))[0]])
     cut = round_between(float(levels[k]), float(upper[k]))
     return cut if greater else -cut
 

@@ -259,10 +259,11 @@ class ObjectSpec:
         fields = {k: v for k, v in values.items() if k != "slope"}
         unknown = sorted(set(fields) - settable)
         if unknown or ("slope" in values and self.kind is not Kind.RAMP):
+            bad = unknown[0] if unknown else "slope"
             raise SpecError(
                 f"object {self.name!r}: cannot set {', '.join(unknown) or 'slope'}",
-                field=(unknown or ["slope"])[0],
-                value=values.get((unknown or ["slope"])[0]),
+                field=bad,
+                value=values[bad],
             )
         if "slope" in values:
             slope = values["slope"]

@@ -104,23 +104,18 @@ def sweep_objects(axis: str, value: float, run: int) -> dict[str, ObjectSpec]:
     """The platform of run ``run`` and a ramp ``value`` across the boundary on
     ``axis``, clearly inside it on the other. The runs' platforms spread over the
     heights the generator draws."""
-    (drawn,) = make_scene(0).of_kind(Kind.PLATFORM)
+    drawn = make_scene(0)
+    (platform,) = drawn.of_kind(Kind.PLATFORM)
     at = (run % SWEEP_RUNS + 0.5) / SWEEP_RUNS
-    platform = replace(drawn, height=round(HEIGHTS[0] + at * (HEIGHTS[1] - HEIGHTS[0]), 3))
+    platform = replace(platform, height=round(HEIGHTS[0] + at * (HEIGHTS[1] - HEIGHTS[0]), 3))
     if axis == "height_margin":
         height, slope = platform.height + value, SAFE_SLOPE_RAD
     elif axis == "slope":
         height, slope = platform.height + SAFE_RISE_M, value
     else:
         raise InputError(f"no sweep axis {axis!r} for the ramp")
-    (like,) = make_scene(0).of_kind(Kind.RAMP)[:1]
-    ramp = replace(
-        like,
-        name="ramp",
-        length=round(height / math.tan(slope), 4),
-        width=SWEEP_WIDTH_M,
-        height=round(height, 4),
-    )
+    like = drawn.of_kind(Kind.RAMP)[0]
+    ramp = like.with_attributes("ramp", width=SWEEP_WIDTH_M, height=round(height, 4), slope=slope)
     return {"ramp": ramp, "platform": platform}
 
 
