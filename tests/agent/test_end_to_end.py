@@ -155,6 +155,18 @@ def test_faults_are_injected_while_the_learned_plan_runs(learned):
         assert result.answer in {"solved", "failed"} and result.reason
 
 
+@pytest.mark.slow
+def test_two_centimetres_of_noise_do_not_box_the_robot_in(learned):
+    # Held-out instance 0 under 2 cm of positioning noise: after the push, the robot
+    # read one noisy position per step while it went to the reward, saw itself in
+    # the tube's wall, and gave up "still boxed in after 40 escapes".
+    from toolwise.bench.faults import run_one
+
+    out, _ = learned
+    row = run_one(str(out / "knowledge.json"), "noise_2cm", 0)
+    assert row["success"], row["reason"]
+
+
 @pytest.fixture(scope="module")
 def tray_learned(ramp_learned, tmp_path_factory):
     """The tray learned on top of the stick and the ramp, in the same knowledge file."""

@@ -24,11 +24,13 @@ import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
 from toolwise.executor.drive import (
+    READINGS,
     averaged,
     behind,
     drive_in,
     pose_of,
     run_primitive,
+    settled,
     steer_to,
 )
 from toolwise.executor.platforms import approach_on_top, standing_on
@@ -97,7 +99,10 @@ def goto(ctx: Context, goal: GoalRegion, ignore: tuple[str, ...] = ()) -> Outcom
     cfg = ctx.config
     replans = escapes = 0
     while True:
-        state = ctx.robot.observe()
+        # Under noise a single reading puts the robot in a wall it stands clear of,
+        # and every escape then reads as boxed in again: the clearance is judged
+        # on an average (without noise, the reading as it is).
+        state = settled(ctx.robot, READINGS)
         pose = pose_of(state, ctx.scene.robot.name)
         if bool(goal.reached(np.array(pose))):
             return Outcome(True, replans=replans)
@@ -311,7 +316,7 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
         arrived = approach_on_top(ctx.robot, ctx.scene, standing, grasps, first)
         return Outcome(arrived, "" if arrived else f"cannot reach {obj} on the platform")
     reasons = []
-    state = ctx.robot.observe()
+    state = settled(ctx.robot, READINGS)
     full = workspace(ctx.scene, state)
     low = [r.name for r in full.obstacles if _is_low(ctx.scene, r.name)]
     poses = grasp_poses(ctx, obj)
