@@ -55,5 +55,8 @@ def run(args: argparse.Namespace) -> int:
                 line += f" ({step.use.value})"
         print(line)
     if not explanation.supported:
-        print("(no explanation satisfies the support constraint; showing the shortest)")
+        print(
+            "(no explanation satisfies the support constraint; showing the shortest: "
+            f"{explanation.unsupported} supports nothing later)"
+        )
     return 0

@@ -9,13 +9,20 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from toolwise.core.primitive import PrimitiveState
+from toolwise.executor.drive import settled
 from toolwise.world.interface import RobotInterface
 
 FrameSink = Callable[[], None]
 
 
 class RecordingRobot:
-    """Pass commands through to ``robot``; log each observation after time passes."""
+    """Pass commands through to ``robot``; log each observation after time passes.
+
+    With ``readings`` above one, what is logged is what a watcher perceives
+    standing by: under noise an average of that many readings (twice as many,
+    :func:`~toolwise.executor.drive.averaged`), without noise the reading as
+    it is.
+    """
 
     def __init__(
         self,
@@ -23,8 +30,10 @@ class RecordingRobot:
         every_s: float = 0.25,
         on_frame: FrameSink | None = None,
         frame_every_s: float = 0.1,
+        readings: int = 1,
     ) -> None:
         self.robot = robot
+        self.readings = readings
         self.every_s = every_s
         self.log: list[PrimitiveState] = []
         self._next = 0.0
@@ -51,7 +60,7 @@ class RecordingRobot:
     def advance(self, duration: float) -> PrimitiveState:
         state = self.robot.advance(duration)
         if state.time >= self._next - 1e-9:
-            self.log.append(state)
+            self.log.append(state if self.readings == 1 else settled(self.robot, self.readings))
             self._next = state.time + self.every_s
         if self._on_frame is not None and state.time >= self._next_frame - 1e-9:
             self._on_frame()

@@ -56,6 +56,7 @@ from toolwise.strips.model import OBJECT, GroundAction
 
 MAX_ROUNDS = 3  # rounds of "novel preconditions" before the explanation is final
 MAX_EXPLANATIONS = 64  # alternative explanations followed when actions tie
+BURST_S = 1.0  # s: changes with no tool in hand this close together are one behaviour
 # Contact and proximity say how the rival acts, not what it achieves: they are
 # never a novel behaviour's effect or precondition.
 INTERACTION = frozenset({"touching", "next_to"})
@@ -103,10 +104,12 @@ class Step:
 
 @dataclass(frozen=True, slots=True)
 class Explanation:
-    """The steps that explain a trace, and whether the support constraint holds."""
+    """The steps that explain a trace, and whether the support constraint holds:
+    if not, ``unsupported`` is the first step that supports nothing later."""
 
     steps: tuple[Step, ...]
     supported: bool
+    unsupported: str | None = None
 
     @property
     def novel(self) -> tuple[Step, ...]:
@@ -195,12 +198,14 @@ class _Scanner:
                 ),
             )
         self.actions = actions
+        self.goal = goal
         self.constants = constants
         self.pre_lits: frozenset[tuple[bool, Atom]] = frozenset(
             {(True, a) for act in actions for a in act.positive}
             | {(False, a) for act in actions for a in act.negative}
         )
         self.effect_atoms = frozenset(a for act in actions for a in act.add | act.delete)
+        self.deletable = frozenset(a for act in actions for a in act.delete)
         self.relevant_atoms = self.effect_atoms | {a for _, a in self.pre_lits}
 
     def best(self, extra: frozenset[tuple[bool, Atom]]) -> Explanation:
@@ -208,7 +213,8 @@ class _Scanner:
         found = []
         for steps, prev in self._scan(0, 0, self._applicable(0), [], pre_lits):
             self._check_complete(prev, pre_lits)
-            found.append(Explanation(tuple(steps), _supported(steps)))
+            lacking = _unsupported(steps, self.goal)
+            found.append(Explanation(tuple(steps), lacking is None, lacking))
             if len(found) >= MAX_EXPLANATIONS:
                 break
         # Of two as short, the one whose actions account for more of what
@@ -257,14 +263,16 @@ class _Scanner:
             # action under way (a grasp holds before the lift takes the object
             # off its support): it is not a novel behaviour.
             if unexplained and not any(unexplained <= _effects(a) for a in applicable):
-                end = self._gather(prev, i, applicable, pre_lits)
+                hold = self._hold(steps, prev)
+                end = self._gather(prev, i, applicable, pre_lits, hold)
                 unexplained = frozenset(
                     lit
                     for lit in _diff(before, self.obs[end].state) & pre_lits
                     if lit[1].predicate not in INTERACTION
                 )
-                novel_count += 1
-                steps.append(self._novel_step(novel_count, unexplained, prev, i, end))
+                if unexplained:  # a burst that undid itself (a flicker) is no behaviour
+                    novel_count += 1
+                    steps.append(self._novel_step(novel_count, unexplained, prev, i, end, hold))
                 applicable, prev, i = self._applicable(end), end, end
         yield steps, prev
 
@@ -274,6 +282,7 @@ class _Scanner:
         first: int,
         applicable: list[GroundAction],
         pre_lits: frozenset[tuple[bool, Atom]],
+        hold: Atom | None,
     ) -> int:
         """Return the state where the novel behaviour whose first change is at ``first`` ends.
 
@@ -281,32 +290,84 @@ class _Scanner:
         tool it started with, and no action of its own finishes: every change
         in that time is one of its effects (the five loads of a tray reach the
         other room one after another). It ends at the last such change.
+        Without a tool in hand, or once the rival lets go of it, it lasts
+        while its changes come in a burst: each within ``BURST_S`` of the
+        last, about an object the changes so far are about (a pushed object
+        moves, then comes to rest against something).
         """
-        tool, _ = self._tool(prev, first)
+        tool, _ = self._tool(prev, first, hold)
         end = first
+        about = self._about(
+            {
+                lit
+                for lit in _diff(self.obs[prev].state, self.obs[first].state) & pre_lits
+                if lit[1].predicate not in INTERACTION
+            }
+        )
         # Actions the behaviour's changes so far have made applicable may finish too.
         waiting = applicable + self._applicable(first)
+        bursting = tool is None
         for j in range(first + 1, len(self.obs)):
             state = self.obs[j].state
             ends = any(_terminates(a, state, self.obs[end].state) for a in waiting)
-            if tool is None or not _interacts(state, tool):
-                # Letting go of the tool is the behaviour's last change, unless
-                # an action of the robot's own does it (drop the stick).
-                changed = _diff(self.obs[end].state, state) & pre_lits
-                if (
-                    tool is not None
-                    and not ends
-                    and any(lit[1].predicate not in INTERACTION for lit in changed)
-                ):
-                    end = j
+            changed = {
+                lit
+                for lit in _diff(self.obs[end].state, state) & pre_lits
+                if lit[1].predicate not in INTERACTION
+            }
+            if not bursting and tool is not None and not self._interacts(state, tool, hold):
+                # Letting go of the tool is one of the behaviour's changes, unless an
+                # action of the robot's own does it (drop the stick); what follows
+                # in a burst is too.
+                if ends:
+                    break
+                bursting = True
+                if changed:
+                    end, about = j, about | self._about(changed)
+                continue
+            if ends or (bursting and self.obs[j].t - self.obs[end].t > BURST_S):
                 break
-            if ends:
-                break
-            changed = _diff(self.obs[end].state, state) & pre_lits
-            if any(lit[1].predicate not in INTERACTION for lit in changed):
-                end = j
+            if changed and (not bursting or self._about(changed) & about):
+                end, about = j, about | self._about(changed)
                 waiting = applicable + self._applicable(j)
         return end
+
+    def _about(self, changes: frozenset[tuple[bool, Atom]] | set[tuple[bool, Atom]]) -> set[str]:
+        """The objects (not the domain's constants) that ``changes`` name."""
+        return {n for _, atom in changes for n in self._names(atom)}
+
+    def _names(self, atom: Atom) -> list[str]:
+        """The objects ``atom`` names, the domain's constants left out."""
+        names = (str(x.value) if isinstance(x, Const) else str(x) for x in atom.args)
+        return [n for n in names if n not in self.constants]
+
+    def _hold(self, steps: list[Step], index: int) -> Atom | None:
+        """The robot's hold on an object in state ``index``, read off the actions explained.
+
+        An action that took hold of something added a fact about that object
+        alone and took away one about no object at all (a free hand, in any
+        vocabulary: ``empty(gripper)``, ``handempty``); its fact is the hold
+        while it still holds, and some action can take it away again. Going
+        somewhere also adds a fact about one object (``at(place2)``), but what
+        it takes away is about another. The latest such action's fact; None
+        when there is none.
+        """
+        state = self.obs[index].state
+        for step in reversed(steps):
+            if step.kind is not StepKind.ACTION:
+                continue
+            if not any(not e.positive and not self._names(e.atom) for e in step.effects):
+                continue
+            for effect in step.effects:
+                atom = effect.atom
+                if (
+                    effect.positive
+                    and len(set(self._names(atom))) == 1
+                    and atom in state
+                    and atom in self.deletable
+                ):
+                    return atom
+        return None
 
     def _action_step(self, action: GroundAction, start: int, end: int) -> Step:
         effects = tuple(Literal(a) for a in sorted(action.add, key=str)) + tuple(
@@ -327,28 +388,40 @@ class _Scanner:
         )
 
     def _novel_step(
-        self, k: int, unexplained: frozenset[tuple[bool, Atom]], start: int, first: int, end: int
+        self,
+        k: int,
+        unexplained: frozenset[tuple[bool, Atom]],
+        start: int,
+        first: int,
+        end: int,
+        hold: Atom | None,
     ) -> Step:
         effects = tuple(
             Literal(a, positive)
             for positive, a in sorted(unexplained, key=lambda e: (str(e[1]), e[0]))
         )
-        tool, held = self._tool(start, end)
+        tool, held = self._tool(start, end, hold)
         involved: list[str] = [tool] if tool else []
         for lit in effects:
             for arg in lit.atom.args:
                 name = str(arg.value) if isinstance(arg, Const) else str(arg)
                 if name not in self.constants and name not in involved:
                     involved.append(name)
-        # What held just before the effects appeared, among the behaviour's objects
-        # and the robot itself (an empty gripper), is taken to be what it needs;
-        # contact and proximity are excepted, and so is what also names an
-        # object the behaviour did not involve (the reward lying on the platform).
+        # What it needed: of what held just before the effects appeared about its
+        # objects, the robot's own state (an empty gripper), its hold on the tool,
+        # what it changed, and what came about since the trace began (the ramp
+        # against the platform, whether a step explains that yet or not); contact
+        # and proximity are excepted. What held all along about its objects (a rake
+        # that was loose from the start) is not.
         before = self.obs[first - 1].state
+        at_first = self.obs[0].state.atoms
+        changed = {atom for positive, atom in unexplained if not positive}
 
         def needed(atom: Atom) -> bool:
-            names = [str(x.value) for x in atom.args if isinstance(x, Const)]
-            return all(n in self.constants or n in involved for n in names)
+            names = self._names(atom)
+            if not all(n in involved for n in names):
+                return False
+            return not names or atom == hold or atom in changed or atom not in at_first
 
         pre = tuple(
             Literal(a)
@@ -368,9 +441,18 @@ class _Scanner:
             _use(tool, held, effects, pre, self.constants),
         )
 
-    def _tool(self, start: int, end: int) -> tuple[str | None, bool]:
-        """The object held during the window, or else the one touched most; and
-        whether it was held."""
+    def _tool(self, start: int, end: int, hold: Atom | None) -> tuple[str | None, bool]:
+        """The tool of the window from ``start`` to ``end``, and whether it was held.
+
+        The object of ``hold``, the robot's hold read off its own actions
+        (:meth:`_hold`), when there is one. Else, in the project's own
+        vocabulary, the object ``holding`` names most often in the window (a
+        tray taken by its handle, which no action of the robot's does), or
+        else the one the robot was ``touching`` most (a ramp pushed with the
+        fingers).
+        """
+        if hold is not None:
+            return self._names(hold)[0], True
         held: Counter[str] = Counter()
         touched: Counter[str] = Counter()
         for obs in self.obs[start : end + 1]:
@@ -385,6 +467,19 @@ class _Scanner:
         if held:
             return _top(held), True
         return (_top(touched) if touched else None), False
+
+    @staticmethod
+    def _interacts(state: AbstractState, tool: str, hold: Atom | None) -> bool:
+        """Whether the robot still holds ``tool`` (its ``hold``) in ``state``, or, in the
+        project's own vocabulary, holds or touches it."""
+        if hold is not None:
+            return hold in state.atoms
+        for atom in state.atoms:
+            if atom.predicate in ("holding", "touching"):
+                names = {str(x.value) for x in atom.args if isinstance(x, Const)}
+                if tool in names and "robot" in names:
+                    return True
+        return False
 
     def _check_complete(self, prev: int, pre_lits: frozenset[tuple[bool, Atom]]) -> None:
         """Refuse an explanation that leaves relevant changes unaccounted for."""
@@ -449,16 +544,6 @@ def _terminates(action: GroundAction, state: AbstractState, before: AbstractStat
     return done(state) and not done(before)
 
 
-def _interacts(state: AbstractState, tool: str) -> bool:
-    """Whether the robot holds or touches ``tool`` in ``state``."""
-    for atom in state.atoms:
-        if atom.predicate in ("holding", "touching"):
-            names = {str(x.value) for x in atom.args if isinstance(x, Const)}
-            if tool in names and names & {"robot"}:
-                return True
-    return False
-
-
 def _effects(action: GroundAction) -> frozenset[tuple[bool, Atom]]:
     return frozenset({(True, a) for a in action.add} | {(False, a) for a in action.delete})
 
@@ -470,13 +555,21 @@ def _diff(before: AbstractState, after: AbstractState) -> frozenset[tuple[bool, 
     )
 
 
-def _supported(steps: list[Step]) -> bool:
-    """Every step but the last supports a precondition of a later step."""
-    for i, step in enumerate(steps[:-1]):
-        later = {(p.positive, p.atom) for s in steps[i + 1 :] for p in s.preconditions}
+def _unsupported(steps: list[Step], goal: tuple[Literal, ...]) -> str | None:
+    """The first step that supports nothing later, or None when every step does.
+
+    A step supports what a later step needs (its preconditions) or, when the
+    trace names one, the goal; without a goal the last step is not checked.
+    """
+    needs = [{(p.positive, p.atom) for p in s.preconditions} for s in steps]
+    wanted = {(g.positive, g.atom) for g in goal}
+    for i, step in enumerate(steps):
+        later = set(wanted).union(*needs[i + 1 :])
+        if i + 1 == len(steps) and not goal:
+            break
         if not any((e.positive, e.atom) in later for e in step.effects):
-            return False
-    return True
+            return step.name
+    return None
 
 
 def explanation_json(explanation: Explanation) -> dict[str, object]:
@@ -484,4 +577,5 @@ def explanation_json(explanation: Explanation) -> dict[str, object]:
     return {
         "explanation": [s.to_json() for s in explanation.steps],
         "supported": explanation.supported,
+        "unsupported_step": explanation.unsupported,
     }

@@ -19,11 +19,13 @@ import numpy as np
 from toolwise.core.errors import InputError
 from toolwise.executor.behaviours import Context, Outcome
 from toolwise.executor.calibration import default_primitives
+from toolwise.executor.drive import settled
 from toolwise.executor.recorder import RecordingRobot
 from toolwise.perception.abstract import abstract_state
 from toolwise.problems import apriori_domain, get_problem, make_scene
 from toolwise.world.sim import SimConfig, Simulator
 
+WATCHER_READINGS = 8  # positions averaged per recorded state (sixteen under noise)
 RIVALS = {
     "stick-tube": "toolwise.problems.stick_tube.rival",
     "ramp": "toolwise.problems.ramp.rival",
@@ -62,11 +64,12 @@ def demonstrate(
             from toolwise.world.render import record_video
 
             on_frame = record_video(stack, sim, video)
-        robot = RecordingRobot(sim, every, on_frame)
-        robot.log.append(sim.observe())
+        # The learner watches standing by: it perceives each moment from several readings.
+        robot = RecordingRobot(sim, every, on_frame, readings=WATCHER_READINGS)
+        robot.log.append(settled(sim, WATCHER_READINGS))
         ctx = Context(robot, scene, default_primitives(), np.random.default_rng(seed))
         outcome = rival.demonstrate(ctx)
-        robot.log.append(sim.observe())
+        robot.log.append(settled(sim, WATCHER_READINGS))
     states = [
         {
             "t": s.time,

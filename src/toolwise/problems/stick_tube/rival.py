@@ -14,7 +14,7 @@ from dataclasses import replace
 
 from toolwise.core.primitive import BodyState, PrimitiveState
 from toolwise.executor.behaviours import Context, Outcome, drop, goto, pickup
-from toolwise.executor.drive import averaged, pose_of, steer_to
+from toolwise.executor.drive import averaged, behind, pose_of, steer_to
 from toolwise.executor.worldmodel import holding_footprint, workspace
 from toolwise.motion.primitives import Displacement, Pose, relative, wrap
 from toolwise.motion.rrt import PoseGoal, RRTConfig
@@ -88,7 +88,20 @@ def push_out(ctx: Context, stick: ObjectSpec, tube: ObjectSpec, obj: str) -> Out
     moved = goto(roomy, PoseGoal(start[0], start[1], start[2], 0.2, 0.6))
     if not moved.success:
         return Outcome(False, f"cannot reach the tube's mouth: {moved.reason}")
-    if not steer_to(ctx.robot, start, tolerance_m=0.01, tolerance_rad=0.02, timeout_s=10.0)[0]:
+    lined_up = steer_to(ctx.robot, start, tolerance_m=0.01, tolerance_rad=0.02, timeout_s=10.0)[0]
+    if not lined_up:
+        # The path ended a little past the start, and turning round to face it swung
+        # the long stick against the tube (seed 2 under 1 cm of noise): back onto it.
+        here = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+        lined_up = steer_to(
+            ctx.robot,
+            start,
+            tolerance_m=0.01,
+            tolerance_rad=0.02,
+            timeout_s=10.0,
+            reverse=behind(here, start),
+        )[0]
+    if not lined_up:
         return Outcome(False, "cannot line up with the tube")
     ctx.robot.set_lift(PUSH_LIFT)
     ctx.robot.advance(0.6)
