@@ -22,19 +22,30 @@ and adds what the paper says was needed in practice, and what the issue asks:
 * jitter is removed first (:mod:`.jitter`);
 * when several actions terminate at once, every choice is followed, and the
   explanation kept is one where every step supports a precondition of a later
-  step (the support constraint), the shortest such;
-* a novel behaviour lasts while the rival keeps hold of, or touching, its
-  tool: the changes in that time are all its effects, and so is letting go
-  of it, unless one of the robot's own actions does that;
+  step, or the goal (the support constraint), the shortest such; one that is
+  not supported names the first step that lacks support;
+* the robot's hold on a tool is read off the actions explained, not off
+  predicate names: an action that added a fact about one object and took
+  away a fact about none (a free hand) took hold of that object while the
+  fact lasts (:meth:`_Scanner._hold`); only where none did (a tray taken by
+  its handle, which no action of the robot's does) are the project's own
+  ``holding`` and ``touching`` read;
+* a novel behaviour lasts while the rival keeps hold of its tool: the
+  changes in that time are all its effects, and so is letting go of it,
+  unless one of the robot's own actions does that. Without a tool in hand,
+  or once it is let go, the changes of one behaviour come in a burst, each
+  within ``BURST_S`` of the last and about the same objects; a burst that
+  undoes itself (a flicker longer than the jitter window) is no behaviour;
 * of explanations as short, the one whose actions account for more of the
   changes is kept (``put_on`` over ``drop`` for a load let go on a tray);
-* several novel behaviours: a novel behaviour's own preconditions are taken to
-  be what held at its start about its objects, and the scan is repeated with
-  those added to ``pre_lits``, so that a change which enables a later novel
-  behaviour (the ramp arriving against the platform) is found too;
-* each novel behaviour records its effects, the objects involved, the tool (the
-  object held during it, or else the one the robot touched most) and its time
-  window.
+* several novel behaviours: a novel behaviour's own preconditions are what
+  it needed (its hold on the tool, what it changed, the robot's own state,
+  and what came about since the trace began, about its objects), and the
+  scan is repeated with those added to ``pre_lits``, so that a change which
+  enables a later novel behaviour (the ramp arriving against the platform)
+  is found too;
+* each novel behaviour records its effects, the objects involved, the tool
+  and its time window.
 """
 
 from __future__ import annotations
