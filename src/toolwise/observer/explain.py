@@ -27,7 +27,7 @@ and adds what the paper says was needed in practice, and what the issue asks:
 * the robot's hold on a tool is read off the actions explained, not off
   predicate names: an action that added a fact about one object and took
   away a fact about none (a free hand) took hold of that object while the
-  fact lasts (:meth:`_Scanner._hold`); only where none did (a tray taken by
+  fact lasts (:func:`.tools.hold_in`); only where none did (a tray taken by
   its handle, which no action of the robot's does) are the project's own
   ``holding`` and ``touching`` read;
 * a novel behaviour lasts while the rival keeps hold of its tool: the
@@ -50,8 +50,7 @@ and adds what the paper says was needed in practice, and what the issue asks:
 
 from __future__ import annotations
 
-from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from enum import Enum
 
@@ -60,6 +59,7 @@ from toolwise.core.logic import Atom, Const, Literal
 from toolwise.core.state import AbstractState
 from toolwise.core.usage import ToolUse
 from toolwise.observer.jitter import remove_jitter
+from toolwise.observer.tools import hold_in, interacts, objects_of, tool_in, use_of
 from toolwise.observer.traces import Demonstration, Observation
 from toolwise.strips.domain import Domain, Problem
 from toolwise.strips.grounding import ground
@@ -274,7 +274,12 @@ class _Scanner:
             # action under way (a grasp holds before the lift takes the object
             # off its support): it is not a novel behaviour.
             if unexplained and not any(unexplained <= _effects(a) for a in applicable):
-                hold = self._hold(steps, prev)
+                hold = hold_in(
+                    [x.effects for x in steps if x.kind is StepKind.ACTION],
+                    self.obs[prev].state,
+                    self.constants,
+                    self.deletable,
+                )
                 end = self._gather(prev, i, applicable, pre_lits, hold)
                 unexplained = frozenset(
                     lit
@@ -326,7 +331,7 @@ class _Scanner:
                 for lit in _diff(self.obs[end].state, state) & pre_lits
                 if lit[1].predicate not in INTERACTION
             }
-            if not bursting and tool is not None and not self._interacts(state, tool, hold):
+            if not bursting and tool is not None and not interacts(state, tool, hold):
                 # Letting go of the tool is one of the behaviour's changes, unless an
                 # action of the robot's own does it (drop the stick); what follows
                 # in a burst is too.
@@ -343,42 +348,13 @@ class _Scanner:
                 waiting = applicable + self._applicable(j)
         return end
 
-    def _about(self, changes: frozenset[tuple[bool, Atom]] | set[tuple[bool, Atom]]) -> set[str]:
+    def _about(self, changes: Iterable[tuple[bool, Atom]]) -> set[str]:
         """The objects (not the domain's constants) that ``changes`` name."""
-        return {n for _, atom in changes for n in self._names(atom)}
+        return {n for _, atom in changes for n in objects_of(atom, self.constants)}
 
-    def _names(self, atom: Atom) -> list[str]:
-        """The objects ``atom`` names, the domain's constants left out."""
-        names = (str(x.value) if isinstance(x, Const) else str(x) for x in atom.args)
-        return [n for n in names if n not in self.constants]
-
-    def _hold(self, steps: list[Step], index: int) -> Atom | None:
-        """The robot's hold on an object in state ``index``, read off the actions explained.
-
-        An action that took hold of something added a fact about that object
-        alone and took away one about no object at all (a free hand, in any
-        vocabulary: ``empty(gripper)``, ``handempty``); its fact is the hold
-        while it still holds, and some action can take it away again. Going
-        somewhere also adds a fact about one object (``at(place2)``), but what
-        it takes away is about another. The latest such action's fact; None
-        when there is none.
-        """
-        state = self.obs[index].state
-        for step in reversed(steps):
-            if step.kind is not StepKind.ACTION:
-                continue
-            if not any(not e.positive and not self._names(e.atom) for e in step.effects):
-                continue
-            for effect in step.effects:
-                atom = effect.atom
-                if (
-                    effect.positive
-                    and len(set(self._names(atom))) == 1
-                    and atom in state
-                    and atom in self.deletable
-                ):
-                    return atom
-        return None
+    def _tool(self, start: int, end: int, hold: Atom | None) -> tuple[str | None, bool]:
+        states = [o.state for o in self.obs[start : end + 1]]
+        return tool_in(states, hold, self.constants)
 
     def _action_step(self, action: GroundAction, start: int, end: int) -> Step:
         effects = tuple(Literal(a) for a in sorted(action.add, key=str)) + tuple(
@@ -429,7 +405,7 @@ class _Scanner:
         changed = {atom for positive, atom in unexplained if not positive}
 
         def needed(atom: Atom) -> bool:
-            names = self._names(atom)
+            names = objects_of(atom, self.constants)
             if not all(n in involved for n in names):
                 return False
             return not names or atom == hold or atom in changed or atom not in at_first
@@ -449,48 +425,8 @@ class _Scanner:
             tuple(involved),
             tool,
             pre,
-            _use(tool, held, effects, pre, self.constants),
+            use_of(tool, held, effects, pre, self.constants),
         )
-
-    def _tool(self, start: int, end: int, hold: Atom | None) -> tuple[str | None, bool]:
-        """The tool of the window from ``start`` to ``end``, and whether it was held.
-
-        The object of ``hold``, the robot's hold read off its own actions
-        (:meth:`_hold`), when there is one. Else, in the project's own
-        vocabulary, the object ``holding`` names most often in the window (a
-        tray taken by its handle, which no action of the robot's does), or
-        else the one the robot was ``touching`` most (a ramp pushed with the
-        fingers).
-        """
-        if hold is not None:
-            return self._names(hold)[0], True
-        held: Counter[str] = Counter()
-        touched: Counter[str] = Counter()
-        for obs in self.obs[start : end + 1]:
-            for atom in obs.state.atoms:
-                names = [str(x.value) for x in atom.args if isinstance(x, Const)]
-                if atom.predicate == "holding" and len(names) == 2:
-                    held[names[1]] += 1
-                elif atom.predicate == "touching" and "robot" in names:
-                    other = [n for n in names if n != "robot"]
-                    if other and other[0] not in self.constants:
-                        touched[other[0]] += 1
-        if held:
-            return _top(held), True
-        return (_top(touched) if touched else None), False
-
-    @staticmethod
-    def _interacts(state: AbstractState, tool: str, hold: Atom | None) -> bool:
-        """Whether the robot still holds ``tool`` (its ``hold``) in ``state``, or, in the
-        project's own vocabulary, holds or touches it."""
-        if hold is not None:
-            return hold in state.atoms
-        for atom in state.atoms:
-            if atom.predicate in ("holding", "touching"):
-                names = {str(x.value) for x in atom.args if isinstance(x, Const)}
-                if tool in names and "robot" in names:
-                    return True
-        return False
 
     def _check_complete(self, prev: int, pre_lits: frozenset[tuple[bool, Atom]]) -> None:
         """Refuse an explanation that leaves relevant changes unaccounted for."""
@@ -511,39 +447,6 @@ class _Scanner:
                     state=i,
                     t_s=self.obs[i].t,
                 )
-
-
-def _top(counts: Counter[str]) -> str:
-    return sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))[0][0]
-
-
-def _use(
-    tool: str | None,
-    held: bool,
-    effects: tuple[Literal, ...],
-    pre: tuple[Literal, ...],
-    constants: set[str],
-) -> ToolUse | None:
-    """How the behaviour used its tool, read off its effects and what held before.
-
-    The tool is what moved when the effects name it; the robot got somewhere
-    over it when the effects are about the robot itself; it carried the
-    effects' objects when something held before relates them to it; and
-    otherwise, held, it moved them. None when none of these fits.
-    """
-    if tool is None:
-        return None
-    named = {str(a.value) for lit in effects for a in lit.atom.args if isinstance(a, Const)}
-    about = named - constants
-    if tool in about:
-        return ToolUse.MOVED
-    if named & constants:
-        return ToolUse.SUPPORT
-    for lit in pre:
-        names = {str(a.value) for a in lit.atom.args if isinstance(a, Const)}
-        if tool in names and names & about:
-            return ToolUse.CARRIES
-    return ToolUse.HELD if held else None
 
 
 def _terminates(action: GroundAction, state: AbstractState, before: AbstractState) -> bool:
