@@ -74,3 +74,23 @@ def test_noise_doubles_the_readings_averaged_and_no_noise_changes_nothing():
     truth = noisy.sim.true_state().body("stick1")
     errors = [abs(settled(noisy).body("stick1").x - truth.x) for _ in range(20)]
     assert sum(errors) / len(errors) < 0.02 / 3  # a quarter of the noise, give or take
+
+
+def test_a_watcher_records_averaged_readings_under_noise_and_the_reading_without():
+    from toolwise.executor.recorder import RecordingRobot
+    from toolwise.world.sim import SimConfig
+
+    scene = make_scene("stick-tube", 0)
+    quiet = RecordingRobot(Simulator(scene), every_s=0.1, readings=8)
+    quiet.advance(0.1)
+    assert quiet.log == [quiet.robot.true_state()]
+    errors = {}
+    for readings in (1, 8):
+        noisy = RecordingRobot(
+            Simulator(scene, SimConfig(gps_sigma=0.02, seed=3)), every_s=0.1, readings=readings
+        )
+        for _ in range(20):
+            noisy.advance(0.1)
+        truth = noisy.robot.true_state().body("stick1").x  # lying still
+        errors[readings] = sum(abs(s.body("stick1").x - truth) for s in noisy.log) / len(noisy.log)
+    assert errors[8] < errors[1] / 2
