@@ -123,16 +123,17 @@ BAD_DOMAINS = {
         1,
     ),
     "empty": ("", "empty", None),
-    "arithmetic on the left": (
-        _numeric("(> (+ (len ?x) 0.1) (len ?x))"),
-        "only a comparison's right side may add a margin",
-        None,
-    ),
     "a margin that is no number": (
         _numeric("(> (len ?x) (+ (len ?x) (len ?x)))"),
-        "adds a number to an expression",
+        "one side must be a number",
         None,
     ),
+    "an expression negated": (
+        _numeric("(> (len ?x) (- (len ?x)))"),
+        "negates a number here",
+        None,
+    ),
+    "two numbers compared": (_numeric("(> 0.1 (+ 0.05 0.02))"), "two numbers", None),
     "multiplication": (
         _numeric("(> (len ?x) (* (len ?x) 2))"),
         "arithmetic (* ...) is not supported",
@@ -210,3 +211,50 @@ def test_the_pddl_package_reads_our_margins():
     theirs = _parse_with_pddl(domain_to_pddl(domain))
     push = next(a for a in theirs.actions if a.name == "push-from-tube")
     assert "0.1" in str(push.precondition) and "0.02" in str(push.precondition)
+
+
+def test_numbers_are_written_as_pddl_has_them_and_read_back():
+    # repr would give 1e-05 and -0.25: PDDL has no exponents, and writes (- 0.25).
+    domain = read_domain(_numeric("(and (> (len ?x) (+ (len ?x) 0.00001)) (> (len ?x) (- 0.25)))"))
+    comps = [c for c in domain.action("a").precondition if isinstance(c, Comparison)]
+    assert comps[0].offset == 1e-05 and comps[1].right == Const(-0.25)
+    text = domain_to_pddl(domain)
+    assert "0.00001" in text and "(- 0.25)" in text and "e-" not in text
+    assert read_domain(text) == domain
+
+
+def test_a_comparison_rewritten_by_another_tool_reads_the_same():
+    # unified-planning writes length(S) > length(T) + 0.1 as (< (+ 0.1 (length ?t)) (length ?s)).
+    theirs = read_domain(_numeric("(< (+ 0.1 (len ?x)) (len ?x))"))
+    (comp,) = theirs.action("a").precondition
+    assert comp.op is CompOp.LT and comp.offset == pytest.approx(-0.1)
+    for stick, tube in ((0.95, 0.7), (0.8, 0.7), (0.75, 0.7)):
+        ours = Comparison(CompOp.GT, Const("s"), Const("t"), 0.1).holds_between(stick, tube)
+        assert (
+            Comparison(comp.op, comp.left, comp.right, comp.offset).holds_between(tube, stick)
+            == ours
+        ), (stick, tube)
+
+
+def test_a_margin_is_added_as_the_decimals_are_written():
+    # In floating point 0.7 + 0.1 < 0.8: a 0.8 stick would pass a 0.7 tube's 0.1 margin,
+    # which a validator reading the PDDL rejects.
+    margin = Comparison(CompOp.GT, Const("s"), Const("t"), 0.1)
+    assert not margin.holds_between(0.8, 0.7)
+    assert margin.holds_between(0.8000001, 0.7)
+    assert Comparison(CompOp.GE, Const("s"), Const("t"), 0.1).holds_between(0.8, 0.7)
+
+
+def test_the_requirements_are_those_the_pddl_grammar_asks():
+    from toolwise.strips.pddl_write import requirements
+
+    domain = read_domain("""(define (domain d) (:requirements :strips :typing
+      :negative-preconditions :existential-preconditions :equality) (:types t)
+      (:predicates (at ?x) (in ?x ?y - t)) (:action move :parameters (?a ?b)
+      :precondition (and (not (exists (?c - t) (in ?a ?c))) (not (= ?a ?b)))
+      :effect (and (at ?b) (not (at ?a)))))""")
+    needs = requirements(domain)
+    # (not (exists ...)) is a negated goal description; (not (= ...)) a negative literal.
+    assert ":disjunctive-preconditions" in needs and ":existential-preconditions" in needs
+    assert ":negative-preconditions" in needs and ":equality" in needs
+    assert read_domain(domain_to_pddl(domain)) == domain

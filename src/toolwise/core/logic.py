@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from decimal import Decimal
 from enum import Enum
 from typing import TYPE_CHECKING
 
@@ -216,7 +217,7 @@ class Comparison:
         if self.offset:
             if isinstance(right, str):
                 return False
-            right = right + self.offset
+            right = with_margin(right, self.offset)
         return self.op.holds(left, right)
 
     def __str__(self) -> str:
@@ -230,6 +231,17 @@ class Comparison:
 
 
 Condition = Literal | Comparison
+
+
+def with_margin(value: float, offset: float) -> float:
+    """``value + offset`` as the decimals they are written as add up.
+
+    In floating point ``0.7 + 0.1`` is ``0.7999999999999999``, so a stick 0.8
+    long would pass ``length(S) > length(T) + 0.1`` beside a 0.7 tube, where a
+    validator or another planner reading the PDDL, which adds the decimals
+    exactly, says it does not. The sum is taken in decimal instead.
+    """
+    return float(Decimal(repr(value)) + Decimal(repr(offset)))
 
 
 @dataclass(frozen=True, slots=True)

@@ -136,8 +136,8 @@ class Reader:
         if name in {"+", "-", "*", "/"}:
             raise self.fail(
                 node,
-                f"arithmetic ({name} ...) is not supported here; only a comparison's "
-                "right side may add a margin, as in (> (length ?s) (+ (length ?t) 0.1))",
+                f"arithmetic ({name} ...) is not supported here; a comparison may add a "
+                "margin, as in (> (length ?s) (+ (length ?t) 0.1))",
             )
         func = Func(name, tuple(self.term(a, scope) for a in node.items[1:]))
         if self.checker is not None:
@@ -168,27 +168,48 @@ class Reader:
         return [Literal(self.atom(node, scope))]
 
     def comparison(self, node: SList, scope: dict[Var, str]) -> Comparison:
+        """A comparison of two sums, each at most one term and numbers: ``(> (length
+        ?s) (+ (length ?t) 0.1))``, or as another tool rewrites it, ``(< (+ 0.1
+        (length ?t)) (length ?s))``. It is kept as ``left OP right + offset``."""
         if len(node.items) != 3:
             raise self.fail(node, f"({node.head()} ...) takes two arguments")
         op = _COMPARISONS[node.head() or ""]
-        right, offset = self.shifted(node.items[2], scope)
-        return Comparison(op, self.fexp(node.items[1], scope), right, offset)
+        (left, a), (right, b) = (self.linear(n, scope) for n in node.items[1:])
+        if left is None and right is None:
+            raise self.fail(node, "a comparison of two numbers says nothing about a state")
+        if left is None:  # a OP right + b is right FLIPPED a - b
+            op, left, a, right, b = op.flipped(), right, b, None, a
+        assert left is not None
+        if right is None:  # left + a OP b: a threshold
+            return Comparison(op, left, Const(b - a), 0.0)
+        return Comparison(op, left, right, float(b - a))
 
-    def shifted(self, node: SExpr, scope: dict[Var, str]) -> tuple[Term, float]:
-        """A comparison's right side: an expression, or ``(+ expression number)``
-        or ``(- expression number)``, the one arithmetic a margin needs."""
+    def linear(self, node: SExpr, scope: dict[Var, str]) -> tuple[Term | None, int | float]:
+        """An expression as one term (None if there is none) plus a number: a number,
+        ``(- number)``, a function or object, or ``(+ x y)`` and ``(- x y)`` of
+        those, with at most one term that is not a number, and none subtracted."""
         if not (isinstance(node, SList) and node.head() in {"+", "-"}):
-            return self.fexp(node, scope), 0.0
-        if len(node.items) != 3:
-            raise self.fail(node, f"({node.head()} ...) takes an expression and a number")
-        margin = self.fexp(node.items[2], scope)
-        if not (isinstance(margin, Const) and margin.is_number):
-            raise self.fail(
-                node, f"({node.head()} ...) adds a number to an expression, not {margin}"
-            )
-        assert not isinstance(margin.value, str)
-        sign = 1.0 if node.head() == "+" else -1.0
-        return self.fexp(node.items[1], scope), sign * float(margin.value)
+            term = self.fexp(node, scope)
+            if isinstance(term, Const) and term.is_number:
+                assert not isinstance(term.value, str)
+                return None, term.value
+            return term, 0
+        head, args = node.head(), node.items[1:]
+        if head == "-" and len(args) == 1:
+            inner, value = self.linear(args[0], scope)
+            if inner is not None:
+                raise self.fail(node, "(- x) negates a number here, not an expression")
+            return None, -value
+        if len(args) != 2:
+            raise self.fail(node, f"({head} ...) takes two expressions")
+        (x, a), (y, b) = (self.linear(n, scope) for n in args)
+        if head == "-":
+            if y is not None:
+                raise self.fail(node, "(- x y) subtracts a number here, not an expression")
+            return x, a - b
+        if x is not None and y is not None:
+            raise self.fail(node, "(+ x y) adds a number here: one side must be a number")
+        return (x if x is not None else y), a + b
 
     def negation(
         self, node: SList, scope: dict[Var, str], quantified: list[Parameter]

@@ -40,6 +40,7 @@ SUPPORTED_REQUIREMENTS = frozenset(
         ":strips",
         ":typing",
         ":negative-preconditions",
+        ":disjunctive-preconditions",
         ":existential-preconditions",
         ":equality",
         ":numeric-fluents",

@@ -1,8 +1,12 @@
 """Write :class:`Domain` and :class:`Problem` as PDDL that any planner can read.
 
-The output declares exactly the requirements it uses, writes "for no value"
-literals as ``(not (exists ...))`` and comparisons as PDDL 2.1 numeric
-conditions. Reading it back with :mod:`toolwise.strips.pddl_read` gives the
+The output declares exactly the requirements it uses (by the PDDL 2.1
+grammar: ``(not (exists ...))`` is a negated goal description, so it needs
+``:disjunctive-preconditions``; ``(not (= ...))`` is a negative literal),
+writes "for no value" literals as ``(not (exists ...))`` and comparisons as
+PDDL 2.1 numeric conditions. Numbers are written as PDDL has them: decimals
+with no exponent (``0.00001``, never ``1e-05``), and a negative one as
+``(- 0.25)``. Reading it back with :mod:`toolwise.strips.pddl_read` gives the
 same models; the tests also read it with the ``pddl`` package.
 """
 
@@ -10,10 +14,10 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from decimal import Decimal
 
 from toolwise.core.errors import DomainError
 from toolwise.core.logic import Atom, Comparison, CompOp, Condition, Const, Func, Literal, Term, Var
-from toolwise.core.syntax import format_value
 from toolwise.strips.domain import Domain, Problem, Signature
 from toolwise.strips.model import OBJECT, ActionModel, Parameter
 
@@ -53,7 +57,7 @@ def problem_to_pddl(problem: Problem) -> str:
     lines.append("  (:init")
     lines.extend(f"    {_atom(a, {})}" for a in sorted(problem.init.atoms, key=str))
     for func, value in sorted(problem.init.values.items(), key=lambda kv: str(kv[0])):
-        lines.append(f"    (= {_term(func, {})} {format_value(value)})")
+        lines.append(f"    (= {_term(func, {})} {pddl_number(value)})")
     lines.append("  )")
     lines.append(f"  (:goal {_conjunction(problem.goal, {}, {})})")
     lines.append(")")
@@ -74,11 +78,13 @@ def requirements(domain: Domain) -> list[str]:
     conds = [c for a in domain.actions for c in a.precondition]
     if typed:
         reqs.append(":typing")
-    if any(isinstance(c, Literal) and not c.positive for c in conds):
+    comparisons = [c for c in conds if isinstance(c, Comparison)]
+    unequal = any(c.op is CompOp.NE and not _is_numeric(c) for c in comparisons)
+    if unequal or any(isinstance(c, Literal) and not c.positive for c in conds):
         reqs.append(":negative-preconditions")
     if any(a.quantified for a in domain.actions):
+        reqs.append(":disjunctive-preconditions")
         reqs.append(":existential-preconditions")
-    comparisons = [c for c in conds if isinstance(c, Comparison)]
     if any(not _is_numeric(c) for c in comparisons):
         reqs.append(":equality")
     if domain.functions or any(_is_numeric(c) for c in comparisons):
@@ -180,7 +186,7 @@ def _condition(
         left, right = _term(cond.left, names), _term(cond.right, names)
         if cond.offset:
             sign = "+" if cond.offset > 0 else "-"
-            right = f"({sign} {right} {format_value(abs(cond.offset))})"
+            right = f"({sign} {right} {pddl_number(abs(cond.offset))})"
         if cond.op is CompOp.NE:
             return f"(not (= {left} {right}))"
         return f"({cond.op.value} {left} {right})"
@@ -206,5 +212,21 @@ def _term(term: Term, names: dict[Var, str]) -> str:
         args = " ".join(_term(a, names) for a in term.args)
         return f"({term.name}{' ' + args if args else ''})"
     if term.is_number:
-        return format_value(term.value)
+        assert not isinstance(term.value, str)
+        return pddl_number(term.value)
     return _name(str(term.value))
+
+
+def pddl_number(value: float) -> str:
+    """``value`` as a PDDL number: a decimal with no exponent that reads back as
+    the same float, and ``(- x)`` when it is negative."""
+    if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
+        raise DomainError(f"{value!r} cannot be written as a PDDL number")
+    if isinstance(value, float) and value in (float("inf"), float("-inf")):
+        raise DomainError(f"{value!r} cannot be written as a PDDL number")
+    text = format(Decimal(repr(value)), "f") if isinstance(value, float) else str(value)
+    if "." in text:
+        text = text.rstrip("0").rstrip(".") or "0"
+    if text.startswith("-"):
+        return f"(- {text[1:]})"
+    return text
