@@ -104,7 +104,6 @@ def test_numeric_flags_must_be_finite_and_in_range(argv, flag, capsys, tmp_path,
         (["bench", "boundary", "tray"], ["tray", "sweep"]),
         (["bench", "plan", "ramp"], ["boundary"]),
         (["create", "nope", "--knowledge", "k.json"], ["nope"]),
-        (["learn", "tray", "--experiments", "designed", "--out", "o"], ["tray", "informative"]),
         (["render", ".", "--out", "x.png"], [".", ".toml"]),
     ],
 )
@@ -114,6 +113,21 @@ def test_a_problem_that_cannot_be_measured_or_made_for_is_named(
     monkeypatch.chdir(tmp_path)
     code, _, err = toolwise(*argv, capsys=capsys)
     assert refused(code, err, *names), err
+
+
+def test_designed_experiments_on_a_problem_that_makes_nothing_are_refused(
+    capsys, tmp_path, monkeypatch
+):
+    # Every problem shipped makes its tools; one added without MAKEABLE makes none.
+    from toolwise import problems
+
+    monkeypatch.setattr(problems, "makeable", lambda problem: {})
+    monkeypatch.chdir(tmp_path)
+    code, _, err = toolwise(
+        "learn", "tray", "--experiments", "designed", "--out", "o", capsys=capsys
+    )
+    assert refused(code, err, "tray", "informative"), err
+    assert not (tmp_path / "o").exists()
 
 
 @pytest.fixture

@@ -180,3 +180,75 @@ def test_an_end_of_what_can_be_made_that_told_nothing_is_not_made_again():
     d.tell(ident, None)
     _, then = d.next()
     assert then["tube1"].width - then["stick1"].width == pytest.approx(-0.01)  # a gallop instead
+
+
+TRAYS = {"tray": {"length": (0.2, 0.7, 0.04), "width": (0.18, 0.44, 0.1)}}
+
+
+def tray(length=0.55, width=0.33, upside_down=False):
+    return ObjectSpec(
+        "tray1", Kind.TRAY, -2.4, 0.0, length, width, 0.03, rim=0.02, upside_down=upside_down
+    )
+
+
+def tray_designer(symbols=None):
+    demonstrated = {"tray1": tray(), "item1": ObjectSpec("item1", Kind.BOX, 0, 1, 0.05, 0.05, 0.05)}
+    roles = {"tray1": "tray", "item1": "box"}
+    # The loads are offered as groups: they differ in their group's facts, not their length.
+    varied = {"tray": frozenset({"length", "width"}), "box": frozenset({"count"})}
+    return Designer("tray1", demonstrated, roles, TRAYS, {}, varied, symbols)
+
+
+def test_a_symbol_that_can_be_made_is_tried_once_at_each_other_value_first():
+    d = tray_designer({"tray": {"orientation": ("up", "down")}})
+    ident, chosen = d.next()
+    made = chosen["tray1"]
+    assert made.upside_down and (made.length, made.width) == (0.55, 0.33)
+    d.tell(ident, 0)
+    _, after = d.next()
+    assert not after["tray1"].upside_down  # then the numbers, the right way up
+
+
+def test_a_clause_that_drew_the_line_with_another_attribute_is_checked():
+    # The physics needs the tray 0.42 long; every trial but the check keeps the width,
+    # so a clause on the area fits them all as well as one on the length.
+    d = tray_designer()
+
+    def works(t):
+        return t.length >= 0.42 and t.width >= 0.2
+
+    while (made := d.next()) is not None:
+        ident, chosen = made
+        d.tell(ident, int(works(chosen["tray1"])))
+    length, width = d.quantities
+    assert length.bad < 0.42 <= length.good
+    by_area = lambda objects: objects["tray1"].length * objects["tray1"].width > 0.14  # noqa: E731
+    ident, chosen = d.check(by_area)
+    checked = chosen["tray1"]
+    # The length where the bisection failed, and the width as wide as can be made:
+    # the area says it would work, and the physics says it does not.
+    assert checked.length == round(length.bad, 4) and checked.width == 0.44
+    assert by_area(chosen) and not works(checked)
+    # A clause that bounds the length itself agrees with the bisection: nothing to check.
+    again = tray_designer()
+    while (made := again.next()) is not None:
+        again.tell(made[0], int(works(made[1]["tray1"])))
+    assert again.check(lambda objects: works(objects["tray1"])) is None
+
+
+def test_a_clause_is_checked_only_where_it_tests_what_was_not_made():
+    from toolwise.agent.agent import _tests_unmade
+    from toolwise.core.syntax import parse_clause
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+
+    def theory(text):
+        return Theory("useful", (LearnedClause(parse_clause(text), 3, 0, "e1"),))
+
+    made = {"length", "width", "rim"}
+    by_area = "useful(E) :- tray(E,T), box(E,B), area(T,At), area(B,Ab), At > Ab + 0.12"
+    by_length = "useful(E) :- tray(E,T), length(T,Lt), Lt > 0.44, rim(T,Rt), Rt > 0.004"
+    assert _tests_unmade(theory(by_area), "tray", made)
+    assert not _tests_unmade(theory(by_length), "tray", made)
+    # The loads' own area is theirs, not the tool's.
+    loads = "useful(E) :- tray(E,T), box(E,B), area(B,Ab), Ab < 0.02"
+    assert not _tests_unmade(theory(loads), "tray", made)

@@ -189,9 +189,11 @@ def test_learn_tray_loads_the_tray_itself_and_learns_which_trays_will_do(tray_le
     said = " ".join(carry["precondition"])
     # The loads must be on the tray first: the robot's own put_on does that.
     assert "on(Box,Tray)" in said and "on(Box5,Tray)" in said
-    # What it learned speaks of the rim (or the orientation) and of the tray against the loads.
+    # What it learned speaks of the rim (or the orientation) and of the tray's size: its
+    # length or its area against the loads' (the robot made each trial's tray).
     assert "rim(Tray)" in said or "orientation(Tray" in said
-    assert "total_area(Box,Box2,Box3,Box4,Box5)" in said or "largest_size(" in said
+    assert "length(Tray) >" in said or "total_area(Box,Box2,Box3,Box4,Box5)" in said
+    assert summary["strategy"] == "designed" and summary["n_made"] == summary["n_experiments"]
     assert summary["n_experiments"] <= 12
     (solved,) = summary["solved"]
     assert solved["answer"] == "solved"

@@ -182,7 +182,7 @@ def test_designed_experiments_run_what_is_proposed_until_nothing_is_left():
         lambda c: Outcome(truth[c.id]),
         config,
         known,
-        propose=lambda: proposed.pop(0) if proposed else None,
+        propose=lambda _: proposed.pop(0) if proposed else None,
     )
     assert [r.candidate.id for r in result.records] == [e.id for e in rest]
     assert result.settled and result.strategy == "designed"
@@ -193,7 +193,9 @@ def test_designed_experiments_stop_at_the_budget_and_need_a_designer():
     drawn = make_examples("stick-tube", 12, seed=7, prefix="d", balanced=True).examples
     endless = iter(Candidate(f"m{k}", drawn[k % 12].facts) for k in range(100))
     config = ExperimentConfig(strategy="designed", max_experiments=3)
-    result = experiment([], lambda c: Outcome(1), config, drawn[:1], propose=lambda: next(endless))
+    result = experiment(
+        [], lambda c: Outcome(1), config, drawn[:1], propose=lambda _: next(endless)
+    )
     assert len(result.records) == 3 and not result.settled
     with pytest.raises(InputError, match="designed"):
         experiment([], lambda c: Outcome(1), config, drawn[:1])

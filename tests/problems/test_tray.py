@@ -67,3 +67,18 @@ def test_an_experiment_scene_puts_the_given_objects_under_the_given_names():
 def test_evaluation_instances_are_graded_by_the_truth():
     assert solvable(evaluation_scene("tray", 3, True))
     assert not solvable(evaluation_scene("tray", 4, False))
+
+
+def test_a_made_tray_takes_the_lane_of_a_tray_at_hand():
+    from toolwise.problems.tray.scene import with_made
+
+    scene = make_scene(5)  # the rival finds no tray here it would use
+    like = min(scene.of_kind(Kind.TRAY), key=lambda t: t.name)
+    made = like.with_attributes("made_tool", length=0.5, width=0.33, rim=0.02)
+    placed = with_made(scene, made.with_symbols(orientation="up"))
+    trays = {t.name: t for t in placed.of_kind(Kind.TRAY)}
+    assert "made_tool" in trays and len(trays) == len(scene.of_kind(Kind.TRAY))
+    assert (trays["made_tool"].x, trays["made_tool"].y) == (like.x, like.y)
+    assert usable(trays["made_tool"], placed.of_kind(Kind.BOX))
+    with pytest.raises(InputError, match="no lane"):  # far too long for any lane's room
+        with_made(scene, like.with_attributes("made_tool", length=3.5))

@@ -111,6 +111,18 @@ def test_the_watch_place_must_be_free():
         SceneSpec("s", (box,), watch=RobotSpec("learner", 2.0, 2.0, 0.0))
 
 
+def test_a_trays_orientation_is_set_by_name_and_nothing_else_symbolic_but_colour():
+    tray = ObjectSpec("tray1", Kind.TRAY, 0.0, 0.0, 0.5, 0.3, 0.03, rim=0.02)
+    down = tray.with_symbols(orientation="down")
+    assert down.upside_down and down.symbols()["orientation"] == "down"
+    assert down.with_symbols(orientation="up") == tray
+    assert tray.with_symbols(colour="red").colour == "red"
+    with pytest.raises(SpecError, match="cannot set orientation"):
+        tray.with_symbols(orientation="sideways")
+    with pytest.raises(SpecError, match="cannot set orientation"):
+        ObjectSpec("stick1", Kind.STICK, 0, 0, 0.5, 0.03, 0.03).with_symbols(orientation="up")
+
+
 def test_attributes_are_set_by_name_a_ramps_slope_through_its_length():
     ramp = ObjectSpec("ramp1", Kind.RAMP, 0.0, 0.0, 0.6, 0.5, 0.15)
     made = ramp.with_attributes("made1", height=0.2, slope=math.radians(20.0))

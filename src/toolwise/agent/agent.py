@@ -30,13 +30,14 @@ from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.agent.trials import (
     Setting,
     Trials,
+    candidate,
     demonstrated_example,
     prior_examples,
     varied_attributes,
     worked_on,
 )
 from toolwise.core.errors import InputError
-from toolwise.core.logic import Const
+from toolwise.core.logic import Const, Literal
 from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import Example, ExampleSet
 from toolwise.generaliser.experiments import (
@@ -55,8 +56,14 @@ from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.motion.tools import ToolPrimitive, contacts
 from toolwise.observer.explain import Explanation, Step, explain
 from toolwise.observer.traces import Demonstration, parse_trace
-from toolwise.problems import apriori_domain, experiment_pool, experiment_scene, makeable
-from toolwise.world.objects import ObjectSpec
+from toolwise.problems import (
+    apriori_domain,
+    experiment_pool,
+    experiment_scene,
+    makeable,
+    makeable_symbols,
+)
+from toolwise.world.objects import ATTRIBUTE_UNITS, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
 Watch = Callable[[], tuple[dict[str, Any], SceneSpec]]
@@ -86,7 +93,7 @@ class LearnConfig:
     ilp: ILPConfig = ILPConfig()
 
 
-DESIGNED_BUDGET = 10  # at most; bisections stop sooner, once every quantity is settled
+DESIGNED_BUDGET = 12  # at most; bisections stop sooner, once every quantity is settled
 
 
 def default_budget(behaviours: int) -> int:
@@ -174,7 +181,8 @@ class Agent:
             if k + 1 < len(steps):  # every later trial redoes it: an example of it too
                 share = max(1, share // 3)
             if budget is None and strategy_for(setting, config.strategy) == "designed":
-                share = min(share, DESIGNED_BUDGET)
+                # One behaviour has the whole designed budget; several share theirs.
+                share = min(share, DESIGNED_BUDGET) if len(steps) > 1 else DESIGNED_BUDGET
             with _timed(timings, "experiment"):
                 part.trials = self.trials(setting, config)
                 part.campaign = self.experiment(part.trials, replace(config, max_experiments=share))
@@ -303,8 +311,22 @@ class Agent:
         if strategy == "designed":
             designer = designer_for(setting, trials)
 
-            def propose() -> Candidate | None:
-                made = designer.next()
+            varied = varied_attributes(trials.pool)
+
+            role = setting.roles[setting.tool]
+            made_attributes = set(makeable(setting.problem)[role])
+
+            def propose(theory: Theory | None) -> Candidate | None:
+                made = None
+                if theory is not None and _tests_unmade(theory, role, made_attributes):
+                    # The clause drew a line with an attribute the robot did not make (a
+                    # tray's area): where it and a settled bisection disagree, that first.
+                    made = designer.check(
+                        lambda objects: theory.covers(
+                            candidate(setting, "probe", objects, varied).example(1)
+                        )
+                    )
+                made = made or designer.next()
                 return None if made is None else trials.add(*made, made=setting.tool)
 
             run = _told(trials, designer)
@@ -404,7 +426,21 @@ def designer_for(setting: Setting, trials: Trials) -> Designer:
         makeable(setting.problem),
         at_hand,
         varied_attributes(trials.pool),
+        makeable_symbols(setting.problem),
     )
+
+
+def _tests_unmade(theory: Theory, role: str, made: set[str]) -> bool:
+    """Whether a clause of ``theory`` tests a number of the ``role`` object (the tool)
+    that is none of the ``made`` attributes: ``area(T,At)`` beside a tray's length."""
+    for learned in theory.clauses:
+        body = [c for c in learned.clause.body if isinstance(c, Literal)]
+        tools = {c.atom.args[1] for c in body if c.atom.predicate == role and len(c.atom.args) == 2}
+        for c in body:
+            name, args = c.atom.predicate, c.atom.args
+            if len(args) == 2 and args[0] in tools and name in ATTRIBUTE_UNITS and name not in made:
+                return True
+    return False
 
 
 def _told(trials: Trials, designer: Designer) -> Callable[[Candidate], Outcome]:

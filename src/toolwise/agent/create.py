@@ -7,11 +7,13 @@ attributes with something known in the scene is a bound on that attribute.
 The tool is made to meet every bound with room to spare: the room is the
 bracket at which the designed experiments stopped for that attribute
 (``MAKEABLE``'s tolerance), the uncertainty that is left about where the
-boundary lies. An attribute the precondition says nothing of is the same as
-on the first tool of that kind at hand. Nothing is made when the
-precondition tests the tool in a way that cannot be made (its colour, an
-attribute the problem does not make), when the bounds leave no room within
-what can be made, or when there is no tool of that kind at hand to copy.
+boundary lies. A test of a symbolic attribute the problem can make (a
+tray's ``orientation(Tray,up)``) sets it. An attribute the precondition says
+nothing of is the same as on the first tool of that kind at hand. Nothing is
+made when the precondition tests the tool in a way that cannot be made (its
+colour, an attribute the problem does not make), when the bounds leave no
+room within what can be made, or when there is no tool of that kind at hand
+to copy.
 """
 
 from __future__ import annotations
@@ -19,9 +21,9 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from toolwise.agent.design import Makeable
+from toolwise.agent.design import Makeable, MakeableSymbols
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal, Var, substitute
 from toolwise.core.state import AbstractState
@@ -39,9 +41,10 @@ class Made:
     action: str
     used_with: dict[str, str]  # the action's other parameters -> the objects they stand for
     bounds: dict[str, tuple[float, float]]  # attribute -> (least, greatest) it had to be in
+    symbols: dict[str, str] = field(default_factory=dict)  # symbolic attributes it had to have
 
     def to_json(self) -> dict[str, object]:
-        return {
+        out: dict[str, object] = {
             "name": self.spec.name,
             "kind": self.spec.kind.value,
             "attributes": {k: round(v, 4) for k, v in self.spec.attributes().items()},
@@ -52,6 +55,9 @@ class Made:
                 for k, (a, b) in self.bounds.items()
             },
         }
+        if self.symbols:
+            out["symbols"] = dict(self.symbols)
+        return out
 
 
 def design_tool(
@@ -62,6 +68,7 @@ def design_tool(
     state: AbstractState,
     at_hand: Mapping[str, ObjectSpec],
     makeable: Makeable,
+    symbols: MakeableSymbols | None = None,
 ) -> tuple[Made | None, str]:
     """The tool to make for ``problem``'s learned actions, or None, and why.
 
@@ -75,7 +82,7 @@ def design_tool(
     # (The planner then checks the made tool against every action, as any other.)
     learned.sort(key=lambda a: -len(_tool_tests(a, domain)))
     for action in learned:
-        made, why = _design_for(action, domain, objects, state, at_hand, makeable)
+        made, why = _design_for(action, domain, objects, state, at_hand, makeable, symbols or {})
         if made is not None:
             return made, ""
         reasons.append(f"{action.model.name}: {why}")
@@ -89,6 +96,7 @@ def _design_for(
     state: AbstractState,
     at_hand: Mapping[str, ObjectSpec],
     makeable: Makeable,
+    symbols: MakeableSymbols,
 ) -> tuple[Made | None, str]:
     model = action.model
     tool_var = Var(action.tool_parameter)
@@ -104,15 +112,15 @@ def _design_for(
         theta = {p.var: Const(o) for p, o in zip(others, combo, strict=True)}
         if len(set(combo)) < len(combo):
             continue  # a group's members are distinct objects
-        bounds, why = _bounds(tests, tool_var, theta, state, ranges)
+        bounds, chosen, why = _bounds(tests, tool_var, theta, state, ranges, symbols.get(kind, {}))
         if bounds is None:
             continue
-        spec = _made(kind, bounds, ranges, at_hand)
+        spec = _made(kind, bounds, chosen, at_hand)
         if spec is None:
             why = f"the bounds leave no room within what can be made, or no {kind} is at hand"
             continue
         used_with = {p.var.name: o for p, o in zip(others, combo, strict=True)}
-        return Made(spec, model.name, used_with, bounds), ""
+        return Made(spec, model.name, used_with, bounds, chosen), ""
     return None, why
 
 
@@ -138,32 +146,39 @@ def _bounds(
     theta: dict[Var, Const],
     state: AbstractState,
     ranges: Mapping[str, tuple[float, float, float]],
-) -> tuple[dict[str, tuple[float, float]] | None, str]:
-    """Each made attribute's (least, greatest) from the tests, given the other objects."""
+    symbols: Mapping[str, tuple[str, ...]],
+) -> tuple[dict[str, tuple[float, float]] | None, dict[str, str], str]:
+    """Each made attribute's (least, greatest) from the tests, given the other objects,
+    and the symbolic attributes the tests ask for."""
     bounds = {a: (low, high) for a, (low, high, _) in ranges.items()}
+    chosen: dict[str, str] = {}
     for test in tests:
         if isinstance(test, Literal):
-            return None, f"{test} is about the tool, and cannot be made"
+            symbol = _symbol_asked(test, tool, symbols)
+            if symbol is None:
+                return None, chosen, f"{test} is about the tool, and cannot be made"
+            chosen[symbol[0]] = symbol[1]
+            continue
         ground = substitute(test, theta)
         assert isinstance(ground, Comparison)
         side = _tool_attribute(ground.left, tool)
         other, op, offset = ground.right, ground.op, ground.offset
         if side is None:  # the tool on the right: turn it round
             side = _tool_attribute(ground.right, tool)
-            other, op, offset = ground.left, _flipped(ground.op), -ground.offset
+            other, op, offset = ground.left, ground.op.flipped(), -ground.offset
             if side is None:
-                return None, f"{test} cannot be made true by making the tool"
+                return None, chosen, f"{test} cannot be made true by making the tool"
             value = state.value(other) if isinstance(other, Func) else _number(other)
             if value is None:
-                return None, f"{test}: {other} is not known"
+                return None, chosen, f"{test}: {other} is not known"
             limit = value - offset  # tool OP' other - offset
         else:
             value = state.value(other) if isinstance(other, Func) else _number(other)
             if value is None:
-                return None, f"{test}: {other} is not known"
+                return None, chosen, f"{test}: {other} is not known"
             limit = value + offset
         if side not in bounds or not isinstance(limit, int | float):
-            return None, f"{test}: the problem does not make the {side} of a tool"
+            return None, chosen, f"{test}: the problem does not make the {side} of a tool"
         low, high = bounds[side]
         tolerance = ranges[side][2]
         if op in (CompOp.GT, CompOp.GE):
@@ -171,15 +186,29 @@ def _bounds(
         elif op in (CompOp.LT, CompOp.LE):
             high = min(high, limit - tolerance)
         else:
-            return None, f"{test} cannot be made true by making the tool"
+            return None, chosen, f"{test} cannot be made true by making the tool"
         bounds[side] = (low, high)
-    return bounds, ""
+    return bounds, chosen, ""
+
+
+def _symbol_asked(
+    test: Literal, tool: Var, symbols: Mapping[str, tuple[str, ...]]
+) -> tuple[str, str] | None:
+    """The symbolic attribute and value a test asks of the tool (``orientation(Tray,up)``),
+    if the problem can make it so."""
+    args = test.atom.args
+    if not test.positive or len(args) != 2 or args[0] != tool or not isinstance(args[1], Const):
+        return None
+    value = str(args[1].value)
+    if value not in symbols.get(test.atom.predicate, ()):
+        return None
+    return test.atom.predicate, value
 
 
 def _made(
     kind: str,
     bounds: Mapping[str, tuple[float, float]],
-    ranges: Mapping[str, tuple[float, float, float]],
+    symbols: Mapping[str, str],
     at_hand: Mapping[str, ObjectSpec],
 ) -> ObjectSpec | None:
     """The tool within ``bounds``: each bounded attribute at its nearest safe value."""
@@ -193,7 +222,7 @@ def _made(
         kept = getattr(template, attribute)
         # The range the tests allow, from what can be made: as near the template as it may be.
         values[attribute] = round(min(max(kept, low), high), 4)
-    return template.with_attributes(MADE_NAME, **values)
+    return template.with_attributes(MADE_NAME, **values).with_symbols(**symbols)
 
 
 def _tool_attribute(term: object, tool: Var) -> str | None:
@@ -207,12 +236,3 @@ def _number(term: object) -> float | None:
         value = float(term.value)
         return value if math.isfinite(value) else None
     return None
-
-
-def _flipped(op: CompOp) -> CompOp:
-    return {
-        CompOp.GT: CompOp.LT,
-        CompOp.GE: CompOp.LE,
-        CompOp.LT: CompOp.GT,
-        CompOp.LE: CompOp.GE,
-    }.get(op, op)

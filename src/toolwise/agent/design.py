@@ -43,7 +43,7 @@ setting and the problem.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from toolwise.core.errors import InputError
@@ -51,6 +51,8 @@ from toolwise.world.objects import ObjectSpec
 
 # role -> attribute -> (least, greatest, tolerance), in metres
 Makeable = Mapping[str, Mapping[str, tuple[float, float, float]]]
+# role -> symbolic attribute -> the values it can be made in
+MakeableSymbols = Mapping[str, Mapping[str, tuple[str, ...]]]
 
 
 @dataclass
@@ -150,6 +152,9 @@ class Designer:
         varied: the attributes each role's objects on offer differ in, by role
             (None: all). Only those are compared with: the rest are the same
             in every trial.
+        symbols: the symbolic attributes the problem can make, by role (a
+            tray's orientation). Each value other than the demonstration's is
+            tried once, first, with everything else as the demonstration had it.
     """
 
     def __init__(
@@ -160,6 +165,7 @@ class Designer:
         makeable: Makeable,
         at_hand: Mapping[str, Sequence[ObjectSpec]],
         varied: Mapping[str, frozenset[str]] | None = None,
+        symbols: MakeableSymbols | None = None,
     ) -> None:
         role = roles[tool]
         if role not in makeable:
@@ -172,6 +178,14 @@ class Designer:
         self.made = 0
         self.pending: dict[str, tuple[Quantity, float, bool]] = {}
         self.quantities: list[Quantity] = []
+        self.checked: list[tuple[str, bool]] = []  # (attribute, the bisections' verdict)
+        shown = demonstrated[tool].symbols()
+        self.symbol_trials = [
+            (attribute, value)
+            for attribute, values in (symbols or {}).get(role, {}).items()
+            for value in values
+            if value != shown.get(attribute)
+        ]
         made = _values(demonstrated[tool])
         for attribute, (least, greatest, tolerance) in makeable[role].items():
             other = next(
@@ -195,6 +209,12 @@ class Designer:
 
     def next(self) -> tuple[str, dict[str, ObjectSpec]] | None:
         """The next trial's objects (demonstration name -> object), or None when settled."""
+        if self.symbol_trials:
+            attribute, symbol = self.symbol_trials.pop(0)
+            self.made += 1
+            base = self.demonstrated[self.tool].with_attributes(f"made{self.made}")
+            made = base.with_symbols(**{attribute: symbol})
+            return f"m{self.made}", {self.tool: made, **self._others(0)}
         for quantity in self.quantities:
             offset = self._offset(quantity, self.demonstrated)
             if quantity.settled(offset):
@@ -210,8 +230,55 @@ class Designer:
             return ident, {self.tool: tool, **others}
         return None
 
+    def check(
+        self, predicts: Callable[[dict[str, ObjectSpec]], bool]
+    ) -> tuple[str, dict[str, ObjectSpec]] | None:
+        """A trial where the learned clause and a settled bisection disagree, or None.
+
+        Each bisection found, with everything else as the demonstration had
+        it, a value of its quantity that worked and one that failed. The
+        clause may have drawn the line with another attribute, one that moved
+        with the quantity in every trial (a tray's area, with its length). So
+        for each settled quantity two tools are considered, with every other
+        settled quantity at the end of what can be made on its working side
+        (the rest as demonstrated): one with the quantity at its failing
+        value, which the bisections say fails, and one at its working value,
+        which they say works. The first that the clause (``predicts``) says
+        the opposite of is tried. A clause that bounds the made quantities
+        themselves agrees with the bisections, and nothing is tried.
+        """
+        settled = [q for q in self.quantities if q.settled(self._offset(q, self.demonstrated))]
+        for quantity in (q for q in settled if q.bad is not None):
+            others = self._others(self.made + 1)
+            rest = [q for q in self.quantities if q is not quantity]
+            fields = {
+                q.attribute: (q.least if q.down is False else q.greatest)
+                if any(q is done for done in settled)
+                else self._within(q, q.start, others)
+                for q in rest
+            }
+            for value, works in ((quantity.bad, False), (quantity.good, True)):
+                key = (quantity.attribute, works)
+                if key in self.checked or value is None:
+                    continue
+                made = {**fields, quantity.attribute: self._within(quantity, value, others)}
+                tool = self.demonstrated[self.tool].with_attributes(f"made{self.made + 1}", **made)
+                if predicts({self.tool: tool, **others}) != works:
+                    self.checked.append(key)
+                    self.made += 1
+                    return f"m{self.made}", {self.tool: tool, **others}
+        return None
+
+    def _within(self, quantity: Quantity, value: float, others: Mapping[str, ObjectSpec]) -> float:
+        """The attribute's value that puts ``quantity`` at ``value`` with ``others``,
+        within what can be made."""
+        made = value + self._offset(quantity, others)
+        return round(min(max(made, quantity.least), quantity.greatest), 4)
+
     def tell(self, ident: str, label: int | None) -> None:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
+        if ident not in self.pending:
+            return  # a symbol's trial: its outcome is the learner's, not the bisection's
         quantity, value, far = self.pending.pop(ident)
         if label is None:
             # Said nothing: the next trial designs it again, but not at the end of what

@@ -55,7 +55,7 @@ from toolwise.executor.executor import Executor, ExecutorConfig
 from toolwise.executor.tasks import observed_state, scene_objects
 from toolwise.perception.abstract import abstract_state
 from toolwise.planning.base import Budget, Plan, get_planner
-from toolwise.problems import get_problem, make_scene, makeable, with_made
+from toolwise.problems import get_problem, make_scene, makeable, makeable_symbols, with_made
 from toolwise.strips.domain import Domain, Problem
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
@@ -271,7 +271,16 @@ def _made_and_placed(
     """The tool to make for ``scene`` as perceived (``state``), and the scene with it
     placed where the problem's tools lie; or None, why, and ``scene`` as it is."""
     at_hand = {o.name: o for o in scene.objects}
-    made, why = design_tool(knowledge, problem, domain, objects, state, at_hand, makeable(problem))
+    made, why = design_tool(
+        knowledge,
+        problem,
+        domain,
+        objects,
+        state,
+        at_hand,
+        makeable(problem),
+        makeable_symbols(problem),
+    )
     if made is None:
         return None, why, scene
     placed = with_made(problem, scene, made.spec, seed)

@@ -57,7 +57,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=flags.count(1, 1000),
         metavar="K",
         help="experiment budget, shared by the novel behaviours (default: 10 for one, 6 each "
-        "for more; designed experiments stop at 10 a behaviour, or sooner when settled)",
+        "for more; designed experiments take up to 12 for one behaviour, several share "
+        "the default, and stop sooner when settled)",
     )
     parser.add_argument(
         "--knowledge", metavar="FILE.json", help="go on from this knowledge base (incremental)"

@@ -155,13 +155,14 @@ def experiment(
     known: Sequence[Example] = (),
     target: str = "useful",
     on_record: Callable[[Record], None] | None = None,
-    propose: Callable[[], Candidate | None] | None = None,
+    propose: Callable[[Theory | None], Candidate | None] | None = None,
 ) -> Campaign:
     """Run experiments on candidates from ``pool`` until the hypotheses settle.
 
     ``known`` are examples the robot already has, such as the rival's own
     tool from the demonstration (a positive). With the ``designed``
-    strategy, ``propose`` gives each next candidate, or None when it is done.
+    strategy, ``propose`` gives each next candidate, or None when it is done;
+    it is told the theory learned so far (None before the first).
     """
     config = config or ExperimentConfig()
     rng = np.random.default_rng(config.seed)
@@ -173,7 +174,7 @@ def experiment(
         raise InputError("designed experiments need a way to design them (propose)")
     while len(campaign.records) < config.max_experiments and (left or designed):
         if propose is not None and designed:
-            chosen = propose()
+            chosen = propose(campaign.theory)
             if chosen is None:
                 campaign.settled = True
                 break

@@ -81,6 +81,17 @@ def makeable(problem: str) -> dict[str, dict[str, tuple[float, float, float]]]:
     return {role: dict(attrs) for role, attrs in getattr(module, "MAKEABLE", {}).items()}
 
 
+def makeable_symbols(problem: str) -> dict[str, dict[str, tuple[str, ...]]]:
+    """The symbolic attributes ``problem`` can make for designed experiments: role ->
+    attribute -> its values (a tray's orientation). Empty when it makes none."""
+    get_problem(problem)
+    module = importlib.import_module(PROBLEMS[problem] + ".scene")
+    return {
+        role: {a: tuple(v) for a, v in attrs.items()}
+        for role, attrs in getattr(module, "MAKEABLE_SYMBOLS", {}).items()
+    }
+
+
 def with_made(problem: str, scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
     """``scene`` with a tool the robot made (``made``) placed where the problem's tools lie."""
     place = _scene_module(problem, "with_made", "place a tool it made")

@@ -283,6 +283,23 @@ class ObjectSpec:
             out["orientation"] = "down" if self.upside_down else "up"
         return out
 
+    def with_symbols(self, **values: str) -> ObjectSpec:
+        """A copy with the given symbolic attributes (those of :meth:`symbols`): a
+        tray's ``orientation`` is ``up`` or ``down``."""
+        fields: dict[str, object] = {}
+        for name, value in values.items():
+            if name == "colour" and isinstance(value, str):
+                fields["colour"] = value
+            elif name == "orientation" and self.kind is Kind.TRAY and value in ("up", "down"):
+                fields["upside_down"] = value == "down"
+            else:
+                raise SpecError(
+                    f"object {self.name!r}: cannot set {name} to {value!r}",
+                    field=name,
+                    value=value,
+                )
+        return replace(self, **fields)  # type: ignore[arg-type]
+
 
 def _tray_parts(tray: ObjectSpec) -> tuple[Part, ...]:
     """The plate, the rim, and a handle at the +x end, low enough for the gripper."""

@@ -25,7 +25,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from toolwise.core.errors import InputError
+from toolwise.core.errors import InputError, SpecError
 from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import TRAY_HANDLE, WALL_THICKNESS, Kind, ObjectSpec
 from toolwise.world.placement import place_all
@@ -50,6 +50,11 @@ UPSIDE_DOWN = 0.25  # the chance a rimmed tray lies upside down
 SIDE_ROOM = 0.45  # m kept free of loads beside a tray: the robot comes in across its sides
 BACK_ROOM = 0.8  # m kept free of loads behind a tray's handle: the robot takes it from there
 LOAD_REGION = (-3.6, -0.5, -3.0, 3.0)  # m: x_min, x_max, y_min, y_max
+# What the robot can make for its experiments: (least, greatest, tolerance), m.
+MAKEABLE = {
+    "tray": {"length": (0.2, 0.7, 0.05), "width": (0.18, 0.44, 0.12), "rim": (0.0, 0.05, 0.012)}
+}
+MAKEABLE_SYMBOLS = {"tray": {"orientation": ("up", "down")}}
 ROBOT_START = (-0.9, 1.0, math.pi)
 
 
@@ -197,6 +202,28 @@ def _placed(
     keep_out = tuple(_keep_out(t) for t in real)
     scattered = place_all(rng, make, (wall, *keep_out), list(loads), LOAD_REGION).objects
     return make((wall, *real, *scattered[1 + len(keep_out) :]))
+
+
+def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
+    """``scene`` with ``made`` (a tray the robot made) in the lane of a tray at hand.
+
+    The made tray takes the place of one at hand (the first, by name, where
+    it fits with the room the robot needs beside it and behind its handle
+    free of loads), which is taken away: the robot makes a tray only where
+    none at hand will do.
+    """
+    del seed  # the lane is taken as it is: nothing is drawn
+    loads = [o for o in scene.objects if o.kind is Kind.BOX]
+    for old in sorted(scene.of_kind(Kind.TRAY), key=lambda t: t.name):
+        tray = replace(made, x=old.x, y=old.y, yaw=old.yaw)
+        rest = tuple(o for o in scene.objects if o.name != old.name)
+        room = _keep_out(tray)
+        try:
+            replace(scene, objects=(*(o for o in rest if o.kind is not Kind.BOX), room, *loads))
+            return replace(scene, objects=(*rest, tray))
+        except SpecError:
+            continue
+    raise InputError(f"no lane for {made.name!r} with room about it")
 
 
 def _keep_out(tray: ObjectSpec) -> ObjectSpec:
