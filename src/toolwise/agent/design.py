@@ -31,7 +31,13 @@ at a time, by bisection:
   length at its height: :meth:`~toolwise.world.objects.ObjectSpec.with_attributes`);
 * a quantity is **settled** when its bracket is narrower than the
   tolerance its attribute was given, or when the far end of what can be
-  made worked (it does not matter).
+  made worked (it does not matter);
+* a **symbolic attribute** the problem can make (a tray's orientation) is
+  tried once at each of its other values, first;
+* a **check** (:meth:`Designer.check`) is a trial where the clause learned
+  so far and a settled bisection disagree: the learner asks for one when
+  its clause tests an attribute that was not made (a tray's area moves with
+  its length, and can draw the same line on these trials).
 
 The other objects (the tube) are taken from those at hand in turn, one
 trial after another. Trials with tubes of different sizes tell a margin
@@ -239,27 +245,27 @@ class Designer:
         it, a value of its quantity that worked and one that failed. The
         clause may have drawn the line with another attribute, one that moved
         with the quantity in every trial (a tray's area, with its length). So
-        for each settled quantity two tools are considered, with every other
-        settled quantity at the end of what can be made on its working side
-        (the rest as demonstrated): one with the quantity at its failing
-        value, which the bisections say fails, and one at its working value,
-        which they say works. The first that the clause (``predicts``) says
+        for each settled quantity two tools are considered (the unsettled
+        quantities as demonstrated). One has the quantity at its failing value
+        and every other settled quantity at the end of what can be made on
+        its working side: the bisections say it fails. The other has every
+        settled quantity at the value nearest its boundary that worked: the
+        bisections say it works. The first that the clause (``predicts``) says
         the opposite of is tried. A clause that bounds the made quantities
         themselves agrees with the bisections, and nothing is tried.
         """
         settled = [q for q in self.quantities if q.settled(self._offset(q, self.demonstrated))]
-        for quantity in (q for q in settled if q.bad is not None):
+        for quantity in settled:
+            if quantity.bad is None:
+                continue
             others = self._others(self.made + 1)
             rest = [q for q in self.quantities if q is not quantity]
-            fields = {
-                q.attribute: (q.least if q.down is False else q.greatest)
-                if any(q is done for done in settled)
-                else self._within(q, q.start, others)
-                for q in rest
-            }
-            for value, works in ((quantity.bad, False), (quantity.good, True)):
+            far = self._set(rest, settled, others, near=False)
+            near = self._set(rest, settled, others, near=True)
+            checks = ((quantity.bad, far, False), (quantity.good, near, True))
+            for value, fields, works in checks:
                 key = (quantity.attribute, works)
-                if key in self.checked or value is None:
+                if key in self.checked:
                     continue
                 made = {**fields, quantity.attribute: self._within(quantity, value, others)}
                 tool = self.demonstrated[self.tool].with_attributes(f"made{self.made + 1}", **made)
@@ -268,6 +274,26 @@ class Designer:
                     self.made += 1
                     return f"m{self.made}", {self.tool: tool, **others}
         return None
+
+    def _set(
+        self,
+        rest: list[Quantity],
+        settled: list[Quantity],
+        others: Mapping[str, ObjectSpec],
+        near: bool,
+    ) -> dict[str, float]:
+        """The attributes of ``rest``: settled ones at the value nearest their boundary
+        that worked (``near``) or at the end of what can be made on their working
+        side; the others as demonstrated."""
+        out = {}
+        for q in rest:
+            if not any(q is done for done in settled):
+                out[q.attribute] = self._within(q, q.start, others)
+            elif near:
+                out[q.attribute] = self._within(q, q.good, others)
+            else:
+                out[q.attribute] = q.least if q.down is False else q.greatest
+        return out
 
     def _within(self, quantity: Quantity, value: float, others: Mapping[str, ObjectSpec]) -> float:
         """The attribute's value that puts ``quantity`` at ``value`` with ``others``,
@@ -278,7 +304,7 @@ class Designer:
     def tell(self, ident: str, label: int | None) -> None:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
         if ident not in self.pending:
-            return  # a symbol's trial: its outcome is the learner's, not the bisection's
+            return  # a symbol's or a check's trial: its outcome is the learner's alone
         quantity, value, far = self.pending.pop(ident)
         if label is None:
             # Said nothing: the next trial designs it again, but not at the end of what
