@@ -134,3 +134,17 @@ def test_attributes_are_set_by_name_a_ramps_slope_through_its_length():
         ObjectSpec("stick1", Kind.STICK, 0, 0, 0.5, 0.03, 0.03).with_attributes("s", slope=0.2)
     with pytest.raises(SpecError, match="slope must lie"):
         ramp.with_attributes("made3", slope=2.0)
+
+
+def test_a_made_tray_prints_as_toml_that_loads_as_the_same_tray(tmp_path):
+    from toolwise.commands.create import to_toml
+
+    tray = ObjectSpec(
+        "made_tool", Kind.TRAY, 2.0, 1.0, 0.49, 0.41, 0.05, mass=0.6, rim=0.022, upside_down=True
+    )
+    text = to_toml(tray)
+    assert "rim = 0.022" in text and "upside_down = true" in text
+    path = tmp_path / "made.toml"
+    path.write_text("[robot]\nx = 0.0\ny = 0.0\n" + text + "\n")
+    (loaded,) = load_scene(path).objects
+    assert loaded == tray

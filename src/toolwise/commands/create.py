@@ -17,6 +17,7 @@ import sys
 from toolwise.commands import flags
 
 FIELDS = ("name", "kind", "x", "y", "yaw", "length", "width", "height", "mass", "colour")
+SHAPE_FIELDS = ("rim", "upside_down")  # written when set
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -55,13 +56,16 @@ def run(args: argparse.Namespace) -> int:
 
 
 def to_toml(spec: object) -> str:
-    """An object as a scene spec's ``[[objects]]`` table."""
+    """An object as a scene spec's ``[[objects]]`` table (a tray's rim and orientation
+    too, where they are not the defaults)."""
     lines = ["[[objects]]"]
-    for name in FIELDS:
+    for name in FIELDS + tuple(n for n in SHAPE_FIELDS if getattr(spec, n)):
         value = getattr(spec, name)
         if hasattr(value, "value"):  # an enum: the kind
             value = value.value
-        if isinstance(value, str):
+        if isinstance(value, bool):
+            lines.append(f"{name} = {'true' if value else 'false'}")
+        elif isinstance(value, str):
             lines.append(f'{name} = "{value}"')
         else:
             lines.append(f"{name} = {round(float(value), 4)}")
