@@ -317,16 +317,15 @@ class Agent:
             made_attributes = set(makeable(setting.problem)[role])
 
             def propose(theory: Theory | None) -> Candidate | None:
-                made = None
-                if theory is not None and _tests_unmade(theory, role, made_attributes):
-                    # The clause drew a line with an attribute the robot did not make (a
-                    # tray's area): where it and a settled bisection disagree, that first.
+                made = designer.next()
+                if made is None and theory and _tests_unmade(theory, role, made_attributes):
+                    # Settled, but the clause drew a line with an attribute the robot did not
+                    # make (a tray's area): a trial where it and a bisection disagree.
                     made = designer.check(
                         lambda objects: theory.covers(
                             candidate(setting, "probe", objects, varied).example(1)
                         )
                     )
-                made = made or designer.next()
                 return None if made is None else trials.add(*made, made=setting.tool)
 
             run = _told(trials, designer)

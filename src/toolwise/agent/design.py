@@ -92,6 +92,10 @@ class Quantity:
     def settled(self, offset: float) -> bool:
         if self.bad is None and self.end_worked:
             return True
+        if self.other is None and self.bad is None and not self.far_said_nothing:
+            # Alone, an end of what can be made is tried before it is taken to fail,
+            # however near it lies (a demonstrated rim of 1 cm, a rimless tray).
+            return False
         end = self.far_end(offset)
         bad = end if self.bad is None else self.bad  # when the far end is near, it does not matter
         return abs(self.good - bad) <= self.tolerance * (1 + 1e-6)

@@ -50,10 +50,9 @@ UPSIDE_DOWN = 0.25  # the chance a rimmed tray lies upside down
 SIDE_ROOM = 0.45  # m kept free of loads beside a tray: the robot comes in across its sides
 BACK_ROOM = 0.8  # m kept free of loads behind a tray's handle: the robot takes it from there
 LOAD_REGION = (-3.6, -0.5, -3.0, 3.0)  # m: x_min, x_max, y_min, y_max
-# What the robot can make for its experiments: (least, greatest, tolerance), m. The rim's
-# tolerance is under the rival's least rim (1 cm), so that a rimless tray is always tried.
+# What the robot can make for its experiments: (least, greatest, tolerance), m.
 MAKEABLE = {
-    "tray": {"length": (0.2, 0.7, 0.05), "width": (0.18, 0.44, 0.12), "rim": (0.0, 0.05, 0.008)}
+    "tray": {"length": (0.2, 0.7, 0.05), "width": (0.18, 0.44, 0.12), "rim": (0.0, 0.05, 0.02)}
 }
 MAKEABLE_SYMBOLS = {"tray": {"orientation": ("up", "down")}}
 ROBOT_START = (-0.9, 1.0, math.pi)
