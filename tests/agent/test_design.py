@@ -252,3 +252,23 @@ def test_a_clause_is_checked_only_where_it_tests_what_was_not_made():
     # The loads' own area is theirs, not the tool's.
     loads = "useful(E) :- tray(E,T), box(E,B), area(B,Ab), Ab < 0.02"
     assert not _tests_unmade(theory(loads), "tray", made)
+
+
+def test_alone_an_end_near_the_demonstration_is_tried_before_it_is_taken_to_fail():
+    # The rival's tray had a rim of 1 cm; the rim's tolerance is 2 cm. Without trying
+    # a rimless tray, nothing would say that a rim matters at all.
+    demo = ObjectSpec("tray1", Kind.TRAY, -2.4, 0.0, 0.55, 0.33, 0.03, rim=0.01)
+    loads = ObjectSpec("item1", Kind.BOX, 0, 1, 0.05, 0.05, 0.05)
+    d = Designer(
+        "tray1",
+        {"tray1": demo, "item1": loads},
+        {"tray1": "tray", "item1": "box"},
+        {"tray": {"rim": (0.0, 0.05, 0.02)}},
+        {},
+        {"tray": frozenset({"rim"}), "box": frozenset({"count"})},
+    )
+    rims = []
+    while (made := d.next()) is not None:
+        rims.append(made[1]["tray1"].rim)
+        d.tell(made[0], int(made[1]["tray1"].rim >= 0.004))
+    assert 0.0 in rims and len(rims) <= 3
