@@ -189,6 +189,7 @@ class Designer:
         self.pending: dict[str, tuple[Quantity, float, bool]] = {}
         self.quantities: list[Quantity] = []
         self.checked: list[tuple[str, bool]] = []  # (attribute, the bisections' verdict)
+        self.check_tools: list[dict[str, float]] = []  # the made attributes of each check
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
             (attribute, value)
@@ -272,9 +273,12 @@ class Designer:
                 if key in self.checked:
                     continue
                 made = {**fields, quantity.attribute: self._within(quantity, value, others)}
+                if made in self.check_tools:  # every quantity at its working value, again
+                    continue
                 tool = self.demonstrated[self.tool].with_attributes(f"made{self.made + 1}", **made)
                 if predicts({self.tool: tool, **others}) != works:
                     self.checked.append(key)
+                    self.check_tools.append(made)
                     self.made += 1
                     return f"m{self.made}", {self.tool: tool, **others}
         return None
