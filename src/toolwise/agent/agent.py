@@ -312,7 +312,6 @@ class Agent:
             designer = designer_for(setting, trials)
 
             varied = varied_attributes(trials.pool)
-
             role = setting.roles[setting.tool]
             made_attributes = set(makeable(setting.problem)[role])
 
