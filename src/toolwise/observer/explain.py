@@ -261,11 +261,7 @@ class _Scanner:
                 steps.append(self._action_step(terminated[0], prev, i))
                 applicable, prev = self._applicable(i), i
                 continue
-            unexplained = frozenset(
-                lit
-                for lit in _diff(before, state) & pre_lits
-                if lit[1].predicate not in INTERACTION
-            )
+            unexplained = _changes(before, state, pre_lits)
             # Figure 5's "activates preconditions": each unexplained literal makes
             # some action's precondition literal true (the intersection above); the
             # action itself may still wait on other literals (pickup(reward) waits
@@ -281,11 +277,7 @@ class _Scanner:
                     self.deletable,
                 )
                 end = self._gather(prev, i, applicable, pre_lits, hold)
-                unexplained = frozenset(
-                    lit
-                    for lit in _diff(before, self.obs[end].state) & pre_lits
-                    if lit[1].predicate not in INTERACTION
-                )
+                unexplained = _changes(before, self.obs[end].state, pre_lits)
                 if unexplained:  # a burst that undid itself (a flicker) is no behaviour
                     novel_count += 1
                     steps.append(self._novel_step(novel_count, unexplained, prev, i, end, hold))
@@ -313,24 +305,14 @@ class _Scanner:
         """
         tool, _ = self._tool(prev, first, hold)
         end = first
-        about = self._about(
-            {
-                lit
-                for lit in _diff(self.obs[prev].state, self.obs[first].state) & pre_lits
-                if lit[1].predicate not in INTERACTION
-            }
-        )
+        about = self._about(_changes(self.obs[prev].state, self.obs[first].state, pre_lits))
         # Actions the behaviour's changes so far have made applicable may finish too.
         waiting = applicable + self._applicable(first)
         bursting = tool is None
         for j in range(first + 1, len(self.obs)):
             state = self.obs[j].state
             ends = any(_terminates(a, state, self.obs[end].state) for a in waiting)
-            changed = {
-                lit
-                for lit in _diff(self.obs[end].state, state) & pre_lits
-                if lit[1].predicate not in INTERACTION
-            }
+            changed = _changes(self.obs[end].state, state, pre_lits)
             if not bursting and tool is not None and not interacts(state, tool, hold):
                 # Letting go of the tool is one of the behaviour's changes, unless an
                 # action of the robot's own does it (drop the stick); what follows
@@ -460,6 +442,15 @@ def _terminates(action: GroundAction, state: AbstractState, before: AbstractStat
 
 def _effects(action: GroundAction) -> frozenset[tuple[bool, Atom]]:
     return frozenset({(True, a) for a in action.add} | {(False, a) for a in action.delete})
+
+
+def _changes(
+    before: AbstractState, after: AbstractState, pre_lits: frozenset[tuple[bool, Atom]]
+) -> frozenset[tuple[bool, Atom]]:
+    """What changed that some action (or the goal) needs, contact and proximity apart."""
+    return frozenset(
+        lit for lit in _diff(before, after) & pre_lits if lit[1].predicate not in INTERACTION
+    )
 
 
 def _diff(before: AbstractState, after: AbstractState) -> frozenset[tuple[bool, Atom]]:
