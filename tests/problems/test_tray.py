@@ -1,6 +1,7 @@
 """The tray problem's instances, experiment pool, experiment scenes and truth."""
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -82,3 +83,16 @@ def test_a_made_tray_takes_the_lane_of_a_tray_at_hand():
     assert usable(trays["made_tool"], placed.of_kind(Kind.BOX))
     with pytest.raises(InputError, match="no lane"):  # far too long for any lane's room
         with_made(scene, like.with_attributes("made_tool", length=3.5))
+
+
+def test_each_load_is_laid_out_at_its_own_size_as_put_on_lays_it_out():
+    # Natural instance 33: a tray 0.23 m wide, loads of 4.7 to 6.9 cm. Laid out at the
+    # largest size it has one row of three places; the robot loaded all five on it.
+    from toolwise.problems import natural_instance
+
+    instance = natural_instance("tray", 33)
+    tray = instance.object("tray3")
+    loads = instance.of_kind(Kind.BOX)
+    assert 0.22 < tray.width < 0.235 and usable(tray, loads)
+    big = [replace(o, length=0.069, width=0.069) for o in loads]
+    assert not usable(tray, big)  # five as large as the largest do not fit

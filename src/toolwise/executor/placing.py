@@ -115,16 +115,22 @@ def free_places(ctx: Context, obj: str, surface: str) -> list[Pose]:
         (relative(frame, pose_of(state, o)), _size(ctx.scene.object(o)))
         for o in sorted(carried(ctx.scene, state, surface))
     ]
-    reach = _reach(size)
+    taken = [(at.dx, at.dy, other) for at, other in there]
     return [
         compose(frame, Displacement(x, y, heading))
         for x, y, heading in layout(ctx.scene.object(surface), size)
-        if all(
-            abs(at.dx - x) >= reach + other / 2 + GAP_M
-            or abs(at.dy - y) >= (size + other) / 2 + GAP_M / 2
-            for at, other in there
-        )
+        if is_free(x, y, size, taken)
     ]
+
+
+def is_free(x: float, y: float, size: float, taken: list[tuple[float, float, float]]) -> bool:
+    """Whether a place at (x, y) on a surface, for an object of ``size``, is clear of the
+    objects already there (``taken``: x, y and size of each, in the surface's frame)."""
+    reach = _reach(size)
+    return all(
+        abs(tx - x) >= reach + other / 2 + GAP_M or abs(ty - y) >= (size + other) / 2 + GAP_M / 2
+        for tx, ty, other in taken
+    )
 
 
 def layout(spec: ObjectSpec, size: float) -> list[tuple[float, float, float]]:

@@ -13,8 +13,13 @@ the doorway without losing one:
 * it has a place for every load: the places ``put_on`` lays out along the
   tray's long sides are spaced so that the open fingers clear the next load
   (:func:`toolwise.executor.placing.layout`), which is a limit of the body,
-  not of the area. Five loads need three places a row, about 0.43 m of tray
-  for loads 7 cm across.
+  not of the area. Each load in turn (by name, as the robot loads them)
+  takes the first place laid out for its own size that is clear of those
+  already on (:func:`toolwise.executor.placing.is_free`), as ``put_on``
+  does. Five loads 7 cm across need three places a row, about 0.43 m of
+  tray; smaller ones fit two rows on a tray 0.23 m wide. (Until December
+  2026 every load was laid out at the largest one's size, which turned
+  down narrow trays the robot loaded with all five.)
 
 The doorway (0.8 m at the least) takes any tray the generator draws.
 Issue "Precise concepts" turns such sweeps into ``toolwise bench boundary``.
@@ -25,7 +30,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from toolwise.executor.placing import layout
+from toolwise.executor.placing import is_free, layout
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -36,9 +41,14 @@ def usable(tray: ObjectSpec, loads: Sequence[ObjectSpec]) -> bool:
     """Upright, rimmed, and with a place for every load."""
     if tray.upside_down or tray.rim < MIN_RIM_M:
         return False
-    size = max((max(o.length, o.width) for o in loads), default=0.0)
-    places = {(round(x, 6), round(y, 6)) for x, y, _ in layout(tray, size)}
-    return len(places) >= len(loads)
+    taken: list[tuple[float, float, float]] = []
+    for load in sorted(loads, key=lambda o: o.name):
+        size = max(load.length, load.width)
+        free = [(x, y) for x, y, _ in layout(tray, size) if is_free(x, y, size, taken)]
+        if not free:
+            return False
+        taken.append((*free[0], size))
+    return True
 
 
 def solvable(scene: SceneSpec) -> bool:
