@@ -19,6 +19,7 @@ next is tried when the robot cannot get to one.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.behaviours import Context, Outcome
@@ -118,19 +119,25 @@ def free_places(ctx: Context, obj: str, surface: str) -> list[Pose]:
     taken = [(at.dx, at.dy, other) for at, other in there]
     return [
         compose(frame, Displacement(x, y, heading))
-        for x, y, heading in layout(ctx.scene.object(surface), size)
-        if is_free(x, y, size, taken)
+        for x, y, heading in free_layout(ctx.scene.object(surface), size, taken)
     ]
 
 
-def is_free(x: float, y: float, size: float, taken: list[tuple[float, float, float]]) -> bool:
-    """Whether a place at (x, y) on a surface, for an object of ``size``, is clear of the
-    objects already there (``taken``: x, y and size of each, in the surface's frame)."""
+def free_layout(
+    spec: ObjectSpec, size: float, taken: Sequence[tuple[float, float, float]]
+) -> list[tuple[float, float, float]]:
+    """The places of :func:`layout` for an object of ``size`` that are clear of the
+    objects already on ``spec`` (``taken``: x, y and size of each, in its frame)."""
     reach = _reach(size)
-    return all(
-        abs(tx - x) >= reach + other / 2 + GAP_M or abs(ty - y) >= (size + other) / 2 + GAP_M / 2
-        for tx, ty, other in taken
-    )
+    return [
+        (x, y, heading)
+        for x, y, heading in layout(spec, size)
+        if all(
+            abs(tx - x) >= reach + other / 2 + GAP_M
+            or abs(ty - y) >= (size + other) / 2 + GAP_M / 2
+            for tx, ty, other in taken
+        )
+    ]
 
 
 def layout(spec: ObjectSpec, size: float) -> list[tuple[float, float, float]]:

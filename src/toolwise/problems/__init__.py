@@ -76,19 +76,15 @@ def experiment_scene(problem: str, objects: Mapping[str, ObjectSpec], seed: int 
 def makeable(problem: str) -> dict[str, dict[str, tuple[float, float, float]]]:
     """What ``problem`` can make for designed experiments: role -> attribute ->
     (least, greatest, tolerance) in metres. Empty when it makes nothing."""
-    get_problem(problem)
-    module = importlib.import_module(PROBLEMS[problem] + ".scene")
-    return {role: dict(attrs) for role, attrs in getattr(module, "MAKEABLE", {}).items()}
+    return {role: dict(attrs) for role, attrs in _scene_constant(problem, "MAKEABLE").items()}
 
 
 def makeable_symbols(problem: str) -> dict[str, dict[str, tuple[str, ...]]]:
     """The symbolic attributes ``problem`` can make for designed experiments: role ->
     attribute -> its values (a tray's orientation). Empty when it makes none."""
-    get_problem(problem)
-    module = importlib.import_module(PROBLEMS[problem] + ".scene")
     return {
         role: {a: tuple(v) for a, v in attrs.items()}
-        for role, attrs in getattr(module, "MAKEABLE_SYMBOLS", {}).items()
+        for role, attrs in _scene_constant(problem, "MAKEABLE_SYMBOLS").items()
     }
 
 
@@ -146,6 +142,13 @@ def evaluation_scene(problem: str, seed: int, solvable: bool) -> SceneSpec:
     return drawn_instance(
         lambda s: make_scene(problem, s), lambda scene: truth.grade(scene) == wanted, seed
     )
+
+
+def _scene_constant(problem: str, name: str) -> dict[str, Any]:
+    """A table ``problem``'s ``scene.py`` may declare (``MAKEABLE``), or an empty one."""
+    get_problem(problem)
+    module = importlib.import_module(PROBLEMS[problem] + ".scene")
+    return dict(getattr(module, name, {}))
 
 
 def _scene_module(problem: str, function: str, what: str = "set up experiments") -> Any:

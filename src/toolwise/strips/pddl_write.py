@@ -17,7 +17,18 @@ from collections.abc import Iterable
 from decimal import Decimal
 
 from toolwise.core.errors import DomainError
-from toolwise.core.logic import Atom, Comparison, CompOp, Condition, Const, Func, Literal, Term, Var
+from toolwise.core.logic import (
+    Atom,
+    Comparison,
+    CompOp,
+    Condition,
+    Const,
+    Func,
+    Literal,
+    Term,
+    Var,
+    finite_number,
+)
 from toolwise.strips.domain import Domain, Problem, Signature
 from toolwise.strips.model import OBJECT, ActionModel, Parameter
 
@@ -220,9 +231,7 @@ def _term(term: Term, names: dict[Var, str]) -> str:
 def pddl_number(value: float) -> str:
     """``value`` as a PDDL number: a decimal with no exponent that reads back as
     the same float, and ``(- x)`` when it is negative."""
-    if isinstance(value, bool) or not isinstance(value, int | float) or value != value:
-        raise DomainError(f"{value!r} cannot be written as a PDDL number")
-    if isinstance(value, float) and value in (float("inf"), float("-inf")):
+    if not finite_number(value):
         raise DomainError(f"{value!r} cannot be written as a PDDL number")
     text = format(Decimal(repr(value)), "f") if isinstance(value, float) else str(value)
     if "." in text:

@@ -15,7 +15,7 @@ the doorway without losing one:
   (:func:`toolwise.executor.placing.layout`), which is a limit of the body,
   not of the area. Each load in turn (by name, as the robot loads them)
   takes the first place laid out for its own size that is clear of those
-  already on (:func:`toolwise.executor.placing.is_free`), as ``put_on``
+  already on (:func:`toolwise.executor.placing.free_layout`), as ``put_on``
   does. Five loads 7 cm across need three places a row, about 0.43 m of
   tray; smaller ones fit two rows on a tray 0.23 m wide. (Until December
   2026 every load was laid out at the largest one's size, which turned
@@ -30,7 +30,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from toolwise.executor.placing import is_free, layout
+from toolwise.executor.placing import free_layout
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
@@ -44,10 +44,10 @@ def usable(tray: ObjectSpec, loads: Sequence[ObjectSpec]) -> bool:
     taken: list[tuple[float, float, float]] = []
     for load in sorted(loads, key=lambda o: o.name):
         size = max(load.length, load.width)
-        free = [(x, y) for x, y, _ in layout(tray, size) if is_free(x, y, size, taken)]
+        free = free_layout(tray, size, taken)
         if not free:
             return False
-        taken.append((*free[0], size))
+        taken.append((free[0][0], free[0][1], size))
     return True
 
 
