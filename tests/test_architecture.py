@@ -59,6 +59,21 @@ FORBIDDEN = {
         "problems",
         "planning",
     },
+    # An environment gives a learner the robot's body and nothing of toolwise's
+    # own learning, nor its hand-written behaviours.
+    "envs": {
+        "executor",
+        "manipulation",
+        "observer",
+        "generaliser",
+        "agent",
+        "planning",
+        "mujoco",
+        "viz",
+        "commands",
+        "bench",
+        "cli",
+    },
     "perception": {
         "executor",
         "motion",
@@ -155,6 +170,16 @@ def test_nothing_on_the_learning_path_imports_a_rival_or_the_ground_truth():
                 if package != "agent":
                     # Only the agent sets up scenes of the problems, as the world it acts in.
                     assert not module.startswith("toolwise.problems"), where
+
+
+def test_an_environment_gives_no_answers():
+    # A learner in an environment sees the scene and the reward, not how to earn it.
+    for path in (PACKAGE / "envs").rglob("*.py"):
+        for module in imports_of(path):
+            parts = module.split(".")
+            where = f"{path.relative_to(PACKAGE)} imports {module}"
+            assert "rival" not in parts and "truth" not in parts, where
+            assert not module.startswith(ANSWERS), where
 
 
 # The boxes that must work for any problem: a branch on a problem's name or an
