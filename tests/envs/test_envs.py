@@ -143,3 +143,21 @@ def test_it_renders_the_scene():
     assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
     assert frame.std() > 10, "a picture, not a blank"
     env.close()
+
+
+@needs_gl
+def test_the_readme_example_saves_a_video(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import imageio.v3 as iio
+
+    example = Path(__file__).resolve().parents[2] / "examples" / "random_policy.py"
+    out = tmp_path / "random.mp4"
+    result = subprocess.run(
+        [sys.executable, str(example), str(out), "5"], capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stderr
+    assert "goal ['holding(robot,reward)']" in result.stdout
+    assert iio.imread(out).shape == (6, 360, 480, 3)
