@@ -294,3 +294,25 @@ def test_evaluate_grades_natural_instances_by_the_measured_truth(learned):
     assert summary["solvable"] + summary["unsolvable"] + summary["ambiguous"] == 3
     assert {r["grade"] for r in summary["runs"]} <= {"solvable", "unsolvable", "ambiguous"}
     assert summary["created_solved_rate"] is None
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(
+    __import__("importlib.util").util.find_spec("ray") is None, reason="Ray is not installed"
+)
+def test_evaluate_on_ray_matches_the_process_pool_instance_for_instance(learned):
+    out, _ = learned
+    knowledge = str(out / "knowledge.json")
+    runs = {}
+    for backend in ("process", "ray"):
+        done = toolwise(
+            "evaluate", "stick-tube", "--knowledge", knowledge, "--episodes", "3",
+            "--seed", "5", "--backend", backend, "--json",
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        runs[backend] = [
+            {k: v for k, v in row.items() if k != "wall_time_s"}
+            for row in json.loads(done.stdout)["runs"]
+        ]
+    assert [r["episode_seed"] for r in runs["ray"]] == [5, 6, 7]
+    assert runs["ray"] == runs["process"]

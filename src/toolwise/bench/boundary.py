@@ -27,10 +27,10 @@ for the stick and tube): on how many points it agrees with the physics.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
+from toolwise.bench.backends import run_jobs
 from toolwise.problems import truth_of
 
 RUNS = 3
@@ -155,6 +155,8 @@ def run_benchmark(
     progress: Callable[[str], None] = lambda _: None,
     runs: int | None = None,
     workers: int = 2,
+    backend: str = "process",
+    address: str | None = None,
 ) -> dict[str, Any]:
     """Sweep every axis of ``problem``'s truth module (``runs`` a point: by default its
     ``SWEEP_RUNS``); the fits, the runs and the peer."""
@@ -173,11 +175,16 @@ def run_benchmark(
         for run in range(runs)
     ]
     jobs = [(setting, *point, FIRST_SEED + k) for k, point in enumerate(grid)]
-    rows = []
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        for row in pool.map(run_point, *zip(*jobs, strict=True)):
-            progress(f"boundary: {row['axis']} {row['value']:+.3f} run {row['run'] + 1}")
-            rows.append(row)
+    rows = run_jobs(
+        run_point,
+        jobs,
+        workers=workers,
+        backend=backend,
+        address=address,
+        done=lambda row: progress(
+            f"boundary: {row['axis']} {row['value']:+.3f} run {row['run'] + 1}"
+        ),
+    )
     axes = {}
     for axis, values in truth.SWEEPS.items():
         mine = [r for r in rows if r["axis"] == axis]

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import statistics
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
+
+from toolwise.bench.backends import run_jobs
 
 PROBLEM = "stick-tube"
 STRATEGIES = ("designed", "informative", "random")
@@ -64,7 +65,11 @@ def learned_row(seed: int, strategy: str, curve: list[float], clause: list[str])
 
 
 def run_benchmark(
-    progress: Callable[[str], None] = lambda _: None, seeds: int = 4, workers: int = 2
+    progress: Callable[[str], None] = lambda _: None,
+    seeds: int = 4,
+    workers: int = 2,
+    backend: str = "process",
+    address: str | None = None,
 ) -> dict[str, Any]:
     from toolwise.problems.demonstration import demonstrate
 
@@ -76,11 +81,14 @@ def run_benchmark(
             shown.append(seed)
         seed += 1
     jobs = [(seed, strategy) for seed in shown for strategy in STRATEGIES]
-    kept: list[dict[str, Any]] = []
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        for row in pool.map(learn_one, *zip(*jobs, strict=True)):
-            progress(f"designed: seed {row['seed']}, {row['strategy']}")
-            kept.append(row)
+    kept: list[dict[str, Any]] = run_jobs(
+        learn_one,
+        jobs,
+        workers=workers,
+        backend=backend,
+        address=address,
+        done=lambda row: progress(f"designed: seed {row['seed']}, {row['strategy']}"),
+    )
     summary: dict[str, dict[str, Any]] = {}
     for strategy in STRATEGIES:
         mine = [r for r in kept if r["strategy"] == strategy]

@@ -25,9 +25,10 @@ from __future__ import annotations
 import math
 import tempfile
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
+
+from toolwise.bench.backends import run_jobs
 
 TARGET_SUCCESS = 0.9
 RUNS = 30
@@ -145,6 +146,8 @@ def run_benchmark(
     runs: int = RUNS,
     faults: tuple[str, ...] = FAULTS,
     workers: int = 2,
+    backend: str = "process",
+    address: str | None = None,
     knowledge: Path | None = None,
 ) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as folder:
@@ -152,11 +155,14 @@ def run_benchmark(
             progress(f"faults: learning {PROBLEM} from the rival (instance {LEARN_SEED})")
             knowledge = learn_knowledge(Path(folder))
         jobs = [(str(knowledge), fault, seed) for fault in faults for seed in range(runs)]
-        rows = []
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for row in pool.map(run_one, *zip(*jobs, strict=True)):
-                progress(f"faults: {row['fault']} {row['seed'] + 1}/{runs}")
-                rows.append(row)
+        rows = run_jobs(
+            run_one,
+            jobs,
+            workers=workers,
+            backend=backend,
+            address=address,
+            done=lambda row: progress(f"faults: {row['fault']} {row['seed'] + 1}/{runs}"),
+        )
     summary: list[dict[str, Any]] = []
     for fault in faults:
         mine = [r for r in rows if r["fault"] == fault]

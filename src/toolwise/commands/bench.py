@@ -26,6 +26,9 @@ BENCHMARKS = (
     "boundary",
     "designed",
 )
+# The benchmarks made of independent runs, which --backend may spread (the
+# others time things, and stay on this machine).
+SWEEPS = ("faults", "boundary", "designed")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -44,12 +47,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="K",
         help="whole-process runs per peer and task (default: %(default)s)",
     )
+    flags.add_backend(parser, what="a sweep's runs (faults, boundary, designed)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
 def run(args: argparse.Namespace) -> int:
     if args.problem != "stick-tube" and args.name != "boundary":
         raise InputError(f"only `bench boundary` takes a problem (got {args.problem!r})")
+    if args.name not in (*SWEEPS, "all") and (args.backend != "process" or args.address):
+        raise InputError(f"`bench {args.name}` times its work here: --backend is for the sweeps")
     names = BENCHMARKS if args.name == "all" else (args.name,)
     reports: dict[str, Any] = {}
     for name in names:
@@ -81,7 +87,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         if not size:
             raise InputError(f"the {args.problem} problem has no boundary sweep yet")
         report = _with_progress(
-            lambda say: module.run_benchmark(args.problem, progress=say),
+            lambda say: module.run_benchmark(args.problem, progress=say, **_spread(args)),
             args.quiet,
             total=1 + size,
         )
@@ -99,10 +105,18 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "faults": 1 + 6 * 30,
         "designed": 4 + 12,
     }.get(name, 3)
-    report = _with_progress(lambda say: module.run_benchmark(progress=say), args.quiet, total=total)
+    spread = _spread(args) if name in SWEEPS else {}
+    report = _with_progress(
+        lambda say: module.run_benchmark(progress=say, **spread), args.quiet, total=total
+    )
     if not args.json:
         print(module.render_table(report))
     return report
+
+
+def _spread(args: argparse.Namespace) -> dict[str, Any]:
+    """The keywords that send a sweep's runs to ``--backend``."""
+    return {"backend": args.backend, "address": args.address, "workers": args.workers}
 
 
 def _with_progress(work: Any, quiet: bool, total: int) -> dict[str, Any]:

@@ -12,7 +12,7 @@ measured by ``toolwise bench boundary``), which the robot never sees:
   band, so neither answer is graded. Its outcomes are reported apart.
 
 Episodes run in parallel processes (``--workers``), each loading the
-knowledge file.
+knowledge file, or as Ray tasks (``--backend ray``, :mod:`toolwise.bench.backends`).
 """
 
 from __future__ import annotations
@@ -34,9 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--episodes", type=flags.count(1, 100_000), default=50, metavar="N")
     parser.add_argument("--seed", type=flags.seed, default=0, help="the first held-out instance")
-    parser.add_argument(
-        "--workers", type=flags.count(1, 64), default=2, metavar="K", help="processes"
-    )
+    flags.add_backend(parser, what="the episodes")
     parser.add_argument(
         "--create",
         action="store_true",
@@ -47,8 +45,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.core.errors import InputError
     from toolwise.problems import grade, natural_instance
@@ -65,15 +61,17 @@ def run(args: argparse.Namespace) -> int:
     jobs = [
         (args.knowledge, args.problem, args.seed + k, args.create) for k in range(args.episodes)
     ]
-    rows: list[dict[str, Any]] = []
-    progress = None if (args.quiet or args.json) else _bar(len(jobs))
-    with ProcessPoolExecutor(max_workers=args.workers) as pool:
-        futures = [pool.submit(episode, *job) for job in jobs]
-        for future in as_completed(futures):
-            rows.append(future.result())
-            if progress is not None:
-                progress()
-    rows.sort(key=lambda r: r["episode_seed"])
+    from toolwise.bench.backends import run_jobs
+
+    progress = (lambda _: None) if (args.quiet or args.json) else _bar(len(jobs))
+    rows: list[dict[str, Any]] = run_jobs(
+        episode,
+        jobs,
+        workers=args.workers,
+        backend=args.backend,
+        address=args.address,
+        done=progress,
+    )
     solvable = [r for r in rows if r["grade"] == "solvable"]
     unsolvable = [r for r in rows if r["grade"] == "unsolvable"]
     ambiguous = [r for r in rows if r["grade"] == "ambiguous"]
@@ -171,7 +169,7 @@ def _bar(total: int):  # type: ignore[no-untyped-def]
     progress.start()
     done = [0]
 
-    def step() -> None:
+    def step(_: object) -> None:
         done[0] += 1
         progress.advance(task)
         if done[0] >= total:

@@ -101,3 +101,37 @@ def naming(what: str) -> Iterator[None]:
         if what in exc.message or exc.message.startswith(what.split(" ")[0]):
             raise
         raise InputError(f"{what}: {exc.message}", **exc.info) from None
+
+
+def backend(text: str) -> str:
+    """A backend of :mod:`toolwise.bench.backends` that can run here (Ray only if installed)."""
+    from toolwise.bench.backends import check_backend
+
+    try:
+        return check_backend(text)
+    except InputError as exc:
+        raise argparse.ArgumentTypeError(exc.message) from None
+
+
+def add_backend(parser: argparse.ArgumentParser, what: str) -> None:
+    """The flags that say where ``what`` runs: ``--workers``, ``--backend``, ``--address``."""
+    parser.add_argument(
+        "--workers",
+        type=count(1, 64),
+        default=2,
+        metavar="K",
+        help="processes, or the CPUs of a local Ray (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--backend",
+        type=backend,
+        default="process",
+        metavar="NAME",
+        help=f"where {what} run: process (default) or ray (pip install 'toolwise[ray]')",
+    )
+    parser.add_argument(
+        "--address",
+        metavar="ADDR",
+        help="with --backend ray, the cluster to join (auto, or ray://HEAD:10001); "
+        "without it a local Ray is started",
+    )
