@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.bench.backends import run_jobs
+from toolwise.bench.runs import learn_from_rival
 
 TARGET_SUCCESS = 0.9
 RUNS = 30
@@ -121,26 +122,6 @@ def run_one(knowledge: str, fault: str, seed: int) -> dict[str, Any]:
     }
 
 
-def learn_knowledge(folder: Path) -> Path:
-    """Learn the stick and tube from the rival on instance ``LEARN_SEED``; the knowledge file."""
-    from toolwise.agent.agent import Agent, LearnConfig
-    from toolwise.core.errors import ToolwiseError
-    from toolwise.problems import make_scene
-    from toolwise.problems.demonstration import demonstrate
-
-    def watch() -> tuple[dict[str, Any], Any]:
-        shown = demonstrate(PROBLEM, LEARN_SEED)
-        if not shown.outcome.success:
-            raise ToolwiseError(f"the rival could not demonstrate: {shown.outcome.reason}")
-        return shown.trace, make_scene(PROBLEM, LEARN_SEED)
-
-    agent = Agent(None)
-    agent.learn(PROBLEM, watch, LearnConfig(seed=LEARN_SEED))
-    path = folder / "knowledge.json"
-    agent.knowledge.save(path)
-    return path
-
-
 def run_benchmark(
     progress: Callable[[str], None] = lambda _: None,
     runs: int = RUNS,
@@ -153,7 +134,7 @@ def run_benchmark(
     with tempfile.TemporaryDirectory() as folder:
         if knowledge is None:
             progress(f"faults: learning {PROBLEM} from the rival (instance {LEARN_SEED})")
-            knowledge = learn_knowledge(Path(folder))
+            knowledge, _ = learn_from_rival(PROBLEM, LEARN_SEED, Path(folder))
         jobs = [(str(knowledge), fault, seed) for fault in faults for seed in range(runs)]
         rows = run_jobs(
             run_one,

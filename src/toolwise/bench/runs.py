@@ -13,6 +13,7 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 
@@ -40,6 +41,27 @@ def watch_rival(
         if shown.outcome.success and novel is None:
             novel = explain(parse_trace(shown.trace), apriori_domain(problem)).novel[0]
     return rows, novel
+
+
+def learn_from_rival(problem: str, seed: int, folder: Path) -> tuple[Path, Any]:
+    """Learn ``problem`` from the rival's demonstration on instance ``seed``, as
+    ``toolwise learn`` does; the knowledge file written in ``folder``, and the lesson."""
+    from toolwise.agent.agent import Agent, LearnConfig
+    from toolwise.core.errors import ToolwiseError
+    from toolwise.problems import make_scene
+    from toolwise.problems.demonstration import demonstrate
+
+    def watch() -> tuple[dict[str, Any], Any]:
+        shown = demonstrate(problem, seed)
+        if not shown.outcome.success:
+            raise ToolwiseError(f"the rival could not demonstrate: {shown.outcome.reason}")
+        return shown.trace, make_scene(problem, seed)
+
+    agent = Agent(None)
+    lesson = agent.learn(problem, watch, LearnConfig(seed=seed))
+    path = folder / "knowledge.json"
+    agent.knowledge.save(path)
+    return path, lesson
 
 
 def attempt_row(

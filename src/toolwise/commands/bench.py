@@ -26,13 +26,15 @@ BENCHMARKS = (
     "boundary",
     "designed",
 )
+# Benchmarks that need an optional extra, which `bench all` leaves out.
+OPTIONAL = ("rl",)
 # The benchmarks made of independent runs, which --backend may spread (the
 # others time things, and stay on this machine).
 SWEEPS = ("faults", "boundary", "designed")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("name", choices=[*BENCHMARKS, "all"], help="which benchmark")
+    parser.add_argument("name", choices=[*BENCHMARKS, *OPTIONAL, "all"], help="which benchmark")
     parser.add_argument(
         "problem",
         nargs="?",
@@ -48,6 +50,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="whole-process runs per peer and task (default: %(default)s)",
     )
     flags.add_backend(parser, what="a sweep's runs (faults, boundary, designed)")
+    parser.add_argument(
+        "--steps",
+        type=flags.count(1, 100_000_000),
+        default=None,
+        metavar="N",
+        help="PPO's training budget in environment steps, for `bench rl` (default: 100000)",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -56,6 +65,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"only `bench boundary` takes a problem (got {args.problem!r})")
     if args.name not in (*SWEEPS, "all") and (args.backend != "process" or args.address):
         raise InputError(f"`bench {args.name}` times its work here: --backend is for the sweeps")
+    if args.steps is not None and args.name != "rl":
+        raise InputError("--steps is PPO's training budget: use it with `bench rl`")
     names = BENCHMARKS if args.name == "all" else (args.name,)
     reports: dict[str, Any] = {}
     for name in names:
@@ -75,6 +86,19 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         )
         if not args.json:
             print(plan.render_table(report))
+        return report
+    if name == "rl":
+        from toolwise.bench import rl
+
+        rl.check_installed()  # before any work
+        steps = args.steps or rl.STEPS
+        report = _with_progress(
+            lambda say: rl.run_benchmark(say, steps=steps, workers=args.workers),
+            args.quiet,
+            total=3 + rl.INSTANCES,
+        )
+        if not args.json:
+            print(rl.render_table(report))
         return report
     if name not in BENCHMARKS:
         raise InputError(f"unknown benchmark {name!r}")

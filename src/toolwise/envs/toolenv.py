@@ -98,6 +98,7 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
         self._closed = False
         self._renderer: Any = None
         self.last_state: PrimitiveState | None = None  # what the last observation was read from
+        self.simulated_s = 0.0  # simulated seconds of every step so far, for experience counts
 
     # -- Gymnasium ---------------------------------------------------------
 
@@ -140,6 +141,7 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
         if not self.action_space.contains(action):
             raise InputError(f"action {action!r} is not in the action space {self.action_space}")
         info = self._info()
+        before = sim.time
         try:
             if self.continuous:
                 self._act_continuous(sim, np.asarray(action, dtype=float))
@@ -148,6 +150,8 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
         except SimulationError as exc:
             info["error"] = str(exc)
             return self._observation(), 0.0, False, True, info
+        finally:
+            self.simulated_s += sim.time - before
         done = self._goal_holds(sim)
         return self._observation(), float(done), done, False, info
 
