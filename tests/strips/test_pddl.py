@@ -258,3 +258,54 @@ def test_the_requirements_are_those_the_pddl_grammar_asks():
     assert ":disjunctive-preconditions" in needs and ":existential-preconditions" in needs
     assert ":negative-preconditions" in needs and ":equality" in needs
     assert read_domain(domain_to_pddl(domain)) == domain
+
+
+TRAVEL_PROBLEM = """(define (problem hop) (:domain travel)
+  (:objects plane - aircraft ann bob - person here there - city)
+  (:init (located plane here) (located ann here) (located bob there))
+  (:goal (and (located ann there))))"""
+
+
+def test_either_types_read_and_plan():
+    from toolwise.planning.base import Budget, get_planner
+    from toolwise.strips.domain import members_of
+
+    domain = load_domain(DATA / "pddl" / "travel_either.pddl")
+    located = domain.predicate("located")
+    assert members_of(located.arg_types[0]) == ("aircraft", "person")
+    assert located.arg_types[0] == "(either aircraft person)"  # one spelling, sorted
+    problem = read_problem(TRAVEL_PROBLEM, domain)
+    typed = problem.objects_of_type()
+    assert typed["(either aircraft person)"] == ["ann", "bob", "plane"]
+    assert "here" not in typed["(either aircraft person)"]
+    for back_end in ("pop", "gbfs"):
+        plan = get_planner(back_end).solve(problem, Budget(time_s=30))
+        assert [s.split("(")[0] for s in plan.text()] == ["board", "fly", "debark"]
+
+
+def test_a_union_is_refused_where_a_name_has_one_type():
+    text = (DATA / "pddl" / "travel_either.pddl").read_text()
+    domain = read_domain(text)
+    with pytest.raises(ParseError, match=r"\(either \.\.\.\) types an argument"):
+        read_problem(
+            TRAVEL_PROBLEM.replace("ann bob - person", "ann - (either person city)"), domain
+        )
+    with pytest.raises(ParseError, match=r":4: .*types an argument, not a name in :types"):
+        read_domain(text.replace("city - object", "city - (either object)"))
+    with pytest.raises(DomainError, match="unknown type plane"):
+        read_domain(text.replace("(either person aircraft)", "(either person plane)", 1))
+
+
+@pytest.mark.parametrize("problem", ["stick-tube", "ramp", "tray"])
+def test_the_pddl_package_reads_every_problems_domain(problem):
+    pytest.importorskip("pddl")
+    from pddl.parser.domain import DomainParser
+
+    from toolwise.problems import apriori_domain
+
+    domain = apriori_domain(problem)
+    text = domain_to_pddl(domain)
+    assert " - object" not in text, "the pddl package refuses - object"
+    theirs = DomainParser()(text)
+    assert {a.name for a in theirs.actions} == {a.name for a in domain.actions}
+    assert read_domain(text) == domain

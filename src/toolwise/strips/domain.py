@@ -2,8 +2,11 @@
 
 A :class:`Domain` declares types (a tree rooted at ``object``), constants,
 predicates with typed arguments, numeric attribute functions, and action
-models. A :class:`Problem` names its objects, gives the initial abstract
-state (atoms and attribute values) and the goal.
+models. An argument or a parameter may also have a union type, PDDL's
+``(either a b)``, kept as that text with its members sorted
+(:func:`union_type`): an object is of it when it is of one of its members.
+A :class:`Problem` names its objects, gives the initial abstract state
+(atoms and attribute values) and the goal.
 
 Both check themselves on construction, through :class:`Checker`, which the
 PDDL reader also calls item by item so that its errors can name a line.
@@ -27,6 +30,21 @@ from toolwise.core.logic import (
 )
 from toolwise.core.state import AbstractState
 from toolwise.strips.model import OBJECT, ActionModel
+
+_EITHER = "(either "
+
+
+def union_type(members: Iterable[str]) -> str:
+    """The union of ``members``, as PDDL writes it; one member is just that type."""
+    unique = sorted(set(members))
+    return unique[0] if len(unique) == 1 else f"{_EITHER}{' '.join(unique)})"
+
+
+def members_of(typ: str) -> tuple[str, ...]:
+    """The types a union type joins, or the type itself."""
+    if typ.startswith(_EITHER) and typ.endswith(")"):
+        return tuple(typ[len(_EITHER) : -1].split())
+    return (typ,)
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,7 +90,24 @@ class Domain:
         return dict(self.types)
 
     def is_subtype(self, sub: str, sup: str) -> bool:
-        """Return whether ``sub`` is ``sup`` or lies below it in the type tree."""
+        """Return whether ``sub`` is ``sup`` or lies below it in the type tree; a union
+        is below ``sup`` when all its members are, and above ``sub`` when one is."""
+        subs, sups = members_of(sub), members_of(sup)
+        if len(subs) > 1 or len(sups) > 1:
+            return all(any(self._below(s, u) for u in sups) for s in subs)
+        return self._below(sub, sup)
+
+    def used_types(self) -> set[str]:
+        """Every type declared or written anywhere in the domain, unions included."""
+        out = {OBJECT, *(c for c, _ in self.types), *(p for _, p in self.types)}
+        out.update(t for _, t in self.constants)
+        for sig in self.predicates + self.functions:
+            out.update(sig.arg_types)
+        for action in self.actions:
+            out.update(p.type for p in action.parameters + action.quantified)
+        return out
+
+    def _below(self, sub: str, sup: str) -> bool:
         parents = self.parent_of()
         seen = set()
         while True:
@@ -149,7 +184,7 @@ class Problem:
 
     def objects_of_type(self) -> dict[str, list[str]]:
         """Return, for every type, the objects of that type or below, sorted."""
-        types = {OBJECT, *(c for c, _ in self.domain.types), *(p for _, p in self.domain.types)}
+        types = self.domain.used_types()
         typed = self.object_types()
         return {
             t: sorted(o for o, ot in typed.items() if self.domain.is_subtype(ot, t)) for t in types
@@ -189,7 +224,7 @@ class Checker:
             if not self.domain.is_subtype(parent, OBJECT) or self._cyclic(child):
                 raise DomainError(f"type {child} has a cyclic parent chain")
         for name, typ in self.domain.constants:
-            self.check_type_name(typ, f"constant {name}")
+            self.check_single_type(typ, f"constant {name}")
         for sig in self.domain.predicates + self.domain.functions:
             for typ in sig.arg_types:
                 self.check_type_name(typ, f"{sig.name}")
@@ -206,13 +241,20 @@ class Checker:
         return False
 
     def check_type_name(self, typ: str, where: str) -> None:
-        if typ not in self._types:
-            raise DomainError(f"unknown type {typ} in {where}")
+        for member in members_of(typ):
+            if member not in self._types:
+                raise DomainError(f"unknown type {member} in {where}")
+
+    def check_single_type(self, typ: str, where: str) -> None:
+        """An object or a constant is of one declared type, not of a union."""
+        if len(members_of(typ)) > 1:
+            raise DomainError(f"{where} has one type, not {typ}")
+        self.check_type_name(typ, where)
 
     def check_objects(self, objects: Iterable[tuple[str, str]]) -> None:
         seen: set[str] = set()
         for name, typ in objects:
-            self.check_type_name(typ, f"object {name}")
+            self.check_single_type(typ, f"object {name}")
             if name in seen:
                 raise DomainError(f"object {name} is declared twice")
             seen.add(name)
@@ -274,12 +316,17 @@ class Checker:
                 if self.scope and arg not in self.scope:
                     raise DomainError(f"variable {arg} is not declared in {where}: {shown}")
                 have = self.scope.get(arg, OBJECT)
-            if have is not None and not (
-                self.domain.is_subtype(have, want) or self.domain.is_subtype(want, have)
-            ):
+            if have is not None and not self._overlap(have, want):
                 raise DomainError(
                     f"{arg} has type {have} but {sig.name} wants {want} in {where}: {shown}"
                 )
+
+    def _overlap(self, have: str, want: str) -> bool:
+        """Whether an object of type ``have`` could be of type ``want``."""
+        below = self.domain.is_subtype
+        return any(
+            below(h, w) or below(w, h) for h in members_of(have) for w in members_of(want)
+        )
 
     def _check_object(self, name: str, where: str) -> str | None:
         if name in self.objects:

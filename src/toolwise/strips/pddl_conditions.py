@@ -20,7 +20,7 @@ from toolwise.core.logic import (
     Term,
     Var,
 )
-from toolwise.strips.domain import Checker
+from toolwise.strips.domain import Checker, union_type
 from toolwise.strips.model import OBJECT, Parameter
 from toolwise.strips.sexpr import SExpr, SList, Symbol
 
@@ -41,6 +41,8 @@ class Reader:
     def __init__(self, source: str) -> None:
         self.source = source
         self.checker: Checker | None = None
+        # The types directly under object, once the domain's types are read.
+        self.top_types: set[str] = set()
 
     def fail(self, node: SExpr | None, message: str) -> ParseError:
         return ParseError(message, source=self.source, line=node.line if node else None)
@@ -84,11 +86,10 @@ class Reader:
                 if i + 1 >= len(items):
                     raise self.fail(node, f"'-' without a type in {what}")
                 typ = items[i + 1]
-                if isinstance(typ, SList):
-                    raise self.fail(typ, f"(either ...) types are not supported in {what}")
+                name = self.either(typ, what) if isinstance(typ, SList) else typ.text
                 if not pending:
-                    raise self.fail(node, f"'- {typ.text}' with nothing before it in {what}")
-                out.extend((p.text, typ.text, p) for p in pending)
+                    raise self.fail(node, f"'- {name}' with nothing before it in {what}")
+                out.extend((p.text, name, p) for p in pending)
                 pending = []
                 i += 2
                 continue
@@ -98,6 +99,17 @@ class Reader:
             i += 1
         out.extend((p.text, OBJECT, p) for p in pending)
         return out
+
+    def either(self, node: SList, what: str) -> str:
+        """Read ``(either a b ...)``, a union of declared types (:func:`union_type`)."""
+        if node.head() != "either" or len(node.items) < 2:
+            raise self.fail(node, f"expected a type or (either TYPE ...) in {what}")
+        if what in (":types", ":objects", ":constants"):
+            raise self.fail(node, f"(either ...) types an argument, not a name in {what}")
+        members = {self.symbol(t, f"a type in {what}") for t in node.items[1:]}
+        if self.top_types and members == self.top_types:
+            return OBJECT  # how the writer says "any type" where it cannot leave it out
+        return union_type(members)
 
     def term(self, node: SExpr, scope: dict[Var, str]) -> Var | Const:
         text = self.symbol(node, "a term")

@@ -89,6 +89,7 @@ class _DomainReader(Reader):
                 types = [
                     (c, p) for c, p, _ in self.typed_list(sec.items[1:], ":types") if c != OBJECT
                 ]
+                self.top_types = {c for c, p in types if p == OBJECT}
             elif key == ":constants":
                 constants = [(c, t) for c, t, _ in self.typed_list(sec.items[1:], ":constants")]
             elif key == ":predicates":
@@ -233,6 +234,7 @@ class _ProblemReader(Reader):
     def __init__(self, source: str, domain: Domain) -> None:
         super().__init__(source)
         self.domain = domain
+        self.top_types = {c for c, p in domain.types if p == OBJECT}
 
     def read(self, top: SList) -> Problem:
         name, sections = self.sections(top, "problem")

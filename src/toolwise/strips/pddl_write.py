@@ -6,8 +6,12 @@ grammar: ``(not (exists ...))`` is a negated goal description, so it needs
 writes "for no value" literals as ``(not (exists ...))`` and comparisons as
 PDDL 2.1 numeric conditions. Numbers are written as PDDL has them: decimals
 with no exponent (``0.00001``, never ``1e-05``), and a negative one as
-``(- 0.25)``. Reading it back with :mod:`toolwise.strips.pddl_read` gives the
-same models; the tests also read it with the ``pddl`` package.
+``(- 0.25)``. An argument of any type that comes before a typed one is
+written ``(either T ...)`` of the types directly under ``object``, not
+``- object``, which some readers (the ``pddl`` package) refuse; the reader
+takes that union back as ``object``. Reading it back with
+:mod:`toolwise.strips.pddl_read` gives the same models; the tests also read
+it with the ``pddl`` package.
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ _PDDL_NAME = re.compile(r"[a-z][a-z0-9_\-]*\Z")
 def domain_to_pddl(domain: Domain) -> str:
     """Return ``domain`` as PDDL text."""
     lines = [f"(define (domain {_name(domain.name)})"]
+    anything = anything_type(domain)
     lines.append(f"  (:requirements {' '.join(requirements(domain))})")
     if domain.types:
         lines.append(f"  (:types {_typed((c, p) for c, p in domain.types)})")
@@ -45,14 +50,14 @@ def domain_to_pddl(domain: Domain) -> str:
         lines.append(f"  (:constants {_typed(domain.constants)})")
     if domain.predicates:
         lines.append("  (:predicates")
-        lines.extend(f"    {_signature(s)}" for s in domain.predicates)
+        lines.extend(f"    {_signature(s, anything)}" for s in domain.predicates)
         lines.append("  )")
     if domain.functions:
         lines.append("  (:functions")
-        lines.extend(f"    {_signature(s)} - number" for s in domain.functions)
+        lines.extend(f"    {_signature(s, anything)} - number" for s in domain.functions)
         lines.append("  )")
     for action in domain.actions:
-        lines.append(_action(action))
+        lines.append(_action(action, anything))
     lines.append(")")
     return "\n".join(lines) + "\n"
 
@@ -132,22 +137,31 @@ def _typed(items: Iterable[tuple[str, str]]) -> str:
     return " ".join(parts)
 
 
-def _typed_sequence(items: list[tuple[str, str]]) -> str:
+def anything_type(domain: Domain) -> str:
+    """How ``object`` is written where it cannot be left out: the union of the
+    types directly under it (see the module docstring)."""
+    top = sorted(c for c, p in domain.types if p == OBJECT)
+    return f"(either {' '.join(top)})" if top else OBJECT
+
+
+def _typed_sequence(items: list[tuple[str, str]], anything: str) -> str:
     """Write a typed list whose order matters (parameters, arguments).
 
     Each name gets its own ``- type``, except a trailing run of ``object``
-    names, which can stay bare without changing any other name's type.
+    names, which can stay bare without changing any other name's type; an
+    ``object`` name before a typed one is of type ``anything``.
     """
     bare_from = len(items)
     while bare_from > 0 and items[bare_from - 1][1] == OBJECT:
         bare_from -= 1
     return " ".join(
-        name if i >= bare_from else f"{name} - {typ}" for i, (name, typ) in enumerate(items)
+        name if i >= bare_from else f"{name} - {anything if typ == OBJECT else typ}"
+        for i, (name, typ) in enumerate(items)
     )
 
 
-def _signature(sig: Signature) -> str:
-    args = _typed_sequence([(f"?x{i}", t) for i, t in enumerate(sig.arg_types)])
+def _signature(sig: Signature, anything: str) -> str:
+    args = _typed_sequence([(f"?x{i}", t) for i, t in enumerate(sig.arg_types)], anything)
     return f"({sig.name}{' ' + args if args else ''})"
 
 
@@ -161,10 +175,10 @@ def _var_names(params: Iterable[Parameter]) -> dict[Var, str]:
     return names
 
 
-def _action(action: ActionModel) -> str:
+def _action(action: ActionModel, anything: str = OBJECT) -> str:
     names = _var_names(action.parameters + action.quantified)
     types = {p.var: p.type for p in action.quantified}
-    params = _typed_sequence([(names[p.var], p.type) for p in action.parameters])
+    params = _typed_sequence([(names[p.var], p.type) for p in action.parameters], anything)
     effects = [_atom(a, names) for a in action.add]
     effects += [f"(not {_atom(a, names)})" for a in action.delete]
     effect = effects[0] if len(effects) == 1 else f"(and {' '.join(effects)})"
@@ -204,9 +218,14 @@ def _condition(
     text = _atom(cond.atom, names)
     if cond.positive:
         return text
-    bound = sorted((v for v in cond.atom.variables() if v in quantified), key=lambda v: v.name)
+    # The order of a quantifier's variables means nothing: those of any type go
+    # last, bare.
+    bound = sorted(
+        (v for v in cond.atom.variables() if v in quantified),
+        key=lambda v: (quantified[v] == OBJECT, v.name),
+    )
     if bound:
-        decl = _typed_sequence([(names[v], quantified[v]) for v in bound])
+        decl = _typed_sequence([(names[v], quantified[v]) for v in bound], OBJECT)
         text = f"(exists ({decl}) {text})"
     return f"(not {text})"
 
