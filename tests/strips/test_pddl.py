@@ -1,3 +1,4 @@
+import re
 from pathlib import Path
 
 import pytest
@@ -305,7 +306,7 @@ def test_the_pddl_package_reads_every_problems_domain(problem):
 
     domain = apriori_domain(problem)
     text = domain_to_pddl(domain)
-    assert " - object" not in text, "the pddl package refuses - object"
+    assert not re.search(r" - object\b(?!_)", text), "the pddl package refuses - object"
     theirs = DomainParser()(text)
     assert {a.name for a in theirs.actions} == {a.name for a in domain.actions}
     assert read_domain(text) == domain

@@ -36,6 +36,9 @@ from toolwise.core.logic import (
 from toolwise.core.state import AbstractState
 
 OBJECT = "object"
+# A type under object that the writer puts every other type under, where an
+# argument of any type must be typed (see strips/pddl_write.py); read as object.
+ROOT = "object_"
 
 
 @dataclass(frozen=True, slots=True)

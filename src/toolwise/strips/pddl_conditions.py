@@ -41,8 +41,8 @@ class Reader:
     def __init__(self, source: str) -> None:
         self.source = source
         self.checker: Checker | None = None
-        # The types directly under object, once the domain's types are read.
-        self.top_types: set[str] = set()
+        # Type names read as others: ROOT as object, once the domain declares it.
+        self.aliases: dict[str, str] = {}
 
     def fail(self, node: SExpr | None, message: str) -> ParseError:
         return ParseError(message, source=self.source, line=node.line if node else None)
@@ -86,7 +86,11 @@ class Reader:
                 if i + 1 >= len(items):
                     raise self.fail(node, f"'-' without a type in {what}")
                 typ = items[i + 1]
-                name = self.either(typ, what) if isinstance(typ, SList) else typ.text
+                name = (
+                    self.either(typ, what)
+                    if isinstance(typ, SList)
+                    else self.aliases.get(typ.text, typ.text)
+                )
                 if not pending:
                     raise self.fail(node, f"'- {name}' with nothing before it in {what}")
                 out.extend((p.text, name, p) for p in pending)
@@ -106,10 +110,8 @@ class Reader:
             raise self.fail(node, f"expected a type or (either TYPE ...) in {what}")
         if what in (":types", ":objects", ":constants"):
             raise self.fail(node, f"(either ...) types an argument, not a name in {what}")
-        members = {self.symbol(t, f"a type in {what}") for t in node.items[1:]}
-        if self.top_types and members == self.top_types:
-            return OBJECT  # how the writer says "any type" where it cannot leave it out
-        return union_type(members)
+        members = (self.symbol(t, f"a type in {what}") for t in node.items[1:])
+        return union_type(self.aliases.get(m, m) for m in members)
 
     def term(self, node: SExpr, scope: dict[Var, str]) -> Var | Const:
         text = self.symbol(node, "a term")

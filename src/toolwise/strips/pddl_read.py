@@ -31,7 +31,7 @@ from toolwise.core.logic import (
 )
 from toolwise.core.state import AbstractState
 from toolwise.strips.domain import Checker, Domain, Problem, Signature
-from toolwise.strips.model import OBJECT, ActionModel, Parameter
+from toolwise.strips.model import OBJECT, ROOT, ActionModel, Parameter
 from toolwise.strips.pddl_conditions import Reader, pddl_var
 from toolwise.strips.sexpr import SExpr, SList, Symbol, read_sexpr
 
@@ -89,7 +89,9 @@ class _DomainReader(Reader):
                 types = [
                     (c, p) for c, p, _ in self.typed_list(sec.items[1:], ":types") if c != OBJECT
                 ]
-                self.top_types = {c for c, p in types if p == OBJECT}
+                if (ROOT, OBJECT) in types:  # the writer's stand-in for object
+                    types = [(c, OBJECT if p == ROOT else p) for c, p in types if c != ROOT]
+                    self.aliases = {ROOT: OBJECT}
             elif key == ":constants":
                 constants = [(c, t) for c, t, _ in self.typed_list(sec.items[1:], ":constants")]
             elif key == ":predicates":
@@ -234,7 +236,8 @@ class _ProblemReader(Reader):
     def __init__(self, source: str, domain: Domain) -> None:
         super().__init__(source)
         self.domain = domain
-        self.top_types = {c for c, p in domain.types if p == OBJECT}
+        if all(c != ROOT for c, _ in domain.types):
+            self.aliases = {ROOT: OBJECT}
 
     def read(self, top: SList) -> Problem:
         name, sections = self.sections(top, "problem")

@@ -6,10 +6,12 @@ grammar: ``(not (exists ...))`` is a negated goal description, so it needs
 writes "for no value" literals as ``(not (exists ...))`` and comparisons as
 PDDL 2.1 numeric conditions. Numbers are written as PDDL has them: decimals
 with no exponent (``0.00001``, never ``1e-05``), and a negative one as
-``(- 0.25)``. An argument of any type that comes before a typed one is
-written ``(either T ...)`` of the types directly under ``object``, not
-``- object``, which some readers (the ``pddl`` package) refuse; the reader
-takes that union back as ``object``. Reading it back with
+``(- 0.25)``. An argument of any type that comes before a typed one cannot
+be left bare, and some readers (the ``pddl`` package) refuse ``- object``;
+there the types directly under ``object`` are written under
+:data:`ROOT` (``object_ - object``, as unified-planning writes it), and the
+argument as ``- object_``. The reader takes ``object_`` back as ``object``.
+Reading it back with
 :mod:`toolwise.strips.pddl_read` gives the same models; the tests also read
 it with the ``pddl`` package.
 """
@@ -34,7 +36,7 @@ from toolwise.core.logic import (
     finite_number,
 )
 from toolwise.strips.domain import Domain, Problem, Signature
-from toolwise.strips.model import OBJECT, ActionModel, Parameter
+from toolwise.strips.model import OBJECT, ROOT, ActionModel, Parameter
 
 _PDDL_NAME = re.compile(r"[a-z][a-z0-9_\-]*\Z")
 
@@ -42,10 +44,13 @@ _PDDL_NAME = re.compile(r"[a-z][a-z0-9_\-]*\Z")
 def domain_to_pddl(domain: Domain) -> str:
     """Return ``domain`` as PDDL text."""
     lines = [f"(define (domain {_name(domain.name)})"]
-    anything = anything_type(domain)
+    anything = ROOT if _needs_root(domain) else OBJECT
+    types = [(c, anything if p == OBJECT else p) for c, p in domain.types]
+    if anything != OBJECT:
+        types.append((ROOT, OBJECT))
     lines.append(f"  (:requirements {' '.join(requirements(domain))})")
-    if domain.types:
-        lines.append(f"  (:types {_typed((c, p) for c, p in domain.types)})")
+    if types:
+        lines.append(f"  (:types {_typed(types)})")
     if domain.constants:
         lines.append(f"  (:constants {_typed(domain.constants)})")
     if domain.predicates:
@@ -137,11 +142,21 @@ def _typed(items: Iterable[tuple[str, str]]) -> str:
     return " ".join(parts)
 
 
-def anything_type(domain: Domain) -> str:
-    """How ``object`` is written where it cannot be left out: the union of the
-    types directly under it (see the module docstring)."""
-    top = sorted(c for c, p in domain.types if p == OBJECT)
-    return f"(either {' '.join(top)})" if top else OBJECT
+def _needs_root(domain: Domain) -> bool:
+    """Whether some argument of any type comes before a typed one (see the module docstring)."""
+    lists = [list(sig.arg_types) for sig in domain.predicates + domain.functions]
+    lists += [[p.type for p in a.parameters] for a in domain.actions]
+    return bool(domain.types) and any(
+        OBJECT in types[: _bare_from([("", t) for t in types])] for types in lists
+    )
+
+
+def _bare_from(items: list[tuple[str, str]]) -> int:
+    """Where the trailing run of ``object`` items, which can stay bare, begins."""
+    bare_from = len(items)
+    while bare_from > 0 and items[bare_from - 1][1] == OBJECT:
+        bare_from -= 1
+    return bare_from
 
 
 def _typed_sequence(items: list[tuple[str, str]], anything: str) -> str:
@@ -151,9 +166,7 @@ def _typed_sequence(items: list[tuple[str, str]], anything: str) -> str:
     names, which can stay bare without changing any other name's type; an
     ``object`` name before a typed one is of type ``anything``.
     """
-    bare_from = len(items)
-    while bare_from > 0 and items[bare_from - 1][1] == OBJECT:
-        bare_from -= 1
+    bare_from = _bare_from(items)
     return " ".join(
         name if i >= bare_from else f"{name} - {anything if typ == OBJECT else typ}"
         for i, (name, typ) in enumerate(items)
