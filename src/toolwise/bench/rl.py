@@ -105,6 +105,7 @@ def _train_and_try(
     import gymnasium as gym
     import torch
     from stable_baselines3 import PPO
+    from stable_baselines3.common.logger import Logger
     from stable_baselines3.common.monitor import Monitor
 
     import toolwise.envs as envs
@@ -125,6 +126,7 @@ def _train_and_try(
         device="cpu",
         verbose=0,
     )
+    model.set_logger(Logger(None, []))  # SB3's default logger makes a folder in /tmp
     model.learn(total_timesteps=steps)
     train_s = time.perf_counter() - began
     returns = train.get_episode_rewards()
