@@ -96,3 +96,15 @@ def test_the_ramps_sweep_climbs_what_is_gentle_and_fails_what_is_steep():
         },
     }
     assert "slope              no fit: no end" in render_table(report)
+
+
+@pytest.mark.slow
+def test_the_trays_sweep_loads_every_load_of_the_group():
+    from toolwise.bench.boundary import behaviour, run_point
+
+    setting = behaviour("tray", seeds=(0, 1))
+    short = run_point(setting, "length_margin", -0.02, 0, 70_000)
+    ample = run_point(setting, "rim", 0.02, 0, 70_001)
+    assert short["label"] == 0 and ample["label"] == 1, (short["reason"], ample["reason"])
+    assert short["idealised"] is False and ample["idealised"] is True
+    assert len(ample["objects"]["box"]) == 5 and ample["objects"]["tray"]["rim"] == 0.02

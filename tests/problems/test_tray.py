@@ -7,6 +7,7 @@ import pytest
 
 from toolwise.core.errors import InputError
 from toolwise.problems import evaluation_scene
+from toolwise.problems.tray import truth
 from toolwise.problems.tray.rival import suitable_tray
 from toolwise.problems.tray.scene import experiment_pool, experiment_scene, make_scene
 from toolwise.problems.tray.truth import solvable, usable
@@ -96,3 +97,17 @@ def test_each_load_is_laid_out_at_its_own_size_as_put_on_lays_it_out():
     assert 0.22 < tray.width < 0.235 and usable(tray, loads)
     big = [replace(o, length=0.069, width=0.069) for o in loads]
     assert not usable(tray, big)  # five as large as the largest do not fit
+
+
+def test_the_sweep_sets_a_tray_at_its_least_side_and_across_it():
+    for side in ("length", "width"):
+        at = truth.sweep_objects(f"{side}_margin", 0.0, 1)
+        short = truth.sweep_objects(f"{side}_margin", -0.02, 1)
+        assert truth.judge(at) and not truth.judge(short)
+        assert getattr(at["tray"], side) - getattr(short["tray"], side) == pytest.approx(0.02)
+        other = "width" if side == "length" else "length"
+        assert getattr(at["tray"], other) == truth.AMPLE[other]
+    flat = truth.sweep_objects("rim", 0.0, 1)
+    assert not truth.judge(flat) and not flat["tray"].upside_down
+    drawn = make_scene(truth.SWEEP_FIRST_SEED + 1).of_kind(Kind.BOX)
+    assert flat["box"] == tuple(drawn), "each run carries the loads of an instance drawn"

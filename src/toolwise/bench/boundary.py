@@ -128,8 +128,12 @@ def run_point(setting: Any, axis: str, value: float, run: int, seed: int) -> dic
 
     truth = truth_of(setting.problem)
     by_role = truth.sweep_objects(axis, value, run)
-    names = {role: name for name, role in setting.roles.items()}
-    chosen = {names[role]: spec for role, spec in by_role.items()}
+    chosen: dict[str, Any] = {}
+    for role, specs in by_role.items():
+        # A group role (the loads) takes its demonstration names in order.
+        members = sorted(n for n, r in setting.roles.items() if r == role)
+        group = specs if isinstance(specs, tuple) else (specs,)
+        chosen.update(zip(members, group, strict=False))
     trials = Trials(
         setting,
         {},
@@ -146,7 +150,10 @@ def run_point(setting: Any, axis: str, value: float, run: int, seed: int) -> dic
         "label": outcome.label,
         "reason": outcome.reason,
         "idealised": ideal,
-        "objects": {role: spec.attributes() for role, spec in by_role.items()},
+        "objects": {
+            role: [s.attributes() for s in spec] if isinstance(spec, tuple) else spec.attributes()
+            for role, spec in by_role.items()
+        },
     }
 
 

@@ -28,13 +28,31 @@ Issue "Precise concepts" turns such sweeps into ``toolwise bench boundary``.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
+from toolwise.core.errors import InputError
 from toolwise.executor.placing import free_layout
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
 MIN_RIM_M = 0.004  # the lowest rim measured to keep the loads on
+
+# The sweep ``toolwise bench boundary tray`` measures the truth with: the
+# tray's length and width less the least that lays out a place for every
+# load (the other side ample), and its rim. Each run has the loads of an
+# instance the generator draws.
+SWEEPS = {
+    "length_margin": (-0.04, -0.02, 0.0, 0.01, 0.02, 0.04, 0.08),
+    "width_margin": (-0.04, -0.02, 0.0, 0.01, 0.02, 0.04, 0.08),
+    "rim": (0.0, 0.002, 0.004, 0.006, 0.01, 0.02),
+}
+SWEEP_RUNS = 3
+SWEEP_FIRST_SEED = 500  # the instances whose loads the runs carry
+UNITS = {"length_margin": "m", "width_margin": "m", "rim": "m"}
+IDEALISED = "put_on's layout has a place for every load, upright with a rim of 4 mm"
+AMPLE = {"length": 0.6, "width": 0.42, "rim": 0.02}  # m: a side or rim that never decides
+STEP_M = 0.005  # the grid on which the least length or width is found
 
 
 def usable(tray: ObjectSpec, loads: Sequence[ObjectSpec]) -> bool:
@@ -66,3 +84,38 @@ def grade(scene: SceneSpec) -> str:
     """``solvable`` when some tool of the instance is usable, else ``unsolvable``
     (no band is measured yet, so nothing is ambiguous)."""
     return "solvable" if solvable(scene) else "unsolvable"
+
+
+def idealised(objects: Mapping[str, Any]) -> bool:
+    """The rule above, the benchmark's peer: it is what the sweep measures."""
+    return judge(objects)
+
+
+def least(side: str, loads: Sequence[ObjectSpec], tray: ObjectSpec) -> float:
+    """The least ``side`` (``length`` or ``width``) of ``tray`` on which every load has
+    a place, on a grid of :data:`STEP_M` (the tray's greatest makeable side if none)."""
+    value = 0.1
+    while value < 1.0:
+        if usable(tray.with_attributes(tray.name, **{side: round(value, 3)}), loads):
+            return round(value, 3)
+        value += STEP_M
+    return 1.0
+
+
+def sweep_objects(axis: str, value: float, run: int) -> dict[str, Any]:
+    """A tray ``value`` across the boundary on ``axis``, ample on the others, with the
+    loads of the run's instance."""
+    from toolwise.problems.tray.scene import make_scene
+
+    drawn = make_scene(SWEEP_FIRST_SEED + run)
+    loads = tuple(drawn.of_kind(Kind.BOX))
+    tray = replace(drawn.of_kind(Kind.TRAY)[0], upside_down=False)
+    tray = tray.with_attributes("tray", **AMPLE)
+    if axis in ("length_margin", "width_margin"):
+        side = axis.split("_")[0]
+        tray = tray.with_attributes("tray", **{side: round(least(side, loads, tray) + value, 3)})
+    elif axis == "rim":
+        tray = tray.with_attributes("tray", rim=value)
+    else:
+        raise InputError(f"no sweep axis {axis!r} for the tray")
+    return {"tray": tray, "box": loads}
