@@ -22,7 +22,10 @@ install: $(STAMP)
 demo: install
 	$(BIN)/toolwise demo
 
+# Bytecode is compiled first: where PYTHONDONTWRITEBYTECODE is set, every
+# `toolwise` the tests start would compile the package again.
 test: install
+	$(BIN)/python -m compileall -q src
 	$(BIN)/python -m pytest -q
 
 lint: install
