@@ -94,16 +94,16 @@ def test_each_load_is_laid_out_at_its_own_size_as_put_on_lays_it_out():
     instance = natural_instance("tray", 33)
     tray = instance.object("tray3")
     loads = instance.of_kind(Kind.BOX)
-    assert 0.22 < tray.width < 0.235 and usable(tray, loads)
+    assert 0.22 < tray.width < 0.235 and truth.fits(tray, loads)
     big = [replace(o, length=0.069, width=0.069) for o in loads]
-    assert not usable(tray, big)  # five as large as the largest do not fit
+    assert not truth.fits(tray, big)  # five as large as the largest do not fit
 
 
 def test_the_sweep_sets_a_tray_at_its_least_side_and_across_it():
     for side in ("length", "width"):
         at = truth.sweep_objects(f"{side}_margin", 0.0, 1)
         short = truth.sweep_objects(f"{side}_margin", -0.02, 1)
-        assert truth.judge(at) and not truth.judge(short)
+        assert truth.fits(at["tray"], at["box"]) and not truth.judge(short)
         assert getattr(at["tray"], side) - getattr(short["tray"], side) == pytest.approx(0.02)
         other = "width" if side == "length" else "length"
         assert getattr(at["tray"], other) == truth.AMPLE[other]
@@ -111,3 +111,22 @@ def test_the_sweep_sets_a_tray_at_its_least_side_and_across_it():
     assert not truth.judge(flat) and not flat["tray"].upside_down
     drawn = make_scene(truth.SWEEP_FIRST_SEED + 1).of_kind(Kind.BOX)
     assert flat["box"] == tuple(drawn), "each run carries the loads of an instance drawn"
+
+
+def test_inside_a_measured_band_a_tray_is_judged_neither_way():
+    ample = truth.sweep_objects("rim", 0.02, 0)
+    tray, loads = ample["tray"], ample["box"]
+    assert truth.judged(tray, loads) is True
+    assert truth.judged(replace(tray, rim=0.004), loads) is False  # failed 3 of 3
+    assert truth.judged(replace(tray, rim=0.006), loads) is None  # worked 2 of 3
+    least = truth.least("width", loads, tray)
+    assert truth.judged(replace(tray, width=least), loads) is None
+    assert truth.judged(replace(tray, width=least + truth.WIDTH_BAND_M), loads) is True
+    assert truth.judged(replace(tray, width=least - 0.005), loads) is False
+
+
+@pytest.mark.parametrize("seed", [425, 455, 1439])
+def test_a_tray_turned_toward_its_neighbour_is_drawn_again(seed):
+    # These draws left no room between two trays' sides; they failed to build.
+    scene = make_scene(seed)
+    assert len(scene.of_kind(Kind.TRAY)) == 3

@@ -56,6 +56,7 @@ MAKEABLE = {
 }
 MAKEABLE_SYMBOLS = {"tray": {"orientation": ("up", "down")}}
 ROBOT_START = (-0.9, 1.0, math.pi)
+MAX_DRAWS = 50  # of a tray's place in its lane
 
 
 def make_scene(seed: int = 0, n_trays: int = 3) -> SceneSpec:
@@ -195,11 +196,23 @@ def _placed(
         raise InputError(f"at most {len(LANES)} trays fit an instance, not {len(trays)}")
     placed: tuple[ObjectSpec, ...] = (wall,)
     lanes = [LANES[int(k)] for k in rng.permutation(len(LANES))]
+    keep_out: tuple[ObjectSpec, ...] = ()
+    yaw_range = (math.pi - TRAY_YAW, math.pi + TRAY_YAW)
     for tray, lane in zip(trays, lanes, strict=False):
-        yaw_range = (math.pi - TRAY_YAW, math.pi + TRAY_YAW)
-        placed = place_all(rng, make, placed, [tray], (*TRAY_X, *lane), yaw_range).objects
+        # A wide tray turned toward a neighbour's may leave no room between
+        # them for the robot to come in; such a draw is drawn again.
+        for _ in range(MAX_DRAWS):
+            drawn = place_all(rng, make, placed, [tray], (*TRAY_X, *lane), yaw_range).objects
+            room = _keep_out(drawn[-1])
+            try:
+                make((wall, *keep_out, room))
+            except SpecError:
+                continue
+            break
+        else:
+            raise SpecError(f"no room beside {tray.name} in its lane", field="objects")
+        placed, keep_out = drawn, (*keep_out, room)
     real = placed[1:]
-    keep_out = tuple(_keep_out(t) for t in real)
     scattered = place_all(rng, make, (wall, *keep_out), list(loads), LOAD_REGION).objects
     return make((wall, *real, *scattered[1 + len(keep_out) :]))
 
