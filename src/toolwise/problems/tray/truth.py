@@ -30,9 +30,10 @@ sides; December 2026, 60 runs in about 5 minutes):
   falls off), 6 mm worked 2 of 3, from 10 mm 3 of 3 (one carry lost its
   load at 20 mm). Band (4, 10) mm.
 
-Two of the 60 runs lost a load in carrying on a tray ample in every way
-(``the load is not there after 6 replans``): the robot's carrying fails
-about once in thirty, whatever the tray. A tray beyond both bands is
+Three of the runs on trays ample in every way lost a load (two in
+carrying, ``the load is not there after 6 replans``, one as it was put
+down): the robot's loading and carrying fail about once in twenty, whatever
+the tray. A tray beyond both bands is
 usable, one short of the rule or of the rim's band is not, and one inside a
 band is neither: an instance whose best tray is there is graded
 ``ambiguous`` and reported apart.
