@@ -5,7 +5,7 @@ import importlib.util
 import pytest
 
 from tests.test_cli import toolwise
-from toolwise.bench.backends import check_backend, run_jobs
+from toolwise.bench.backends import Where, check_backend, run_jobs
 from toolwise.core.errors import InputError
 
 needs_ray = pytest.mark.skipif(
@@ -30,7 +30,7 @@ JOBS = [(k, 0.05 * (3 - k)) for k in range(4)]
 @pytest.mark.parametrize("backend", ["process", pytest.param("ray", marks=needs_ray)])
 def test_results_come_back_in_the_order_of_the_jobs(backend):
     arrived = []
-    results = run_jobs(slow_square, JOBS, workers=2, backend=backend, done=arrived.append)
+    results = run_jobs(slow_square, JOBS, Where(2, backend), done=arrived.append)
     assert results == [0, 1, 4, 9]
     assert sorted(arrived) == results
 
@@ -38,14 +38,14 @@ def test_results_come_back_in_the_order_of_the_jobs(backend):
 @pytest.mark.parametrize("backend", ["process", pytest.param("ray", marks=needs_ray)])
 def test_a_run_that_fails_raises_what_it_raised(backend):
     with pytest.raises(InputError, match="job 0 refused"):
-        run_jobs(refuse, [(0,)], workers=1, backend=backend)
+        run_jobs(refuse, [(0,)], Where(1, backend))
 
 
 def test_a_backend_is_checked_before_any_work():
     with pytest.raises(InputError, match="unknown backend 'dask'"):
         check_backend("dask")
     with pytest.raises(InputError, match="--address names a Ray cluster"):
-        run_jobs(slow_square, JOBS, address="auto")
+        run_jobs(slow_square, JOBS, Where(address="auto"))
 
 
 def test_the_commands_refuse_a_bad_backend_in_one_line(tmp_path):

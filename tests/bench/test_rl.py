@@ -7,6 +7,7 @@ import pytest
 from tests.agent.test_knowledge import kb  # noqa: F401  (a fixture)
 from tests.test_cli import toolwise
 from toolwise.bench import rl
+from toolwise.bench.backends import Where
 from toolwise.core.errors import InputError
 
 needs_sb3 = pytest.mark.skipif(
@@ -33,7 +34,7 @@ def test_its_flags_are_checked_before_any_work():
 def test_it_reports_ppo_beside_toolwise_on_the_same_instances(kb, tmp_path):  # noqa: F811
     path = tmp_path / "knowledge.json"
     kb.save(path)
-    report = rl.run_benchmark(steps=64, instances=2, knowledge=path, workers=1)
+    report = rl.run_benchmark(steps=64, instances=2, knowledge=path, where=Where(1))
     ppo = report["ppo"]
     assert ppo["training_steps"] == 64 and ppo["training_sim_time_s"] >= 64 * 0.5
     assert [r["instance"] for r in report["runs"]] == [0, 1]

@@ -16,12 +16,25 @@ the results come back in the order of the jobs.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from toolwise.core.errors import InputError
 
 BACKENDS = ("process", "ray")
 RAY_MISSING = "the ray backend needs Ray: pip install 'toolwise[ray]'"
+
+
+@dataclass(frozen=True)
+class Where:
+    """Where runs go: ``workers`` processes, or Ray (at ``address``, or a local one)."""
+
+    workers: int = 2
+    backend: str = "process"
+    address: str | None = None
+
+
+LOCAL = Where()
 
 
 def check_backend(name: str) -> str:
@@ -38,26 +51,24 @@ def check_backend(name: str) -> str:
 def run_jobs(
     function: Callable[..., Any],
     jobs: Sequence[tuple[Any, ...]],
-    *,
-    workers: int = 2,
-    backend: str = "process",
-    address: str | None = None,
+    where: Where = LOCAL,
     done: Callable[[Any], None] = lambda _: None,
 ) -> list[Any]:
-    """Call ``function(*job)`` for every job; return the results in the jobs' order.
+    """Call ``function(*job)`` for every job, ``where`` says; return the results in
+    the jobs' order.
 
     ``done`` is called with each result as it arrives (for a progress bar).
     ``function`` must be importable by name (a module's top-level function).
     """
-    check_backend(backend)
-    if address is not None and backend != "ray":
+    check_backend(where.backend)
+    if where.address is not None and where.backend != "ray":
         raise InputError("--address names a Ray cluster: use it with --backend ray")
-    if backend == "ray":
-        return _on_ray(function, jobs, workers, address, done)
+    if where.backend == "ray":
+        return _on_ray(function, jobs, where.workers, where.address, done)
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
     results: list[Any] = [None] * len(jobs)
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    with ProcessPoolExecutor(max_workers=where.workers) as pool:
         futures = {pool.submit(function, *job): k for k, job in enumerate(jobs)}
         for future in as_completed(futures):
             results[futures[future]] = future.result()

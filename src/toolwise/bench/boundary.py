@@ -30,7 +30,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from toolwise.bench.backends import run_jobs
+from toolwise.bench.backends import LOCAL, Where, run_jobs
 from toolwise.problems import truth_of
 
 RUNS = 3
@@ -161,9 +161,7 @@ def run_benchmark(
     problem: str = "stick-tube",
     progress: Callable[[str], None] = lambda _: None,
     runs: int | None = None,
-    workers: int = 2,
-    backend: str = "process",
-    address: str | None = None,
+    where: Where = LOCAL,
 ) -> dict[str, Any]:
     """Sweep every axis of ``problem``'s truth module (``runs`` a point: by default its
     ``SWEEP_RUNS``); the fits, the runs and the peer."""
@@ -185,9 +183,7 @@ def run_benchmark(
     rows = run_jobs(
         run_point,
         jobs,
-        workers=workers,
-        backend=backend,
-        address=address,
+        where,
         done=lambda row: progress(
             f"boundary: {row['axis']} {row['value']:+.3f} run {row['run'] + 1}"
         ),

@@ -19,7 +19,7 @@ import statistics
 from collections.abc import Callable
 from typing import Any
 
-from toolwise.bench.backends import run_jobs
+from toolwise.bench.backends import LOCAL, Where, run_jobs
 
 PROBLEM = "stick-tube"
 STRATEGIES = ("designed", "informative", "random")
@@ -67,9 +67,7 @@ def learned_row(seed: int, strategy: str, curve: list[float], clause: list[str])
 def run_benchmark(
     progress: Callable[[str], None] = lambda _: None,
     seeds: int = 4,
-    workers: int = 2,
-    backend: str = "process",
-    address: str | None = None,
+    where: Where = LOCAL,
 ) -> dict[str, Any]:
     from toolwise.problems.demonstration import demonstrate
 
@@ -84,9 +82,7 @@ def run_benchmark(
     kept: list[dict[str, Any]] = run_jobs(
         learn_one,
         jobs,
-        workers=workers,
-        backend=backend,
-        address=address,
+        where,
         done=lambda row: progress(f"designed: seed {row['seed']}, {row['strategy']}"),
     )
     summary: dict[str, dict[str, Any]] = {}

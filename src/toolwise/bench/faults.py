@@ -28,7 +28,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from toolwise.bench.backends import run_jobs
+from toolwise.bench.backends import LOCAL, Where, run_jobs
 from toolwise.bench.runs import learn_from_rival
 
 TARGET_SUCCESS = 0.9
@@ -126,9 +126,7 @@ def run_benchmark(
     progress: Callable[[str], None] = lambda _: None,
     runs: int = RUNS,
     faults: tuple[str, ...] = FAULTS,
-    workers: int = 2,
-    backend: str = "process",
-    address: str | None = None,
+    where: Where = LOCAL,
     knowledge: Path | None = None,
 ) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as folder:
@@ -139,9 +137,7 @@ def run_benchmark(
         rows = run_jobs(
             run_one,
             jobs,
-            workers=workers,
-            backend=backend,
-            address=address,
+            where,
             done=lambda row: progress(f"faults: {row['fault']} {row['seed'] + 1}/{runs}"),
         )
     summary: list[dict[str, Any]] = []

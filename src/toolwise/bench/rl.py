@@ -23,7 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from toolwise.bench.backends import run_jobs
+from toolwise.bench.backends import LOCAL, Where, run_jobs
 from toolwise.bench.runs import learn_from_rival
 from toolwise.core.errors import InputError
 
@@ -45,7 +45,7 @@ def run_benchmark(
     progress: Callable[[str], None] = lambda _: None,
     steps: int = STEPS,
     instances: int = INSTANCES,
-    workers: int = 2,
+    where: Where = LOCAL,
     knowledge: Path | None = None,
 ) -> dict[str, Any]:
     """Train PPO, learn with toolwise (unless ``knowledge`` is given), try both."""
@@ -68,7 +68,7 @@ def run_benchmark(
         progress("rl: toolwise solves the held-out instances")
         from toolwise.commands.evaluate import episode
 
-        solved = run_jobs(episode, [(str(knowledge), PROBLEM, s) for s in seeds], workers=workers)
+        solved = run_jobs(episode, [(str(knowledge), PROBLEM, s) for s in seeds], where)
     grades = [str(r["grade"]) for r in solved]
     progress(f"rl: PPO trains for {steps} steps")
     ppo = _train_and_try(steps, seeds, grades, progress)

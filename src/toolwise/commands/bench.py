@@ -93,7 +93,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         rl.check_installed()  # before any work
         steps = args.steps or rl.STEPS
         report = _with_progress(
-            lambda say: rl.run_benchmark(say, steps=steps, workers=args.workers),
+            lambda say: rl.run_benchmark(say, steps=steps, where=flags.where(args)),
             args.quiet,
             total=3 + rl.INSTANCES,
         )
@@ -111,7 +111,7 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         if not size:
             raise InputError(f"the {args.problem} problem has no boundary sweep yet")
         report = _with_progress(
-            lambda say: module.run_benchmark(args.problem, progress=say, **_spread(args)),
+            lambda say: module.run_benchmark(args.problem, progress=say, where=flags.where(args)),
             args.quiet,
             total=1 + size,
         )
@@ -129,18 +129,13 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
         "faults": 1 + 6 * 30,
         "designed": 4 + 12,
     }.get(name, 3)
-    spread = _spread(args) if name in SWEEPS else {}
+    spread = {"where": flags.where(args)} if name in SWEEPS else {}
     report = _with_progress(
         lambda say: module.run_benchmark(progress=say, **spread), args.quiet, total=total
     )
     if not args.json:
         print(module.render_table(report))
     return report
-
-
-def _spread(args: argparse.Namespace) -> dict[str, Any]:
-    """The keywords that send a sweep's runs to ``--backend``."""
-    return {"backend": args.backend, "address": args.address, "workers": args.workers}
 
 
 def _with_progress(work: Any, quiet: bool, total: int) -> dict[str, Any]:

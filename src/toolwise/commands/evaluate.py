@@ -67,9 +67,7 @@ def run(args: argparse.Namespace) -> int:
     rows: list[dict[str, Any]] = run_jobs(
         episode,
         jobs,
-        workers=args.workers,
-        backend=args.backend,
-        address=args.address,
+        flags.where(args),
         done=progress,
     )
     solvable = [r for r in rows if r["grade"] == "solvable"]

@@ -11,9 +11,13 @@ import argparse
 import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from typing import TYPE_CHECKING
 
 from toolwise.core.errors import InputError
 from toolwise.core.files import check_output, check_output_folder
+
+if TYPE_CHECKING:
+    from toolwise.bench.backends import Where
 
 MAX_SEED = 2**63 - 1
 
@@ -135,3 +139,10 @@ def add_backend(parser: argparse.ArgumentParser, what: str) -> None:
         help="with --backend ray, the cluster to join (auto, or ray://HEAD:10001); "
         "without it a local Ray is started",
     )
+
+
+def where(args: argparse.Namespace) -> Where:
+    """Where the flags of :func:`add_backend` send the runs."""
+    from toolwise.bench.backends import Where
+
+    return Where(args.workers, args.backend, args.address)
