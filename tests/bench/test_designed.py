@@ -24,7 +24,10 @@ def test_the_summary_counts_experiments_to_the_target_and_the_ratio_to_random(mo
 
     monkeypatch.setattr(demonstration, "demonstrate", lambda p, s: Shown(s != 1))
     monkeypatch.setattr(designed, "learn_one", fake_learn)
-    monkeypatch.setattr(designed, "ProcessPoolExecutor", concurrent.futures.ThreadPoolExecutor)
+    # The fakes live in this process: run the jobs on threads.
+    monkeypatch.setattr(
+        concurrent.futures, "ProcessPoolExecutor", concurrent.futures.ThreadPoolExecutor
+    )
     report = designed.run_benchmark(seeds=2)
     assert report["seeds"] == [0, 2]  # the rival did not demonstrate on 1
     s = report["strategies"]
