@@ -12,10 +12,11 @@ import shutil
 import pytest
 
 from tests.conftest import DATA
-from toolwise.commands.export import instance_task
+from toolwise.commands.problems import instance_task
 from toolwise.core.logic import Comparison
 from toolwise.planning.base import Budget, get_planner
 from toolwise.problems import make_scene
+from toolwise.strips.export import classical, numeric
 from toolwise.strips.grounding import ground_action
 from toolwise.strips.pddl_read import load_domain, read_domain, read_problem
 from toolwise.strips.pddl_write import domain_to_pddl, problem_to_pddl
@@ -37,7 +38,8 @@ def installed(module: str):
 def task(problem: str, strips: bool):
     name, seed = LEARNED[problem]
     domain = load_domain(DATA / "pddl" / name)
-    return instance_task(problem, domain, make_scene(problem, seed), strips=strips)
+    task = instance_task(problem, domain, make_scene(problem, seed))
+    return classical(task) if strips else numeric(task)
 
 
 def plan_of(problem):
@@ -133,3 +135,46 @@ def test_fast_downward_solves_the_strips_export(problem, tmp_path):
 def test_enhsp_solves_the_numeric_export(problem, tmp_path):
     steps = _solved_by("enhsp", task(problem, False), tmp_path)
     assert is_valid(task(problem, False), steps)
+
+
+@installed("unified_planning")
+@pytest.mark.parametrize("problem", LEARNED)
+def test_unified_plannings_validator_accepts_toolwises_plans_of_the_strips_export(
+    problem, tmp_path
+):
+    from unified_planning.io import PDDLReader
+    from unified_planning.shortcuts import PlanValidator, get_environment
+
+    get_environment().credits_stream = None
+    exported = task(problem, True)
+    theirs = _through_up(exported, tmp_path)
+    steps = plan_of(exported)
+
+    def verdict(steps):
+        text = "".join(f"({s.replace('(', ' ').replace(',', ' ').rstrip(')')})\n" for s in steps)
+        plan = PDDLReader().parse_plan_string(theirs, text)
+        with PlanValidator(problem_kind=theirs.kind) as validator:
+            return validator.validate(theirs, plan).status.name
+
+    assert verdict(steps) == "VALID"
+    assert verdict(steps[:-1]) == "INVALID"  # the goal is not reached one step short
+
+
+def test_an_instance_goes_to_a_classical_planner_from_the_command_line(tmp_path):
+    from tests.test_cli import toolwise
+
+    done = toolwise("problems", "stick-tube", "--seed", "3", "--pddl")
+    assert done.returncode == 0, done.stderr
+    problem = tmp_path / "problem.pddl"
+    problem.write_text(done.stdout)
+    domain = DATA / "pddl" / "stick_tube_as_learned.pddl"
+    out = tmp_path / "task"
+    done = toolwise("export", str(domain), str(problem), "--strips", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    assert ":functions" not in (out / "domain.pddl").read_text()
+    done = toolwise("plan", str(out / "domain.pddl"), str(out / "problem.pddl"))
+    assert done.returncode == 0, done.stderr
+    assert "stick_out_of_tube(" in done.stdout
+    for bad in (["problems", "--pddl"], ["export", str(domain), "nope.pddl", "--out", str(out)]):
+        refused = toolwise(*bad)
+        assert refused.returncode == 2 and refused.stderr.count("\n") == 1, refused.stderr

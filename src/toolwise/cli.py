@@ -30,7 +30,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "solve": ("solve", "solve a new instance with the learned knowledge"),
     "evaluate": ("evaluate", "solve many held-out instances and report the rates"),
     "create": ("create", "design the tool the robot would make when none at hand will do"),
-    "export": ("export", "write an instance and the learned domain as PDDL for other planners"),
+    "export": ("export", "write a PDDL task for numeric or (--strips) classical planners"),
     "problems": ("problems", "list the built-in problems and their scenes"),
     "render": ("render", "render a scene to a picture or a short video"),
     "bench": ("bench", "run a benchmark and print ratios against its peers"),
