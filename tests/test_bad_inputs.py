@@ -101,7 +101,6 @@ def test_numeric_flags_must_be_finite_and_in_range(argv, flag, capsys, tmp_path,
     "argv,names",
     [
         (["bench", "boundary", "nope"], ["nope"]),
-        (["bench", "boundary", "tray"], ["tray", "sweep"]),
         (["bench", "plan", "ramp"], ["boundary"]),
         (["create", "nope", "--knowledge", "k.json"], ["nope"]),
         (["render", ".", "--out", "x.png"], [".", ".toml"]),
@@ -113,6 +112,16 @@ def test_a_problem_that_cannot_be_measured_or_made_for_is_named(
     monkeypatch.chdir(tmp_path)
     code, _, err = toolwise(*argv, capsys=capsys)
     assert refused(code, err, *names), err
+
+
+def test_a_problem_without_a_sweep_is_refused_before_any_work(capsys, tmp_path, monkeypatch):
+    # Every problem shipped has its sweep; one added without SWEEPS has none.
+    from toolwise.bench import boundary
+
+    monkeypatch.setattr(boundary, "sweep_size", lambda problem: 0)
+    monkeypatch.chdir(tmp_path)
+    code, _, err = toolwise("bench", "boundary", "tray", capsys=capsys)
+    assert refused(code, err, "tray", "sweep"), err
 
 
 def test_designed_experiments_on_a_problem_that_makes_nothing_are_refused(
