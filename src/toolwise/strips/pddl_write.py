@@ -11,9 +11,8 @@ be left bare, and some readers (the ``pddl`` package) refuse ``- object``;
 there the types directly under ``object`` are written under
 :data:`ROOT` (``object_ - object``, as unified-planning writes it), and the
 argument as ``- object_``. The reader takes ``object_`` back as ``object``.
-Reading it back with
-:mod:`toolwise.strips.pddl_read` gives the same models; the tests also read
-it with the ``pddl`` package.
+Reading it back with :mod:`toolwise.strips.pddl_read` gives the same models;
+the tests also read it with the ``pddl`` package and unified-planning.
 """
 
 from __future__ import annotations
@@ -146,15 +145,13 @@ def _needs_root(domain: Domain) -> bool:
     """Whether some argument of any type comes before a typed one (see the module docstring)."""
     lists = [list(sig.arg_types) for sig in domain.predicates + domain.functions]
     lists += [[p.type for p in a.parameters] for a in domain.actions]
-    return bool(domain.types) and any(
-        OBJECT in types[: _bare_from([("", t) for t in types])] for types in lists
-    )
+    return bool(domain.types) and any(OBJECT in types[: _bare_from(types)] for types in lists)
 
 
-def _bare_from(items: list[tuple[str, str]]) -> int:
-    """Where the trailing run of ``object`` items, which can stay bare, begins."""
-    bare_from = len(items)
-    while bare_from > 0 and items[bare_from - 1][1] == OBJECT:
+def _bare_from(types: list[str]) -> int:
+    """Where the trailing run of ``object`` types, which can stay bare, begins."""
+    bare_from = len(types)
+    while bare_from > 0 and types[bare_from - 1] == OBJECT:
         bare_from -= 1
     return bare_from
 
@@ -166,7 +163,7 @@ def _typed_sequence(items: list[tuple[str, str]], anything: str) -> str:
     names, which can stay bare without changing any other name's type; an
     ``object`` name before a typed one is of type ``anything``.
     """
-    bare_from = _bare_from(items)
+    bare_from = _bare_from([typ for _, typ in items])
     return " ".join(
         name if i >= bare_from else f"{name} - {anything if typ == OBJECT else typ}"
         for i, (name, typ) in enumerate(items)
