@@ -119,6 +119,8 @@ def test_careless_use_is_refused_clearly():
         env.reset(options={"sede": 3})
     with pytest.raises(InputError, match="whole number"):
         env.reset(options={"seed": 2.5})
+    with pytest.raises(InputError, match="a SceneSpec or a .toml file"):
+        env.reset(options={"scene": "ramp"})
     env.reset(seed=0)
     with pytest.raises(InputError, match="not in the action space"):
         env.step(len(envs.ACTIONS))

@@ -114,6 +114,10 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
         if "scene" in options:
             scene = options["scene"]
             if not isinstance(scene, SceneSpec):
+                if not str(scene).endswith(".toml"):
+                    raise InputError(
+                        f"the scene option is a SceneSpec or a .toml file, not {scene!r}"
+                    )
                 scene = make_scene(str(scene))
         else:
             chosen = options.get("seed")
