@@ -7,7 +7,10 @@ attributes with something known in the scene is a bound on that attribute.
 The tool is made to meet every bound with room to spare: the room is the
 bracket at which the designed experiments stopped for that attribute
 (``MAKEABLE``'s tolerance), the uncertainty that is left about where the
-boundary lies. A test of a symbolic attribute the problem can make (a
+boundary lies. Where what can be made allows it, a second bracket is kept as
+well, for the physics' own spread near the boundary (the measured bands are
+a bracket or two wide): a stick made exactly one bracket narrower than the
+tube had jammed (stick-tube instance 40). A test of a symbolic attribute the problem can make (a
 tray's ``orientation(Tray,up)``) sets it. An attribute the precondition says
 nothing of is the same as on the first tool of that kind at hand. Nothing is
 made when the precondition tests the tool in a way that cannot be made (its
@@ -115,7 +118,7 @@ def _design_for(
         bounds, chosen, why = _bounds(tests, tool_var, theta, state, ranges, symbols.get(kind, {}))
         if bounds is None:
             continue
-        spec = _made(kind, bounds, chosen, at_hand)
+        spec = _made(kind, bounds, chosen, at_hand, _safer(bounds, ranges))
         if spec is None:
             why = f"the bounds leave no room within what can be made, or no {kind} is at hand"
             continue
@@ -205,13 +208,32 @@ def _symbol_asked(
     return test.atom.predicate, value
 
 
+def _safer(
+    bounds: Mapping[str, tuple[float, float]], ranges: Mapping[str, tuple[float, float, float]]
+) -> dict[str, tuple[float, float]]:
+    """``bounds`` with a second bracket of room on each side a test bounds, where
+    that leaves room within what can be made (else as they are)."""
+    out = dict(bounds)
+    for attribute, (low, high) in bounds.items():
+        least, greatest, tolerance = ranges[attribute]
+        safer = (
+            low + tolerance if low > least else low,
+            high - tolerance if high < greatest else high,
+        )
+        if safer[0] <= safer[1]:
+            out[attribute] = safer
+    return out
+
+
 def _made(
     kind: str,
     bounds: Mapping[str, tuple[float, float]],
     symbols: Mapping[str, str],
     at_hand: Mapping[str, ObjectSpec],
+    preferred: Mapping[str, tuple[float, float]] | None = None,
 ) -> ObjectSpec | None:
-    """The tool within ``bounds``: each bounded attribute at its nearest safe value."""
+    """The tool within ``bounds``: each bounded attribute at its nearest safe value,
+    inside ``preferred`` where that is given."""
     template = next((o for _, o in sorted(at_hand.items()) if o.kind.value == kind), None)
     if template is None:
         return None
@@ -219,6 +241,7 @@ def _made(
     for attribute, (low, high) in bounds.items():
         if low > high + 1e-9:
             return None
+        low, high = (preferred or {}).get(attribute, (low, high))
         kept = getattr(template, attribute)
         # The range the tests allow, from what can be made: as near the template as it may be.
         values[attribute] = round(min(max(kept, low), high), 4)
