@@ -117,8 +117,9 @@ def test_careless_use_is_refused_clearly():
         env.unwrapped.step(0)
     with pytest.raises(InputError, match="unknown reset option 'sede'"):
         env.reset(options={"sede": 3})
-    with pytest.raises(InputError, match="whole number"):
-        env.reset(options={"seed": 2.5})
+    for bad in (2.5, -1, True):
+        with pytest.raises(InputError, match="whole number"):
+            env.reset(options={"seed": bad})
     with pytest.raises(InputError, match="a SceneSpec or a .toml file"):
         env.reset(options={"scene": "ramp"})
     env.reset(seed=0)

@@ -123,8 +123,8 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
             chosen = options.get("seed")
             if chosen is None:
                 chosen = int(self.np_random.integers(0, 2**31 - 1))
-            if isinstance(chosen, bool) or not isinstance(chosen, int | np.integer):
-                raise InputError(f"the seed option is a whole number, not {chosen!r}")
+            if isinstance(chosen, bool) or not isinstance(chosen, int | np.integer) or chosen < 0:
+                raise InputError(f"the seed option is a whole number from 0, not {chosen!r}")
             self.instance = int(chosen)
             scene = make_scene(self.problem, self.instance)
         check_fits(scene, self.max_objects)
