@@ -131,7 +131,15 @@ def test_careless_use_is_refused_clearly():
     small = gym.make("toolwise/StickTube-v0", max_objects=4)
     with pytest.raises(InputError, match="5 objects, more than the environment's 4 slots"):
         small.reset(options={"scene": crowded})
-    for bad in ({"action": "discrete!"}, {"render_mode": "human"}, {"step_s": 0.0}):
+    for bad in (
+        {"action": "discrete!"},
+        {"render_mode": "human"},
+        {"step_s": 0.0},
+        {"step_s": float("inf")},
+        {"gps_sigma": float("nan")},
+        {"max_objects": 2.5},
+        {"width": 0},
+    ):
         with pytest.raises(InputError):
             envs.ToolEnv(**bad)
     with pytest.raises(InputError, match="unknown problem"):

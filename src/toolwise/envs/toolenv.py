@@ -31,6 +31,7 @@ import numpy as np
 from gymnasium import spaces
 
 from toolwise.core.errors import InputError, SimulationError
+from toolwise.core.logic import finite_number
 from toolwise.core.primitive import PrimitiveState
 from toolwise.envs.observation import check_fits, observation_space, observe
 from toolwise.motion.primitives import ROBOT_PRIMITIVES, STOP_S
@@ -75,8 +76,13 @@ class ToolEnv(gym.Env[dict[str, Any], Any]):
             raise InputError(f"action must be 'discrete' or 'continuous', not {action!r}")
         if render_mode not in (None, "rgb_array"):
             raise InputError(f"render_mode must be None or 'rgb_array', not {render_mode!r}")
-        if not (step_s > 0 and max_objects > 0 and gps_sigma >= 0):
-            raise InputError("step_s and max_objects must be positive and gps_sigma not negative")
+        sizes = (max_objects, width, height)
+        if not all(isinstance(n, int) and not isinstance(n, bool) and n > 0 for n in sizes):
+            raise InputError("max_objects, width and height must be positive whole numbers")
+        if not (
+            finite_number(step_s) and step_s > 0 and finite_number(gps_sigma) and gps_sigma >= 0
+        ):
+            raise InputError("step_s must be a positive number of seconds, gps_sigma not negative")
         self.problem = problem
         self.continuous = action == "continuous"
         self.step_s = float(step_s)
