@@ -10,8 +10,8 @@ bracket at which the designed experiments stopped for that attribute
 boundary lies. Where what can be made allows it, a second bracket is kept as
 well, for the physics' own spread near the boundary (the measured bands are
 a bracket or two wide): a stick made exactly one bracket narrower than the
-tube had jammed (stick-tube instance 40). A test of a symbolic attribute the problem can make (a
-tray's ``orientation(Tray,up)``) sets it. An attribute the precondition says
+tube had jammed (stick-tube instance 40). A test of a symbolic attribute
+the problem can make (a tray's ``orientation(Tray,up)``) sets it. An attribute the precondition says
 nothing of is the same as on the first tool of that kind at hand. Nothing is
 made when the precondition tests the tool in a way that cannot be made (its
 colour, an attribute the problem does not make), when the bounds leave no

@@ -99,17 +99,17 @@ def _on_ray(
     try:
         task = ray.remote(num_cpus=1)(function)
         refs = [task.remote(*job) for job in jobs]
-        where = {ref: k for k, ref in enumerate(refs)}
+        index = {ref: k for k, ref in enumerate(refs)}
         results: list[Any] = [None] * len(jobs)
         pending = list(refs)
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
             try:
-                results[where[ready[0]]] = ray.get(ready[0])
+                results[index[ready[0]]] = ray.get(ready[0])
             except ray.exceptions.RayTaskError as exc:
                 # Raise what the run raised, as the process pool does.
                 raise exc.cause from None
-            done(results[where[ready[0]]])
+            done(results[index[ready[0]]])
         return results
     finally:
         if started:

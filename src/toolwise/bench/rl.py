@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from toolwise.bench.backends import LOCAL, Where, run_jobs
-from toolwise.bench.runs import learn_from_rival
+from toolwise.bench.runs import learn_from_rival, share
 from toolwise.core.errors import InputError
 
 PROBLEM = "stick-tube"
@@ -77,7 +77,7 @@ def run_benchmark(
         "demonstrations": 1,
         "learn_wall_time_s": learn_s,
         **_rates([bool(r["success"]) for r in solved], grades),
-        "correct_no_tool_rate": _share(
+        "correct_no_tool_rate": share(
             [r["answer"] == "no suitable tool" for r in solved if r["grade"] == "unsolvable"]
         ),
     }
@@ -158,15 +158,11 @@ def _train_and_try(
 
 def _rates(outcomes: list[bool], grades: list[str]) -> dict[str, float | None]:
     return {
-        "success_rate": _share(outcomes),
-        "success_rate_solvable": _share(
+        "success_rate": share(outcomes),
+        "success_rate_solvable": share(
             [o for o, g in zip(outcomes, grades, strict=True) if g == "solvable"]
         ),
     }
-
-
-def _share(flags: list[bool]) -> float | None:
-    return sum(flags) / len(flags) if flags else None
 
 
 def render_table(report: dict[str, Any]) -> str:

@@ -149,6 +149,11 @@ def figure_lines(report: dict[str, Any], planning: str, learner: str) -> list[st
     ]
 
 
+def share(flags: list[bool]) -> float | None:
+    """The share of true flags, or None for none (``null`` in JSON)."""
+    return sum(flags) / len(flags) if flags else None
+
+
 def rate(flags: list[bool]) -> float:
     """The share of true flags, or NaN for none."""
     return sum(flags) / len(flags) if flags else float("nan")

@@ -62,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
         (args.knowledge, args.problem, args.seed + k, args.create) for k in range(args.episodes)
     ]
     from toolwise.bench.backends import run_jobs
+    from toolwise.bench.runs import share
 
     progress = (lambda _: None) if (args.quiet or args.json) else _bar(len(jobs))
     rows: list[dict[str, Any]] = run_jobs(
@@ -79,13 +80,13 @@ def run(args: argparse.Namespace) -> int:
         "solvable": len(solvable),
         "unsolvable": len(unsolvable),
         "ambiguous": len(ambiguous),
-        "success_rate": _rate([r["success"] for r in solvable]),
-        "correct_no_tool_rate": _rate([r["answer"] == "no suitable tool" for r in unsolvable]),
-        "ambiguous_solved_rate": _rate([r["success"] for r in ambiguous]),
+        "success_rate": share([r["success"] for r in solvable]),
+        "correct_no_tool_rate": share([r["answer"] == "no suitable tool" for r in unsolvable]),
+        "ambiguous_solved_rate": share([r["success"] for r in ambiguous]),
         # With --create: of the instances where nothing at hand would do, the share
         # solved with a tool the robot made.
         "created_solved_rate": (
-            _rate([r["success"] and r["made"] is not None for r in unsolvable])
+            share([r["success"] and r["made"] is not None for r in unsolvable])
             if args.create
             else None
         ),
@@ -153,10 +154,6 @@ def _failed(row: dict[str, Any], create: bool) -> bool:
 
 def _shown(rate: float | None) -> str:
     return "-" if rate is None else f"{rate:.2f}"
-
-
-def _rate(flags: list[bool]) -> float | None:
-    return sum(flags) / len(flags) if flags else None
 
 
 def _bar(total: int):  # type: ignore[no-untyped-def]

@@ -22,6 +22,7 @@ replaced by an atom that nothing makes true when it does not.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from itertools import product
 
 from toolwise.core.errors import DomainError
@@ -38,7 +39,6 @@ from toolwise.core.logic import (
 )
 from toolwise.core.state import GROUP_FUNCTIONS, AbstractState
 from toolwise.strips.domain import Domain, Problem, Signature
-from toolwise.strips.model import ActionModel
 
 MAX_GROUNDINGS = 1_000_000  # of one comparison; past it the task is too big to list
 
@@ -65,7 +65,7 @@ def classical(problem: Problem) -> Problem:
             predicates.append(Signature(name, types))
             kept.append(Literal(Atom(name, tuple(args))))
             facts.extend(_holding(name, cond, args, types, typed, problem.init))
-        actions.append(_with_precondition(action, tuple(kept)))
+        actions.append(replace(action, precondition=tuple(kept)))
     goal: list[Condition] = []
     for cond in problem.goal:
         if not isinstance(cond, Comparison):
@@ -126,12 +126,6 @@ def _holding(
         if condition_holds(substitute(cond, theta), init):
             out.append(Atom(name, tuple(Const(o) for o in combo)))
     return out
-
-
-def _with_precondition(action: ActionModel, precondition: tuple[Condition, ...]) -> ActionModel:
-    return ActionModel(
-        action.name, action.parameters, precondition, action.add, action.delete, action.quantified
-    )
 
 
 def _fresh(name: str, taken: set[str]) -> str:

@@ -54,6 +54,7 @@ from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
 RIM_BAND_M = (0.004, 0.01)  # up to the first every run failed, from the second every run worked
+RULE_RIM_M = 0.004  # the rim the truth asked for before it was measured (the peer's)
 WIDTH_BAND_M = 0.01  # m of width past the least that lays out every load, where runs disagreed
 
 # The sweep ``toolwise bench boundary tray`` measures the truth with: the
@@ -121,12 +122,12 @@ def idealised(objects: Mapping[str, Any]) -> bool:
     """The benchmark's peer: the layout rule, upright with a rim of more than 4 mm
     (the truth before it was measured)."""
     tray = objects["tray"]
-    return not tray.upside_down and tray.rim >= 0.004 and fits(tray, tuple(objects["box"]))
+    return not tray.upside_down and tray.rim >= RULE_RIM_M and fits(tray, tuple(objects["box"]))
 
 
 def least(side: str, loads: Sequence[ObjectSpec], tray: ObjectSpec) -> float:
     """The least ``side`` (``length`` or ``width``) of ``tray`` on which every load has
-    a place, on a grid of :data:`STEP_M` (the tray's greatest makeable side if none)."""
+    a place, on a grid of :data:`STEP_M` (1 m when none up to it will do)."""
     value = 0.1
     while value < 1.0:
         if fits(tray.with_attributes(tray.name, **{side: round(value, 3)}), loads):
