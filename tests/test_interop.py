@@ -63,9 +63,7 @@ def is_valid(numeric, steps):
 def test_the_strips_export_has_no_numbers_and_the_same_plans(problem):
     numeric, strips = task(problem, False), task(problem, True)
     assert not strips.domain.functions and not strips.init.values
-    assert not any(
-        isinstance(c, Comparison) for a in strips.domain.actions for c in a.precondition
-    )
+    assert not any(isinstance(c, Comparison) for a in strips.domain.actions for c in a.precondition)
     assert ":numeric-fluents" not in domain_to_pddl(strips.domain)
     again = read_problem(problem_to_pddl(strips), read_domain(domain_to_pddl(strips.domain)))
     assert again == strips
