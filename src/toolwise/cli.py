@@ -12,10 +12,13 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
-from typing import NoReturn
 
 from toolwise import __version__
 from toolwise.core.errors import InputError, ToolwiseError
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from typing import NoReturn
 
 # command -> module in toolwise.commands with add_arguments(parser) and run(args) -> int
 COMMANDS: dict[str, tuple[str, str]] = {

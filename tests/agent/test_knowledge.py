@@ -1,7 +1,6 @@
 """The knowledge base: versioned, atomic, validated, incremental."""
 
 import json
-from dataclasses import replace
 
 import pytest
 
@@ -9,6 +8,7 @@ from tests.generaliser.test_model import STICK_BEHAVIOUR
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.core.errors import KnowledgeError
 from toolwise.core.usage import ToolUse
+from toolwise.core.values import replace
 from toolwise.generaliser.ilp import learn
 from toolwise.generaliser.model import learned_actions
 from toolwise.problems import apriori_domain

@@ -11,11 +11,11 @@ import argparse
 import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import TYPE_CHECKING
 
 from toolwise.core.errors import InputError
 from toolwise.core.files import check_output, check_output_folder
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
 if TYPE_CHECKING:
     from toolwise.bench.backends import Where
 

@@ -8,7 +8,9 @@ machine-readable facts behind its message (file, line, field, value, ...).
 
 from __future__ import annotations
 
-from typing import Any
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from typing import Any
 
 
 class ToolwiseError(Exception):

@@ -4,7 +4,7 @@ Terms are variables, constants (symbols or numbers) and numeric function terms
 such as ``length(S)``. Atoms apply a predicate to variables and constants;
 literals are atoms or their negations; comparisons relate two terms with
 ``>``, ``<``, ``>=``, ``<=`` or ``=``, the right one perhaps shifted by a
-constant margin. Everything is a frozen dataclass, so
+constant margin. Everything is a frozen value class (:mod:`toolwise.core.values`), so
 values can be hashed, shared and put in sets.
 
 The one text syntax for all of them lives in :mod:`toolwise.core.syntax`;
@@ -15,15 +15,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
-from decimal import Decimal
 from enum import Enum
-from typing import TYPE_CHECKING
 
+from toolwise.core.names import Value as Value  # the type of a constant, used everywhere
+from toolwise.core.names import format_value
+from toolwise.core.values import frozen, frozen_hashed
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
 if TYPE_CHECKING:
     from toolwise.core.state import AbstractState
-
-Value = str | int | float
 
 
 def finite_number(value: object) -> bool:
@@ -40,7 +40,7 @@ def finite_number(value: object) -> bool:
         return False
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Var:
     """A logic variable; its name starts with a capital letter or ``_``."""
 
@@ -50,7 +50,7 @@ class Var:
         return self.name
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Const:
     """A constant: an object name, a symbolic value or a number."""
 
@@ -67,12 +67,10 @@ class Const:
         return not isinstance(self.value, str)
 
     def __str__(self) -> str:
-        from toolwise.core.syntax import format_value
-
         return format_value(self.value)
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Func:
     """A numeric function term such as ``length(S)``: an object attribute.
 
@@ -91,7 +89,7 @@ Term = Var | Const | Func
 SimpleTerm = Var | Const
 
 
-@dataclass(frozen=True, slots=True)
+@frozen_hashed
 class Atom:
     """A predicate applied to variables and constants: ``in(reward,tube1)``."""
 
@@ -115,7 +113,7 @@ class Atom:
         return f"{self.predicate}({','.join(str(a) for a in self.args)})"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Literal:
     """An atom, or its negation when ``positive`` is false."""
 
@@ -186,7 +184,7 @@ _NEGATED = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Comparison:
     """A numeric (or, with ``=``, symbolic) relation between two terms.
 
@@ -224,8 +222,6 @@ class Comparison:
         text = f"{self.left} {self.op.value} {self.right}"
         if not self.offset:
             return text
-        from toolwise.core.syntax import format_value
-
         sign = "+" if self.offset > 0 else "-"
         return f"{text} {sign} {format_value(abs(self.offset))}"
 
@@ -241,10 +237,12 @@ def with_margin(value: float, offset: float) -> float:
     validator or another planner reading the PDDL, which adds the decimals
     exactly, says it does not. The sum is taken in decimal instead.
     """
+    from decimal import Decimal  # only where a margin is used: it is start-up time otherwise
+
     return float(Decimal(repr(value)) + Decimal(repr(offset)))
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Clause:
     """A definite clause ``head :- body``; an empty body makes it a fact."""
 
@@ -287,6 +285,13 @@ class Substitution(Mapping[Var, "Var | Const"]):
 
     def __getitem__(self, key: Var) -> Var | Const:
         return self._map[key]
+
+    def __contains__(self, key: object) -> bool:  # the dict's own: Mapping's goes through []
+        return key in self._map
+
+    def as_dict(self) -> dict[Var, Var | Const]:
+        """A plain dict of the bindings, for loops that look up many variables."""
+        return dict(self._map)
 
     def __iter__(self) -> Iterator[Var]:
         return iter(self._map)

@@ -21,10 +21,7 @@ functions here read it back.
 from __future__ import annotations
 
 import json
-import math
 import re
-from dataclasses import dataclass
-from typing import NoReturn
 
 from toolwise.core.errors import ParseError
 from toolwise.core.logic import (
@@ -37,12 +34,16 @@ from toolwise.core.logic import (
     Func,
     Literal,
     Term,
-    Value,
     Var,
 )
+from toolwise.core.names import KEYWORDS
+from toolwise.core.names import format_value as format_value  # the syntax, whole
+from toolwise.core.values import frozen
 
-NAME_RE = re.compile(r"[a-z][A-Za-z0-9_]*(?:-[A-Za-z0-9_]+)*\Z")
-_KEYWORDS = frozenset({"not"})
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from typing import NoReturn
+
 
 _TOKEN_RE = re.compile(
     r"""
@@ -60,22 +61,7 @@ _TOKEN_RE = re.compile(
 )
 
 
-def format_value(value: Value) -> str:
-    """Return ``value`` written so that :func:`parse_term` reads it back exactly."""
-    if isinstance(value, bool):
-        raise TypeError(f"booleans are not constants: {value!r}")
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            raise ValueError(f"a numeric constant must be finite, not {value!r}")
-        return repr(value)
-    if NAME_RE.match(value) and value not in _KEYWORDS:
-        return value
-    return json.dumps(value)
-
-
-@dataclass(frozen=True, slots=True)
+@frozen
 class _Token:
     kind: str
     text: str
@@ -175,7 +161,7 @@ class _Reader:
 
     def atom(self) -> Atom:
         tok = self.peek()
-        if tok is None or tok.kind != "name" or tok.text in _KEYWORDS:
+        if tok is None or tok.kind != "name" or tok.text in KEYWORDS:
             self.fail("expected a predicate name")
         name = self.take("name").text
         if self.at("punct", "("):

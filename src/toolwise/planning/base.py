@@ -12,15 +12,14 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
-from typing import Protocol
 
 from toolwise.core.errors import InputError
+from toolwise.core.values import frozen
 from toolwise.strips.domain import Problem
 from toolwise.strips.model import GroundAction
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Budget:
     """When a planner must give up: wall time in seconds and search nodes."""
 
@@ -34,7 +33,7 @@ class Budget:
             raise InputError(f"the node budget must be at least 1, not {self.max_nodes}")
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Plan:
     """A partially ordered plan and one linearisation of it.
 
@@ -48,7 +47,7 @@ class Plan:
     """
 
     steps: tuple[GroundAction, ...]
-    ordering: frozenset[tuple[int, int]] = field(default=frozenset())
+    ordering: frozenset[tuple[int, int]] = frozenset()
     planner: str = ""
     nodes: int = 0
     time_s: float = 0.0
@@ -64,14 +63,18 @@ class Plan:
         return [list(p) for p in sorted(self.ordering)]
 
 
-class Planner(Protocol):
-    """A planner back end."""
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from typing import Protocol
 
-    name: str
+    class Planner(Protocol):
+        """A planner back end: anything with a ``name`` and this ``solve``."""
 
-    def solve(self, problem: Problem, budget: Budget) -> Plan:
-        """Return a plan for ``problem`` or raise PlanningFailure / PlanningTimeout."""
-        ...
+        name: str
+
+        def solve(self, problem: Problem, budget: Budget) -> Plan:
+            """Return a plan for ``problem`` or raise PlanningFailure / PlanningTimeout."""
+            ...
 
 
 # name -> "module:factory"; the module is imported on first use.

@@ -9,14 +9,13 @@ delete it. This is the textbook compilation and it preserves plans exactly.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from toolwise.core.logic import Atom
+from toolwise.core.values import frozen
 from toolwise.strips.grounding import GroundTask
 from toolwise.strips.model import GroundAction
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Operator:
     """A ground action over fact numbers."""
 
@@ -26,7 +25,7 @@ class Operator:
     delete: frozenset[int]
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class PositiveTask:
     """A ground task whose preconditions and goals are positive facts only.
 
@@ -47,9 +46,7 @@ def compile_positive(task: GroundTask) -> PositiveTask:
     index: dict[Atom | tuple[str, Atom], int] = {}
 
     def fact(key: Atom | tuple[str, Atom]) -> int:
-        if key not in index:
-            index[key] = len(index)
-        return index[key]
+        return index.setdefault(key, len(index))
 
     operators = []
     for action in task.actions:

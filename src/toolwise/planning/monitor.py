@@ -14,8 +14,12 @@ from enum import Enum
 
 from toolwise.core.logic import condition_holds
 from toolwise.core.state import AbstractState
-from toolwise.planning.base import Budget, Plan, Planner
+from toolwise.planning.base import Budget, Plan
 from toolwise.strips.domain import Problem
+
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from toolwise.planning.base import Planner
 
 
 class Verdict(Enum):

@@ -14,16 +14,16 @@ from __future__ import annotations
 import heapq
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.core.values import frozen
 from toolwise.planning.base import Budget, Plan, deorder
 from toolwise.planning.compile import PositiveTask, compile_positive
 from toolwise.strips.domain import Problem
 from toolwise.strips.grounding import GroundTask, ground
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class _BitTask:
     init: int
     goal: int
@@ -49,38 +49,48 @@ def _to_bits(task: PositiveTask) -> _BitTask:
 
 
 class _FF:
-    """The FF heuristic over one bit task."""
+    """The FF heuristic over one bit task.
+
+    The relaxed exploration goes layer by layer, as in FF: the operators that
+    become applicable in a layer add the next one, and the first of them (in
+    operator order) to add a fact is its supporter. Each operator keeps a count
+    of its preconditions not yet reached, so a layer looks only at the
+    operators of the facts it reached, not at every operator left.
+    """
 
     def __init__(self, task: _BitTask) -> None:
         self.task = task
-        self.ops = tuple(range(len(task.pre)))
+        width = max(m.bit_length() for m in (task.init, task.goal, *task.pre, *task.add))
+        self.needing: list[list[int]] = [[] for _ in range(width)]  # fact -> operators
+        self.counts: list[int] = []
+        self.free: list[int] = []  # operators with no precondition
+        for o, mask in enumerate(task.pre):
+            self.counts.append(mask.bit_count())
+            if not mask:
+                self.free.append(o)
+            for f in _bits(mask):
+                self.needing[f].append(o)
 
     def __call__(self, state: int) -> int | None:
         """Return the relaxed plan length from ``state``, or ``None`` if unreachable."""
         goal, pre, add = self.task.goal, self.task.pre, self.task.add
         if goal & state == goal:
             return 0
+        counts = self.counts[:]
+        enabled = self._enable(state, counts, list(self.free))
         reached = state
         supporter: dict[int, int] = {}
-        remaining = self.ops
         while goal & reached != goal:
-            new = 0
-            waiting = []
-            for o in remaining:
-                p = pre[o]
-                if p & reached == p:
-                    fresh = add[o] & ~reached & ~new
-                    while fresh:
-                        low = fresh & -fresh
-                        supporter[low.bit_length() - 1] = o
-                        fresh ^= low
-                    new |= add[o]
-                else:
-                    waiting.append(o)
-            if not new & ~reached:
+            if not enabled:
                 return None
+            new = 0
+            for o in sorted(enabled):
+                fresh = add[o] & ~reached & ~new
+                new |= fresh
+                for f in _bits(fresh):
+                    supporter[f] = o
             reached |= new
-            remaining = tuple(waiting)
+            enabled = self._enable(new, counts, [])
         chosen: set[int] = set()
         open_bits = goal & ~state
         seen = open_bits
@@ -95,6 +105,26 @@ class _FF:
             seen |= need
             open_bits |= need
         return len(chosen)
+
+    def _enable(self, facts: int, counts: list[int], into: list[int]) -> list[int]:
+        """Count ``facts`` as reached; return ``into`` with the operators they complete."""
+        needing = self.needing
+        for f in _bits(facts):
+            for o in needing[f]:
+                counts[o] -= 1
+                if not counts[o]:
+                    into.append(o)
+        return into
+
+
+def _bits(mask: int) -> list[int]:
+    """The positions of the set bits of ``mask``, lowest first."""
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
 
 
 def greedy_best_first(task: PositiveTask, budget: Budget, started: float) -> tuple[list[int], int]:

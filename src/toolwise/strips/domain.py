@@ -15,7 +15,6 @@ PDDL reader also calls item by item so that its errors can name a line.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
 
 from toolwise.core.errors import DomainError
 from toolwise.core.logic import (
@@ -29,6 +28,7 @@ from toolwise.core.logic import (
     condition_holds,
 )
 from toolwise.core.state import AbstractState
+from toolwise.core.values import frozen
 from toolwise.strips.model import OBJECT, ActionModel
 
 _EITHER = "(either "
@@ -47,7 +47,7 @@ def members_of(typ: str) -> tuple[str, ...]:
     return (typ,)
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Signature:
     """The typed arguments of a predicate or an attribute function."""
 
@@ -59,7 +59,7 @@ class Signature:
         return len(self.arg_types)
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Domain:
     """Types, constants, predicates, attribute functions and action models."""
 
@@ -155,7 +155,7 @@ class Domain:
         return frozenset(out)
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Problem:
     """One task: objects, the initial abstract state and the goal."""
 
@@ -324,9 +324,7 @@ class Checker:
     def _overlap(self, have: str, want: str) -> bool:
         """Whether an object of type ``have`` could be of type ``want``."""
         below = self.domain.is_subtype
-        return any(
-            below(h, w) or below(w, h) for h in members_of(have) for w in members_of(want)
-        )
+        return any(below(h, w) or below(w, h) for h in members_of(have) for w in members_of(want))
 
     def _check_object(self, name: str, where: str) -> str | None:
         if name in self.objects:

@@ -22,7 +22,6 @@ replaced by an atom that nothing makes true when it does not.
 
 from __future__ import annotations
 
-from dataclasses import replace
 from itertools import product
 
 from toolwise.core.errors import DomainError
@@ -38,6 +37,7 @@ from toolwise.core.logic import (
     substitute,
 )
 from toolwise.core.state import GROUP_FUNCTIONS, AbstractState
+from toolwise.core.values import replace
 from toolwise.strips.domain import Domain, Problem, Signature
 
 MAX_GROUNDINGS = 1_000_000  # of one comparison; past it the task is too big to list

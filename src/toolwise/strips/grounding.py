@@ -10,8 +10,6 @@ literals are expanded over the objects of the quantified variable's type.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
-from typing import Any
 
 from toolwise.core.logic import (
     Atom,
@@ -26,11 +24,16 @@ from toolwise.core.logic import (
     substitute_atom,
 )
 from toolwise.core.state import AbstractState
+from toolwise.core.values import frozen
 from toolwise.strips.domain import Problem
 from toolwise.strips.model import ActionModel, GroundAction
 
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)
+if TYPE_CHECKING:
+    from typing import Any
 
-@dataclass(frozen=True, slots=True)
+
+@frozen
 class Pruned:
     """A ground action ruled out at grounding time, and the condition that did it."""
 
@@ -40,7 +43,7 @@ class Pruned:
     delete: tuple[Atom, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class GroundTask:
     """A problem with every action grounded and static facts decided.
 
@@ -55,7 +58,7 @@ class GroundTask:
     actions: tuple[GroundAction, ...]
     static: frozenset[str]
     goal_impossible: tuple[str, ...] = ()
-    pruned: tuple[Pruned, ...] = field(default=())
+    pruned: tuple[Pruned, ...] = ()
 
 
 def ground(problem: Problem, *, prune_static: bool = True) -> GroundTask:
@@ -127,6 +130,16 @@ class _ActionGrounder:
         self.init = init
         self.typed = typed
         self.static = static
+        # What build() fills in for each binding, read once: the fluent
+        # literals (with their "for no value" variables) and the effects.
+        position = {v: i for i, v in enumerate(model.variables)}
+        self.conditions = [
+            (_template(c.atom, position), _sorted_vars(c.atom, skip=position), c.positive)
+            for c in model.precondition
+            if isinstance(c, Literal) and c.atom.predicate not in static
+        ]
+        self.adds = [_template(a, position) for a in model.add]
+        self.deletes = [_template(a, position) for a in model.delete]
         quantified = {p.var for p in model.quantified}
         # Each static test is attached to the parameter after which all its
         # (non-quantified) variables are bound.
@@ -268,24 +281,40 @@ class _ActionGrounder:
             yield from self._expand(substitute_atom(pattern, {var: Const(obj)}), rest)
 
     def build(self, theta: Substitution) -> GroundAction:
+        """The ground action of one binding, its atoms made from the action's templates."""
+        values = [theta[v] for v in self.model.variables]
         positive: set[Atom] = set()
         negative: set[Atom] = set()
-        for cond in self.model.precondition:
-            if isinstance(cond, Comparison) or cond.atom.predicate in self.static:
-                continue
-            pattern = substitute_atom(cond.atom, theta)
-            atoms = self._expand(pattern, _sorted_vars(pattern))
-            (positive if cond.positive else negative).update(atoms)
-        add = frozenset(substitute_atom(a, theta) for a in self.model.add)
-        delete = frozenset(substitute_atom(a, theta) for a in self.model.delete) - add
-        args = tuple(theta[v].value for v in self.model.variables)  # type: ignore[union-attr]
+        for template, free, is_positive in self.conditions:
+            atom = _made(template, values)
+            into = positive if is_positive else negative
+            if free:
+                into.update(self._expand(atom, free))
+            else:
+                into.add(atom)
+        add = frozenset(_made(t, values) for t in self.adds)
+        delete = frozenset(_made(t, values) for t in self.deletes) - add
+        args = tuple(v.value for v in values)  # type: ignore[union-attr]
         return GroundAction(
             self.model.name, args, frozenset(positive), frozenset(negative), add, delete
         )
 
 
-def _sorted_vars(atom: Atom) -> list[Var]:
-    return sorted(atom.variables(), key=lambda v: v.name)
+# An atom with each parameter replaced by its position among the action's parameters.
+_Template = tuple[str, tuple["int | Var | Const", ...]]
+
+
+def _template(atom: Atom, position: dict[Var, int]) -> _Template:
+    return atom.predicate, tuple(position.get(a, a) if isinstance(a, Var) else a for a in atom.args)
+
+
+def _made(template: _Template, values: list[Var | Const]) -> Atom:
+    predicate, args = template
+    return Atom(predicate, tuple(values[a] if a.__class__ is int else a for a in args))  # type: ignore[misc]
+
+
+def _sorted_vars(atom: Atom, skip: dict[Var, int] | None = None) -> list[Var]:
+    return sorted((v for v in atom.variables() if not skip or v not in skip), key=lambda v: v.name)
 
 
 def ground_action(

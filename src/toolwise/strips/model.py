@@ -17,7 +17,6 @@ because the paper's own models need them:
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 
 from toolwise.core.errors import DomainError
 from toolwise.core.logic import (
@@ -34,6 +33,7 @@ from toolwise.core.logic import (
     substitute_atom,
 )
 from toolwise.core.state import AbstractState
+from toolwise.core.values import frozen
 
 OBJECT = "object"
 # A type under object that the writer puts every other type under, where an
@@ -41,7 +41,7 @@ OBJECT = "object"
 ROOT = "object_"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Parameter:
     """A typed variable of an action: ``Stick - stick``."""
 
@@ -52,7 +52,7 @@ class Parameter:
         return self.var.name if self.type == OBJECT else f"{self.var.name} - {self.type}"
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class ActionModel:
     """A lifted STRIPS action with negation-as-"for no value" and comparisons.
 
@@ -70,7 +70,7 @@ class ActionModel:
     precondition: tuple[Condition, ...] = ()
     add: tuple[Atom, ...] = ()
     delete: tuple[Atom, ...] = ()
-    quantified: tuple[Parameter, ...] = field(default=())
+    quantified: tuple[Parameter, ...] = ()
 
     def __post_init__(self) -> None:
         params = [p.var for p in self.parameters]
@@ -206,7 +206,7 @@ class ActionModel:
         )
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class GroundAction:
     """An action applied to objects, with "for no value" literals expanded.
 

@@ -7,14 +7,14 @@ comment that runs to the end of the line.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 
 from toolwise.core.errors import ParseError
+from toolwise.core.values import frozen
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class Symbol:
     """A bare word of PDDL: a name, a variable, a keyword or a number."""
 
@@ -22,7 +22,7 @@ class Symbol:
     line: int
 
 
-@dataclass(frozen=True, slots=True)
+@frozen
 class SList:
     """A parenthesised list, with the line of its opening parenthesis."""
 
