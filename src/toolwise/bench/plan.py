@@ -17,8 +17,11 @@ compiled first (as ``pip install`` does), so neither side pays for a cold
 cache. Whole-process ratios compare the fastest of ``repeats`` runs: on a
 shared machine interference only ever adds time, so the minimum is the
 estimate of what a process costs (medians are reported beside it). The
-target: the default back end takes at most 1.5x pyperplan's whole-process
-time up to N = 12.
+target: the default back end takes at most 1.0x pyperplan's whole-process
+time up to N = 12, and, given a folder of IPC domains (``--suite``, read by
+:mod:`toolwise.bench.suite`), at most 1.0x as the median over the suite's
+tasks that both planners solve. Suite tasks are copied first, so pyperplan's
+``.soln`` files never land in the user's folder.
 """
 
 from __future__ import annotations
@@ -36,13 +39,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.bench.suite import suite_tasks
+from toolwise.core.errors import InputError, PlanningFailure, PlanningTimeout
 from toolwise.planning.base import DEFAULT_PLANNER, PLANNERS, Budget, get_planner
 from toolwise.strips.pddl_read import load_domain, load_problem
 from toolwise.strips.pddl_write import problem_to_pddl
 
-TARGET_RATIO = 1.5
+TARGET_RATIO = 1.0
 TARGET_MAX_N = 12
+SUITE_TASKS = 3  # the first problems of each domain of a --suite
 CARRY_SIZES = (4, 6, 8, 10, 12, 16, 20)
 
 CARRY_DOMAIN = """(define (domain carry)
@@ -68,6 +73,8 @@ class BenchConfig:
     sizes: tuple[int, ...] = CARRY_SIZES
     backends: tuple[str, ...] = tuple(sorted(PLANNERS))
     budget_s: float = 10.0
+    suite: Path | None = None  # a folder of IPC domains (see bench/suite.py)
+    suite_tasks: int = SUITE_TASKS  # the first problems of each of its domains
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,6 +84,7 @@ class Task:
     problem: Path
     strips_only: bool
     size: int | None = None
+    suite: bool = False
 
 
 def carry_problem_text(n: int) -> str:
@@ -140,15 +148,17 @@ def _in_process(task: Task, backend: str, budget: Budget) -> dict[str, Any]:
     outcome: dict[str, Any] = {}
 
     def run() -> None:
-        domain = load_domain(task.domain)
-        problem = load_problem(task.problem, domain)
         try:
+            domain = load_domain(task.domain)
+            problem = load_problem(task.problem, domain)
             plan = get_planner(backend).solve(problem, budget)
             outcome.update(outcome="plan", plan_length=len(plan.steps), nodes=plan.nodes)
         except PlanningFailure:
             outcome.update(outcome="no-plan")
         except PlanningTimeout:
             outcome.update(outcome="timeout")
+        except InputError as exc:  # a suite's domain may use PDDL that toolwise does not read
+            outcome.update(outcome="cannot-read", reason=str(exc))
 
     outcome["in_process_s"] = _median_time(run, 1)
     return outcome
@@ -182,73 +192,122 @@ def run_benchmark(
     budget = Budget(time_s=config.budget_s)
     results: list[dict[str, Any]] = []
     timed_out: set[str] = set()
+    suite, left_out = _suite(config)
     with tempfile.TemporaryDirectory(prefix="toolwise-bench-") as tmp:
         folder = Path(tmp)
         for task in make_tasks(folder, config.sizes):
             progress(task.name)
-            row: dict[str, Any] = {"task": task.name, "n": task.size, "backends": {}}
-            peers: dict[str, Callable[[], int]] = {}
-            for backend in config.backends:
-                if backend in timed_out:
-                    row["backends"][backend] = {
-                        "outcome": "skipped",
-                        "note": "timed out on a smaller task",
-                    }
-                    continue
-                figures = _in_process(task, backend, budget)
-                row["backends"][backend] = figures
-                if figures["outcome"] == "timeout":
-                    timed_out.add(backend)
-                    continue
-                peers[backend] = _subprocess(
-                    [
-                        sys.executable,
-                        "-m",
-                        "toolwise",
-                        "plan",
-                        str(task.domain),
-                        str(task.problem),
-                        "--planner",
-                        backend,
-                        "--timeout",
-                        str(config.budget_s),
-                    ],
-                    folder,
-                )
-            if task.strips_only:
-                copy = folder / "pyperplan" / task.name
-                copy.mkdir(parents=True, exist_ok=True)
-                shutil.copy(task.domain, copy / "domain.pddl")
-                shutil.copy(task.problem, copy / "problem.pddl")
-                row["pyperplan"] = {"in_process_s": _pyperplan_in_process(task)}
-                peers["pyperplan-cli"] = _subprocess(
-                    [
-                        sys.executable,
-                        "-m",
-                        "pyperplan",
-                        "-s",
-                        "gbf",
-                        "-H",
-                        "hff",
-                        "domain.pddl",
-                        "problem.pddl",
-                    ],
-                    copy,
-                )
-            whole = _interleaved(peers, config.repeats)
-            for name, times in whole.items():
-                target = row["pyperplan"] if name == "pyperplan-cli" else row["backends"][name]
-                target["whole_process_s"] = min(times)
-                target["whole_process_median_s"] = statistics.median(times)
-            _ratios(row)
-            results.append(row)
+            results.append(_measure(task, config.backends, config, folder, budget, timed_out))
+        for i, (label, domain, problem) in enumerate(suite):
+            progress(label)
+            # Copies, so that pyperplan's .soln files land here and not in the suite.
+            copy = folder / "suite" / str(i)
+            copy.mkdir(parents=True)
+            task = Task(
+                label,
+                Path(shutil.copy(domain, copy / "domain.pddl")),
+                Path(shutil.copy(problem, copy / "task.pddl")),
+                strips_only=True,
+                suite=True,
+            )
+            results.append(_measure(task, (DEFAULT_PLANNER,), config, folder, budget, set()))
     return {
         "benchmark": "plan",
         "default": DEFAULT_PLANNER,
         "repeats": config.repeats,
+        "suite": None if config.suite is None else str(config.suite),
+        "suite_left_out": left_out,
         "tasks": results,
-        "target": _target(results),
+        "target": _target(results, suite_run=config.suite is not None),
     }
+
+
+def task_count(config: BenchConfig) -> int:
+    """How many tasks :func:`run_benchmark` will measure (for a progress bar)."""
+    return len(config.sizes) + 2 + len(_suite(config)[0])
+
+
+def _suite(config: BenchConfig) -> tuple[list[tuple[str, Path, Path]], list[str]]:
+    if config.suite is None:
+        return [], []
+    return suite_tasks(config.suite, config.suite_tasks)
+
+
+def _measure(
+    task: Task,
+    backends: tuple[str, ...],
+    config: BenchConfig,
+    folder: Path,
+    budget: Budget,
+    timed_out: set[str],
+) -> dict[str, Any]:
+    """One task's row: each back end in process, then every peer's whole process."""
+    row: dict[str, Any] = {"task": task.name, "n": task.size, "backends": {}}
+    if task.suite:
+        row["suite"] = True
+    peers: dict[str, Callable[[], int]] = {}
+    for backend in backends:
+        if backend in timed_out:
+            row["backends"][backend] = {"outcome": "skipped", "note": "timed out on a smaller task"}
+            continue
+        figures = _in_process(task, backend, budget)
+        row["backends"][backend] = figures
+        if figures["outcome"] == "timeout":
+            timed_out.add(backend)
+            continue
+        if figures["outcome"] == "cannot-read":
+            continue
+        peers[backend] = _subprocess(
+            [
+                sys.executable,
+                "-m",
+                "toolwise",
+                "plan",
+                str(task.domain),
+                str(task.problem),
+                "--planner",
+                backend,
+                "--timeout",
+                str(config.budget_s),
+            ],
+            folder,
+        )
+    if task.strips_only:
+        copy = task.domain.parent if task.suite else folder / "pyperplan" / task.name
+        if not task.suite:
+            copy.mkdir(parents=True, exist_ok=True)
+            shutil.copy(task.domain, copy / "domain.pddl")
+            shutil.copy(task.problem, copy / "task.pddl")
+        command = [sys.executable, "-m", "pyperplan", "-s", "gbf", "-H", "hff"]
+        command += ["domain.pddl", "task.pddl"]
+        if task.suite:
+            row["pyperplan"] = {"outcome": _pyperplan_outcome(command, copy, config.budget_s)}
+        else:
+            row["pyperplan"] = {"outcome": "plan", "in_process_s": _pyperplan_in_process(task)}
+        if row["pyperplan"]["outcome"] == "plan":
+            peers["pyperplan-cli"] = _subprocess(command, copy)
+    if task.suite and (len(peers) < 2 or row["backends"][DEFAULT_PLANNER]["outcome"] != "plan"):
+        return row  # a suite task is timed only when both peers plan for it
+    whole = _interleaved(peers, config.repeats)
+    for name, times in whole.items():
+        target = row["pyperplan"] if name == "pyperplan-cli" else row["backends"][name]
+        target["whole_process_s"] = min(times)
+        target["whole_process_median_s"] = statistics.median(times)
+    _ratios(row)
+    return row
+
+
+def _pyperplan_outcome(command: list[str], cwd: Path, budget_s: float) -> str:
+    """Run pyperplan once: ``plan``, ``no-plan``, ``cannot-read`` or ``timeout``."""
+    try:
+        done = subprocess.run(
+            command, cwd=cwd, capture_output=True, text=True, timeout=budget_s, check=False
+        )
+    except subprocess.TimeoutExpired:
+        return "timeout"
+    if (cwd / "task.pddl.soln").exists():
+        return "plan"
+    return "no-plan" if done.returncode == 0 else "cannot-read"
 
 
 def _interleaved(peers: dict[str, Callable[[], int]], repeats: int) -> dict[str, list[float]]:
@@ -271,11 +330,11 @@ def _ratios(row: dict[str, Any]) -> None:
     for figures in row["backends"].values():
         if "whole_process_s" in figures:
             figures["whole_process_ratio"] = figures["whole_process_s"] / peer["whole_process_s"]
-        if "in_process_s" in figures and figures.get("outcome") == "plan":
+        if "in_process_s" in figures and "in_process_s" in peer and figures["outcome"] == "plan":
             figures["in_process_ratio"] = figures["in_process_s"] / peer["in_process_s"]
 
 
-def _target(results: list[dict[str, Any]]) -> dict[str, Any]:
+def _target(results: list[dict[str, Any]], *, suite_run: bool) -> dict[str, Any]:
     worst = 0.0
     for row in results:
         n = row.get("n")
@@ -284,20 +343,33 @@ def _target(results: list[dict[str, Any]]) -> dict[str, Any]:
         ratio = row["backends"].get(DEFAULT_PLANNER, {}).get("whole_process_ratio")
         if ratio is not None:
             worst = max(worst, ratio)
+    suite = [
+        row["backends"][DEFAULT_PLANNER]["whole_process_ratio"]
+        for row in results
+        if row.get("suite") and "whole_process_ratio" in row["backends"][DEFAULT_PLANNER]
+    ]
+    median = statistics.median(suite) if suite else None
+    met = 0 < worst <= TARGET_RATIO
+    if suite_run:
+        met = met and median is not None and median <= TARGET_RATIO
     return {
         "backend": DEFAULT_PLANNER,
         "max_whole_process_ratio": TARGET_RATIO,
         "up_to_n": TARGET_MAX_N,
         "worst_whole_process_ratio": worst,
-        "met": 0 < worst <= TARGET_RATIO,
+        "suite_tasks_timed": len(suite),
+        "suite_median_whole_process_ratio": median,
+        "suite_worst_whole_process_ratio": max(suite) if suite else None,
+        "met": met,
     }
 
 
 def render_table(report: dict[str, Any]) -> str:
     """Return the report as a plain-text table with the ratios."""
     lines = ["(peer) is pyperplan's own command: python -m pyperplan -s gbf -H hff", ""]
+    width = max([20, *(len(row["task"]) + 2 for row in report["tasks"])])
     lines += [
-        f"{'task':<20}{'back end':<12}{'outcome':<9}{'in-proc s':>10}{'whole s':>9}"
+        f"{'task':<{width}}{'back end':<12}{'outcome':<12}{'in-proc s':>10}{'whole s':>9}"
         f"{'x pyperplan':>12}"
     ]
     for row in report["tasks"]:
@@ -305,23 +377,37 @@ def render_table(report: dict[str, Any]) -> str:
         for name, fig in row["backends"].items():
             ratio = fig.get("whole_process_ratio")
             lines.append(
-                f"{row['task']:<20}{name:<12}{fig.get('outcome', ''):<9}"
+                f"{row['task']:<{width}}{name:<12}{fig.get('outcome', ''):<12}"
                 f"{_fmt(fig.get('in_process_s')):>10}{_fmt(fig.get('whole_process_s')):>9}"
                 f"{'' if ratio is None else f'{ratio:.2f}':>12}"
             )
         if peer:
+            timed = "whole_process_s" in peer
             lines.append(
-                f"{row['task']:<20}{'(peer)':<12}{'plan':<9}"
-                f"{_fmt(peer['in_process_s']):>10}{_fmt(peer['whole_process_s']):>9}"
-                f"{'1.00':>12}"
+                f"{row['task']:<{width}}{'(peer)':<12}{peer['outcome']:<12}"
+                f"{_fmt(peer.get('in_process_s')):>10}{_fmt(peer.get('whole_process_s')):>9}"
+                f"{'1.00' if timed else '':>12}"
             )
     t = report["target"]
     verdict = "met" if t["met"] else "NOT met"
     lines.append(
         f"\ntarget: {t['backend']} within {t['max_whole_process_ratio']}x pyperplan's "
         f"whole-process time up to N={t['up_to_n']}: worst "
-        f"{t['worst_whole_process_ratio']:.2f}x, {verdict}"
+        f"{t['worst_whole_process_ratio']:.2f}x"
     )
+    if report["suite"] is None:
+        lines.append("IPC suite: not run (give --suite DIR, see docs/commands.md)")
+    elif t["suite_median_whole_process_ratio"] is None:
+        lines.append("IPC suite: no task that both planners solve")
+    else:
+        lines.append(
+            f"IPC suite ({t['suite_tasks_timed']} tasks both solve): median "
+            f"{t['suite_median_whole_process_ratio']:.2f}x, worst "
+            f"{t['suite_worst_whole_process_ratio']:.2f}x"
+        )
+    for note in report["suite_left_out"]:
+        lines.append(f"left out: {note}")
+    lines.append(f"target {verdict}")
     return "\n".join(lines)
 
 

@@ -6,6 +6,7 @@ import argparse
 import importlib
 import json
 import sys
+from pathlib import Path
 from typing import Any
 
 from toolwise.commands import flags
@@ -57,6 +58,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="N",
         help="PPO's training budget in environment steps, for `bench rl` (default: 100000)",
     )
+    parser.add_argument(
+        "--suite",
+        default=None,
+        metavar="DIR",
+        help="`bench plan` also on a folder of IPC domains, such as pyperplan's benchmarks/",
+    )
+    parser.add_argument(
+        "--suite-tasks",
+        type=flags.count(1, 10_000),
+        default=None,
+        metavar="K",
+        help="the first K problems of each of the suite's domains (default: 3)",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -67,6 +81,10 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"`bench {args.name}` times its work here: --backend is for the sweeps")
     if args.steps is not None and args.name != "rl":
         raise InputError("--steps is PPO's training budget: use it with `bench rl`")
+    if args.suite is not None and args.name != "plan":
+        raise InputError("--suite is a folder of IPC domains for `bench plan`")
+    if args.suite_tasks is not None and args.suite is None:
+        raise InputError("--suite-tasks says how many of the --suite's problems to take")
     names = BENCHMARKS if args.name == "all" else (args.name,)
     reports: dict[str, Any] = {}
     for name in names:
@@ -80,9 +98,13 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
     if name == "plan":
         from toolwise.bench import plan
 
-        config = plan.BenchConfig(repeats=args.repeats)
+        config = plan.BenchConfig(
+            repeats=args.repeats,
+            suite=None if args.suite is None else Path(args.suite),
+            suite_tasks=args.suite_tasks or plan.SUITE_TASKS,
+        )
         report: dict[str, Any] = _with_progress(
-            lambda say: plan.run_benchmark(config, say), args.quiet, total=len(config.sizes) + 2
+            lambda say: plan.run_benchmark(config, say), args.quiet, total=plan.task_count(config)
         )
         if not args.json:
             print(plan.render_table(report))
