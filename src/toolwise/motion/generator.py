@@ -37,15 +37,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.motion.approach import ApproachCounts, LineUp, at_contact, lineups, on_line
 from toolwise.motion.escape import escape_route
 from toolwise.motion.freepath import free_path
 from toolwise.motion.geometry import Footprint, Workspace
 from toolwise.motion.holding import (
-    GAP,
     AvoidingObject,
     Both,
     HeldTool,
-    clear_of_object,
     object_discs,
     tool_discs,
 )
@@ -54,20 +53,10 @@ from toolwise.motion.primitives import (
     Displacement,
     Pose,
     compose,
-    wrap,
 )
 from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
 from toolwise.motion.targets import Targets, goal_targets
 from toolwise.motion.tools import ToolPrimitive
-
-APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
-NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
-MAX_BACK = 1.5  # m: the longest approach
-LINE_STEP_M = 0.04  # m between the poses checked along an approach
-ON_LINE_M = 0.02  # m off an approach line (or past its contact) a robot may be to drive on
-CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
-CONTACT_TOLERANCE_RAD = 0.65  # a pushed box turns; the tip is still on its face
-SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square, tried in turn
 
 
 @dataclass(frozen=True, slots=True)
@@ -115,21 +104,11 @@ class _Node:
     step: Step | None
 
 
-@dataclass(frozen=True, slots=True)
-class _LineUp:
-    start: Pose  # where the approach starts, tool pointing at the contact
-    contact: Pose  # where it ends, the tip at the face
-    tool: ToolPrimitive
-
-
 @dataclass
 class _Search:
     nodes: list[_Node] = field(default_factory=list)
-    approaches_tried: int = 0
-    approaches_free: int = 0
+    counts: ApproachCounts = field(default_factory=ApproachCounts)
     tool_moves: int = 0
-    tool_blocked: int = 0  # approaches the tool itself does not fit
-    body_blocked: int = 0  # approaches that run the robot's body into something
     free_failure: str = ""
     targets: Targets = Targets()  # where pushes should take the object
 
@@ -169,7 +148,7 @@ def plan_tool_motion(
     search = _Search([_Node(robot, obj, -1, None)], targets=targets)
     straight = frozenset(p.name for p in free if p.primitive.omega == 0.0)
     # Replanning part-way through a push, the tool may be at the object already.
-    if any(_at_contact(robot, obj, t, held, object_half) for t in tools):
+    if any(at_contact(robot, obj, t, held, object_half) for t in tools):
         end = _push_on(search, 0, tools, held, object_half, goal, with_tool, low, straight)
         if goal(search.nodes[end].obj):
             return ToolPlan(_steps(search, end), len(search.nodes), time.perf_counter() - started)
@@ -180,9 +159,9 @@ def plan_tool_motion(
             node = search.nodes[index]
             # A line-up counts if its push, whole or cut short (the last few
             # centimetres to a platform), takes the object toward a target.
-            lineups = [
+            ready = [
                 lu
-                for lu in _lineups(search, node.obj, object_half, held, tools, with_tool)
+                for lu in lineups(node.obj, object_half, held, tools, with_tool, search.counts)
                 if any(
                     targets.towards(node.obj, scaled_apply(lu.tool, node.obj, k, lu.contact[2]))
                     for k in SCALES
@@ -190,13 +169,13 @@ def plan_tool_motion(
             ]
             # Nearest first (to 0.3 m); among those, the simplest tool primitive.
             rank = {t.name: i for i, t in enumerate(tools)}
-            lineups.sort(
+            ready.sort(
                 key=lambda lu: (
                     round(math.dist(lu.start[:2], node.robot[:2]) / 0.3),
                     rank[lu.tool.name],
                 )
             )
-            for lineup in lineups[: config.max_lineups]:
+            for lineup in ready[: config.max_lineups]:
                 if time.perf_counter() > deadline:
                     raise PlanningTimeout(
                         f"tool motion: {_reason(search)} (time budget of {config.time_s:g} s)"
@@ -214,8 +193,8 @@ def plan_tool_motion(
                         _steps(search, end),
                         len(search.nodes),
                         time.perf_counter() - started,
-                        search.approaches_tried,
-                        search.approaches_free,
+                        search.counts.tried,
+                        search.counts.free,
                     )
                 if search.nodes[end].obj != node.obj:
                     reached.append(end)
@@ -234,7 +213,7 @@ def plan_tool_motion(
 def _reach_lineup(
     search: _Search,
     index: int,
-    lineup: _LineUp,
+    lineup: LineUp,
     half: tuple[float, float],
     carrying: Both,
     free: Sequence[CalibratedPrimitive],
@@ -247,7 +226,7 @@ def _reach_lineup(
     the contact, or None when no free path was found in time.
     """
     node = search.nodes[index]
-    if _on_line(node.robot, lineup):
+    if on_line(node.robot, lineup):
         via = node.robot
     else:
         space = AvoidingObject(carrying, node.obj, half, carrying.body.footprint)
@@ -299,22 +278,12 @@ def _escape(
     return index
 
 
-def _on_line(robot: Pose, lineup: _LineUp) -> bool:
-    """Whether the robot is already on the approach line, heading along it, and not
-    yet past the contact (a tool that slid by the object must be drawn back first)."""
-    c, s = math.cos(lineup.start[2]), math.sin(lineup.start[2])
-    dx, dy = robot[0] - lineup.start[0], robot[1] - lineup.start[1]
-    along, across = c * dx + s * dy, -s * dx + c * dy
-    contact = c * (lineup.contact[0] - lineup.start[0]) + s * (lineup.contact[1] - lineup.start[1])
-    turn = abs(wrap(robot[2] - lineup.start[2]))
-    return 0.0 <= along <= contact + ON_LINE_M and abs(across) < ON_LINE_M and turn < 0.1
-
-
 def _reason(search: _Search) -> str:
-    if search.approaches_tried and not search.approaches_free:
-        if search.tool_blocked and not search.body_blocked:
+    counts = search.counts
+    if counts.tried and not counts.free:
+        if counts.tool_blocked and not counts.body_blocked:
             return "no approach to the object is free: the tool does not fit"
-        if search.body_blocked and not search.tool_blocked:
+        if counts.body_blocked and not counts.tool_blocked:
             return (
                 "no approach to the object is free: the tool is too short to reach it "
                 "without the robot running into something"
@@ -325,77 +294,6 @@ def _reason(search: _Search) -> str:
     if search.free_failure:
         return f"no free path to line up with the object ({search.free_failure})"
     return "the tool never reached the object"
-
-
-def _lineups(
-    search: _Search,
-    obj: Pose,
-    half: tuple[float, float],
-    held: HeldTool,
-    tools: Sequence[ToolPrimitive],
-    with_tool: Both,
-) -> list[_LineUp]:
-    """Return the approaches to the tool primitives' contacts that are free of collision.
-
-    An approach drives straight in along the tool's axis until the tip is at
-    the face: the tool may pass where the robot's body cannot (into a tube),
-    but it must fit. It starts ``APPROACH_BACK`` beyond the last point where
-    the tip is within ``NARROW_M`` of a low obstacle, so that the executor
-    has room to steer the tip onto the line before it matters.
-    """
-    out = []
-    narrow = with_tool.tool.with_footprint(Footprint(((held.tip.dx, held.tip.dy, NARROW_M),)))
-    backs = np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M)
-    for tool in tools:
-        frame = tool.contact.frame(obj, *half)
-        search.approaches_tried += 1
-        # Square to the face first; a turned object (a box that twisted in a
-        # tube) is met at a slant when square is blocked.
-        for slant in SLANTS:
-            found = _lineup(obj, half, held, tool, frame, slant, narrow, backs, with_tool)
-            if isinstance(found, _LineUp):
-                search.approaches_free += 1
-                out.append(found)
-                break
-            if slant == 0.0 and found == "tool":
-                search.tool_blocked += 1
-            elif slant == 0.0 and found == "body":
-                search.body_blocked += 1
-    return out
-
-
-def _lineup(
-    obj: Pose,
-    half: tuple[float, float],
-    held: HeldTool,
-    tool: ToolPrimitive,
-    frame: Pose,
-    slant: float,
-    narrow: Workspace,
-    backs: np.ndarray,
-    with_tool: Both,
-) -> _LineUp | str:
-    """The approach to one contact at one slant, or what blocks it ("tool", "body", ...)."""
-    heading = wrap(tool.contact.tool_heading(frame) + slant)
-    tip = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
-    contact = held.robot_for_tip(tip)
-    c, s = math.cos(contact[2]), math.sin(contact[2])
-    line = np.stack(
-        [contact[0] - backs * c, contact[1] - backs * s, np.full(backs.shape, contact[2])],
-        axis=1,
-    )
-    tight = np.nonzero(~narrow.valid(line))[0]
-    back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
-    if back > MAX_BACK:
-        return "long"
-    used = line[: int(round(back / LINE_STEP_M)) + 1]
-    if not bool(with_tool.tool.valid(used).all()):
-        return "tool"
-    if not bool(with_tool.body.valid(used).all()):
-        return "body"
-    if not bool(clear_of_object(used[1:], obj, half, held).all()):
-        return "object"
-    return _LineUp((float(used[-1][0]), float(used[-1][1]), contact[2]), contact, tool)
 
 
 def _push_on(
@@ -425,7 +323,7 @@ def _push_on(
         node = search.nodes[current]
         moves: list[tuple[float, int, ToolPrimitive, Pose, Pose, float]] = []
         for tool in tools:
-            if not _at_contact(node.robot, node.obj, tool, held, half):
+            if not at_contact(node.robot, node.obj, tool, held, half):
                 continue
             for scale in SCALES:
                 move = (
@@ -452,27 +350,6 @@ def _push_on(
         if goal(obj):
             return current
     return current
-
-
-def _at_contact(
-    robot: Pose, obj: Pose, tool: ToolPrimitive, held: HeldTool, half: tuple[float, float]
-) -> bool:
-    """Whether the tip is at ``tool``'s contact with the object (within tolerance).
-
-    After a push the tip may have drifted a little off the face; what matters
-    is that it is still against the same face, at about the same offset and angle.
-    """
-    frame = tool.contact.frame(obj, *half)
-    tip = held.tip_pose(robot)
-    c, s = math.cos(frame[2]), math.sin(frame[2])
-    dx, dy = tip[0] - frame[0], tip[1] - frame[1]
-    along, across = c * dx + s * dy, -s * dx + c * dy
-    angle = wrap(tip[2] - frame[2] - tool.contact.angle)
-    return (
-        -0.06 < along < CONTACT_TOLERANCE_M
-        and abs(across) < CONTACT_TOLERANCE_M
-        and abs(angle) < CONTACT_TOLERANCE_RAD
-    )
 
 
 def _steps(search: _Search, index: int) -> list[Step]:
