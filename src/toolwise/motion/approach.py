@@ -1,12 +1,9 @@
-"""Approaches to a tool primitive's contact, and single pushes from it.
+"""Approaches to a tool primitive's contact: the tool-use Motion Generator's approach edges.
 
-These are the edges both tool-motion searches are made of (the greedy chain
-of :mod:`.generator` and the tree of :mod:`.tree`): an **approach** drives
-straight in along the tool's axis until its tip is at the contact of a
-learned tool primitive; a **push** runs the primitive from there, moving
-the robot by :mod:`.pushes`' model and the object by the primitive's
-measured displacement, and is taken at a fraction of its length where the
-whole one would collide.
+An approach drives straight in along the tool's axis until its tip is at
+the contact of a learned tool primitive (:mod:`.generator` plans the pushes
+from there). The tool may pass where the robot's body cannot, into a tube,
+but it must fit.
 """
 
 from __future__ import annotations
@@ -19,8 +16,7 @@ import numpy as np
 
 from toolwise.motion.geometry import Footprint, Workspace
 from toolwise.motion.holding import GAP, Both, HeldTool, clear_of_object
-from toolwise.motion.primitives import Displacement, Pose, compose, wrap
-from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
+from toolwise.motion.primitives import Pose, wrap
 from toolwise.motion.tools import ToolPrimitive
 
 APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
@@ -153,34 +149,3 @@ def at_contact(
         and abs(across) < CONTACT_TOLERANCE_M
         and abs(angle) < CONTACT_TOLERANCE_RAD
     )
-
-
-def push_once(
-    robot: Pose,
-    obj: Pose,
-    tool: ToolPrimitive,
-    held: HeldTool,
-    half: tuple[float, float],
-    straight: frozenset[str],
-    with_tool: Both,
-    obj_space: Workspace,
-) -> tuple[Pose, Pose, float] | None:
-    """One push with ``tool`` from a contact: the robot's and the object's poses after
-    it, at the largest of ``SCALES`` at which neither collides, and that scale; or
-    None when every scale collides.
-
-    A straight push is executed with the tool's tip steered along its line, so the
-    robot is modelled as going straight along its heading (:func:`straight_travel`);
-    other primitives move it by their measured mean.
-    """
-    move = (
-        Displacement(straight_travel(tool), 0.0, 0.0)
-        if tool.primitive in straight
-        else robot_move(tool, robot, obj, held, half)
-    )
-    for scale in SCALES:
-        moved_robot = compose(robot, scaled(move, scale))
-        moved_obj = scaled_apply(tool, obj, scale, robot[2])
-        if with_tool.clearance_ok(*moved_robot) and obj_space.clearance_ok(*moved_obj):
-            return moved_robot, moved_obj, scale
-    return None
