@@ -88,8 +88,10 @@ def test_ramp_benchmark_reports_rates_for_clear_and_other_ramps():
     assert report["clear"]["attempts"] + report["other"]["attempts"] == 3
     assert report["clear"]["attempts"] >= 1  # graded clear: a straight push would do
     assert 0.0 <= report["clear"]["success_rate"] <= 1.0
-    assert report["median_planning_s"] > 0.0
-    assert "clear straight push" in render_table(report)
+    assert report["p95_planning_s"] >= report["median_planning_s"] > 0.0
+    assert "clear straight push" in render_table(report) and "95th percentile" in render_table(
+        report
+    )
 
 
 def test_tray_benchmark_grades_rimmed_trays_and_the_others():

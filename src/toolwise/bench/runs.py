@@ -111,11 +111,13 @@ def row_of(seed: int, result: Any, sim_time_s: float) -> dict[str, Any]:
 
 
 def attempt_figures(rows: list[dict[str, Any]]) -> dict[str, float]:
-    """The median planning time, and the mean replans and wall time, over attempt rows."""
+    """The median and 95th-percentile planning time, and the mean replans and wall
+    time, over attempt rows."""
     plans = [t for r in rows for t in r["planning_s"]]
     nan = float("nan")
     return {
         "median_planning_s": statistics.median(plans) if plans else nan,
+        "p95_planning_s": _percentile(plans, 0.95) if plans else nan,
         "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else nan,
         "mean_wall_time_per_attempt_s": (
             statistics.fmean(r["wall_time_s"] for r in rows) if rows else nan
@@ -140,13 +142,23 @@ def figure_lines(report: dict[str, Any], planning: str, learner: str) -> list[st
     ``planning`` names what was planned, ``learner`` the attempts set against the rival."""
     p = report["peer"]
     return [
-        f"median {planning} planning: {report['median_planning_s'] * 1000:.0f} ms; "
+        f"median {planning} planning: {report['median_planning_s'] * 1000:.0f} ms "
+        f"(95th percentile {report['p95_planning_s'] * 1000:.0f} ms); "
         f"replans per attempt: {report['mean_replans']:.1f}; "
         f"wall time per attempt: {report['mean_wall_time_per_attempt_s']:.1f} s",
         f"peer, the rival: success {p['success_rate']:.2f} "
         f"(learner with {learner}/rival {p['success_ratio']:.2f}), "
         f"wall time {p['mean_wall_time_s']:.1f} s",
     ]
+
+
+def _percentile(values: list[float], q: float) -> float:
+    """The ``q`` quantile of ``values``, interpolated between the nearest ranks."""
+    ordered = sorted(values)
+    at = q * (len(ordered) - 1)
+    low = int(at)
+    high = min(low + 1, len(ordered) - 1)
+    return ordered[low] + (ordered[high] - ordered[low]) * (at - low)
 
 
 def share(flags: list[bool]) -> float | None:
