@@ -289,10 +289,6 @@ class Substitution(Mapping[Var, "Var | Const"]):
     def __contains__(self, key: object) -> bool:  # the dict's own: Mapping's goes through []
         return key in self._map
 
-    def as_dict(self) -> dict[Var, Var | Const]:
-        """A plain dict of the bindings, for loops that look up many variables."""
-        return dict(self._map)
-
     def __iter__(self) -> Iterator[Var]:
         return iter(self._map)
 
