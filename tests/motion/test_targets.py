@@ -62,3 +62,22 @@ def test_with_no_way_to_the_goal_every_push_counts():
     assert targets.poses == ()
     assert targets.towards(BOX, (0.0, 0.04, 0.0))
     assert targets.distance(BOX) == 0.0
+
+
+def test_a_box_just_out_of_the_mouth_may_still_be_pushed_straight_out():
+    # Half out of the +x mouth, with room to spare asked of it (8 cm back toward where
+    # it started must be out too, as an attempt's aim asks): the nearest target lies
+    # over the wall's end, at a slant no push goes, and straight out is 2 cm further.
+    def out(pose):
+        return abs(pose[0]) + 0.03 > 0.32 or abs(pose[1]) + 0.03 > 0.07
+
+    def out_with_room(pose):
+        norm = math.hypot(pose[0], pose[1])
+        back = (pose[0] * (1 - 0.08 / norm), pose[1] * (1 - 0.08 / norm))
+        return out(pose) and out(back)
+
+    just_out = (0.31, 0.0, 0.0)
+    targets = goal_targets(out_with_room, just_out, TUBE)
+    directions = sorted(round(math.degrees(a)) % 360 for a in targets.directions)
+    assert 0 in directions and len(directions) > 1  # straight out, beside the slanted ones
+    assert targets.towards(just_out, (0.46, 0.0, 0.0))  # a push along the tube is progress

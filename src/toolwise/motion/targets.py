@@ -6,7 +6,10 @@ its own. This module gives it one. From the object's pose it casts rays in
 ``RAYS`` directions, the object keeping its heading, and walks each until the
 object would hit the static scene; the first pose on a ray that is in the
 goal region is a *target*. Targets much further away than the nearest are
-dropped. A push then counts as progress toward a target when it brings the
+dropped (more than ``SPREAD`` times as far, and more than ``SPREAD_M``
+further: a box just out of a tube's mouth has a target 6 cm away over the
+tube's wall, diagonally, where no push at hand goes, and one 8 cm away
+straight out). A push then counts as progress toward a target when it brings the
 object nearer to it by at least ``PROGRESS`` of the distance it moves it
 (so within about 45 degrees of the way to it), or when it brings the object
 nearer to it at all while moving it within about 45 degrees of the target's
@@ -36,7 +39,8 @@ from toolwise.motion.primitives import Pose, wrap
 RAYS = 16
 STEP_M = 0.02  # m between the poses tried along a ray
 REACH_M = 4.0  # m: the furthest a ray goes
-SPREAD = 1.25  # targets at most this many times as far as the nearest are kept
+SPREAD = 1.25  # targets at most this many times as far as the nearest are kept,
+SPREAD_M = 0.1  # or this much further (m): an object at the region's edge has many near ones
 PROGRESS = 0.7  # of a push's travel that must be toward a target
 DEPTH_M = 0.3  # m into the region along a ray that a target lies, at most
 BAND_SLACK_RAD = 0.05  # out of a target's heading band that still counts as in it
@@ -135,7 +139,7 @@ def goal_targets(
     if not found:
         return Targets()
     nearest = min(d for d, _, _ in found)
-    kept = [(p, a) for d, p, a in sorted(found) if d <= SPREAD * nearest]
+    kept = [(p, a) for d, p, a in sorted(found) if d <= max(SPREAD * nearest, nearest + SPREAD_M)]
     bands = tuple(_band(goal, p) for p, _ in kept)
     return Targets(tuple(p for p, _ in kept), tuple(a for _, a in kept), bands)
 
