@@ -117,7 +117,7 @@ def attempt_figures(rows: list[dict[str, Any]]) -> dict[str, float]:
     nan = float("nan")
     return {
         "median_planning_s": statistics.median(plans) if plans else nan,
-        "p95_planning_s": _percentile(plans, 0.95) if plans else nan,
+        "p95_planning_s": _p95(plans) if plans else nan,
         "mean_replans": statistics.fmean(r["replans"] for r in rows) if rows else nan,
         "mean_wall_time_per_attempt_s": (
             statistics.fmean(r["wall_time_s"] for r in rows) if rows else nan
@@ -152,13 +152,11 @@ def figure_lines(report: dict[str, Any], planning: str, learner: str) -> list[st
     ]
 
 
-def _percentile(values: list[float], q: float) -> float:
-    """The ``q`` quantile of ``values``, interpolated between the nearest ranks."""
-    ordered = sorted(values)
-    at = q * (len(ordered) - 1)
-    low = int(at)
-    high = min(low + 1, len(ordered) - 1)
-    return ordered[low] + (ordered[high] - ordered[low]) * (at - low)
+def _p95(values: list[float]) -> float:
+    """The 95th percentile, interpolated between the nearest ranks (one value is its own)."""
+    if len(values) == 1:
+        return values[0]
+    return statistics.quantiles(values, n=20, method="inclusive")[-1]
 
 
 def share(flags: list[bool]) -> float | None:
@@ -168,4 +166,5 @@ def share(flags: list[bool]) -> float | None:
 
 def rate(flags: list[bool]) -> float:
     """The share of true flags, or NaN for none."""
-    return sum(flags) / len(flags) if flags else float("nan")
+    found = share(flags)
+    return float("nan") if found is None else found
