@@ -20,8 +20,8 @@ estimate of what a process costs (medians are reported beside it). The
 target: the default back end takes at most 1.0x pyperplan's whole-process
 time up to N = 12, and, given a folder of IPC domains (``--suite``, read by
 :mod:`toolwise.bench.suite`), at most 1.0x as the median over the suite's
-tasks that both planners solve. Suite tasks are copied first, so pyperplan's
-``.soln`` files never land in the user's folder.
+tasks that both planners solve. pyperplan runs on copies of the tasks, so
+its ``.soln`` files never land in the user's folder.
 """
 
 from __future__ import annotations
@@ -49,6 +49,8 @@ TARGET_RATIO = 1.0
 TARGET_MAX_N = 12
 SUITE_TASKS = 3  # the first problems of each domain of a --suite
 CARRY_SIZES = (4, 6, 8, 10, 12, 16, 20)
+# A suite's tasks (name, domain file, problem file) and the notes on problems left out.
+Suite = tuple[list[tuple[str, Path, Path]], list[str]]
 
 CARRY_DOMAIN = """(define (domain carry)
   (:requirements :strips :typing)
@@ -184,32 +186,29 @@ def _pyperplan_in_process(task: Task) -> float:
 
 
 def run_benchmark(
-    config: BenchConfig, progress: Callable[[str], None] = lambda _: None
+    config: BenchConfig,
+    progress: Callable[[str], None] = lambda _: None,
+    suite: Suite | None = None,
 ) -> dict[str, Any]:
-    """Run the planning benchmark and return its figures (JSON-ready)."""
+    """Run the planning benchmark and return its figures (JSON-ready).
+
+    ``suite`` is what :func:`find_suite` found in ``config.suite``, when the
+    caller has it already (to size a progress bar); else it is looked for here.
+    """
     package = Path(__file__).resolve().parent.parent
     compileall.compile_dir(str(package), quiet=1)
     budget = Budget(time_s=config.budget_s)
     results: list[dict[str, Any]] = []
     timed_out: set[str] = set()
-    suite, left_out = _suite(config)
+    tasks, left_out = find_suite(config) if suite is None else suite
     with tempfile.TemporaryDirectory(prefix="toolwise-bench-") as tmp:
         folder = Path(tmp)
         for task in make_tasks(folder, config.sizes):
             progress(task.name)
             results.append(_measure(task, config.backends, config, folder, budget, timed_out))
-        for i, (label, domain, problem) in enumerate(suite):
+        for label, domain, problem in tasks:
             progress(label)
-            # Copies, so that pyperplan's .soln files land here and not in the suite.
-            copy = folder / "suite" / str(i)
-            copy.mkdir(parents=True)
-            task = Task(
-                label,
-                Path(shutil.copy(domain, copy / "domain.pddl")),
-                Path(shutil.copy(problem, copy / "task.pddl")),
-                strips_only=True,
-                suite=True,
-            )
+            task = Task(label, domain, problem, strips_only=True, suite=True)
             results.append(_measure(task, (DEFAULT_PLANNER,), config, folder, budget, set()))
     return {
         "benchmark": "plan",
@@ -222,15 +221,16 @@ def run_benchmark(
     }
 
 
-def task_count(config: BenchConfig) -> int:
-    """How many tasks :func:`run_benchmark` will measure (for a progress bar)."""
-    return len(config.sizes) + 2 + len(_suite(config)[0])
-
-
-def _suite(config: BenchConfig) -> tuple[list[tuple[str, Path, Path]], list[str]]:
+def find_suite(config: BenchConfig) -> Suite:
+    """The tasks of ``config.suite`` (none without one); see :mod:`toolwise.bench.suite`."""
     if config.suite is None:
         return [], []
     return suite_tasks(config.suite, config.suite_tasks)
+
+
+def task_count(config: BenchConfig, suite: Suite) -> int:
+    """How many tasks :func:`run_benchmark` will measure with ``suite`` (for a progress bar)."""
+    return len(config.sizes) + 2 + len(suite[0])
 
 
 def _measure(
@@ -273,11 +273,11 @@ def _measure(
             folder,
         )
     if task.strips_only:
-        copy = task.domain.parent if task.suite else folder / "pyperplan" / task.name
-        if not task.suite:
-            copy.mkdir(parents=True, exist_ok=True)
-            shutil.copy(task.domain, copy / "domain.pddl")
-            shutil.copy(task.problem, copy / "task.pddl")
+        # pyperplan runs on copies: its .soln files land here, not beside a user's task.
+        copy = folder / "pyperplan" / task.name
+        copy.mkdir(parents=True, exist_ok=True)
+        shutil.copy(task.domain, copy / "domain.pddl")
+        shutil.copy(task.problem, copy / "task.pddl")
         command = [sys.executable, "-m", "pyperplan", "-s", "gbf", "-H", "hff"]
         command += ["domain.pddl", "task.pddl"]
         if task.suite:

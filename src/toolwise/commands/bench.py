@@ -103,8 +103,11 @@ def _run_one(name: str, args: argparse.Namespace) -> dict[str, Any]:
             suite=None if args.suite is None else Path(args.suite),
             suite_tasks=args.suite_tasks or plan.SUITE_TASKS,
         )
+        suite = plan.find_suite(config)  # read once: the bar's total, then the run
         report: dict[str, Any] = _with_progress(
-            lambda say: plan.run_benchmark(config, say), args.quiet, total=plan.task_count(config)
+            lambda say: plan.run_benchmark(config, say, suite),
+            args.quiet,
+            total=plan.task_count(config, suite),
         )
         if not args.json:
             print(plan.render_table(report))
