@@ -37,7 +37,7 @@ from toolwise.core.logic import (
     Var,
 )
 from toolwise.core.names import KEYWORDS
-from toolwise.core.names import format_value as format_value  # the syntax, whole
+from toolwise.core.names import format_value as format_value  # the writer, beside the readers
 from toolwise.core.values import frozen
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (see core/values.py)

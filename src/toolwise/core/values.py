@@ -14,7 +14,11 @@ compiles one block of source per class and builds it once. The logic terms,
 the STRIPS models and the planner's own records, everything ``toolwise plan``
 imports, use it; the rest of the project keeps ``dataclasses``.
 
-Part of ``core``: it imports nothing, not even ``typing`` at run time.
+Part of ``core``: it imports nothing, not even ``typing`` at run time. The
+modules on the plan path do the same: they write ``TYPE_CHECKING = False``
+and import ``typing``'s names under ``if TYPE_CHECKING:``. mypy takes any
+name ``TYPE_CHECKING`` for true, so the annotations are checked, and at run
+time ``typing`` (about 3 ms here) is never loaded.
 """
 
 from __future__ import annotations
