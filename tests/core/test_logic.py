@@ -11,6 +11,7 @@ from toolwise.core.logic import (
     Substitution,
     Var,
     match,
+    substitute,
     substitute_atom,
     unify,
 )
@@ -115,6 +116,17 @@ def test_a_margin_is_a_finite_number_and_never_shifts_a_symbol():
         Comparison(CompOp.GT, X, Y, True)  # type: ignore[arg-type]
     assert not Comparison(CompOp.EQ, X, Y, 0.1).holds_between("red", "red")
     assert Comparison(CompOp.EQ, X, Y).holds_between("red", "red")
+
+
+def test_a_factor_scales_the_right_side_before_the_margin_and_is_positive():
+    twice = Comparison(CompOp.GT, X, Y, 0.29, 2)
+    # 2 * 0.07 + 0.29 is 0.43 in decimal, so a tray 0.43 long is not longer.
+    assert twice.holds_between(0.4301, 0.07) and not twice.holds_between(0.43, 0.07)
+    assert not twice.holds_between(0.43, "red")
+    assert substitute(twice, {X: Const("a")}).factor == 2
+    for bad in (0, -1, float("nan")):
+        with pytest.raises(ValueError):
+            Comparison(CompOp.GT, X, Y, 0.0, bad)
 
 
 def test_renamed_replaces_a_constant_wherever_it_is_an_argument():

@@ -105,6 +105,26 @@ def test_every_comparison_with_a_margin_round_trips(op, fname, left, right, marg
     assert parse_condition(str(comp)) == comp
 
 
+@given(
+    st.sampled_from([CompOp.GT, CompOp.LT, CompOp.GE, CompOp.LE]),
+    names,
+    variables,
+    variables,
+    st.floats(-5, 5),
+    st.one_of(st.integers(1, 9), st.floats(0.01, 9)),
+)
+def test_every_comparison_with_a_factor_round_trips(op, fname, left, right, margin, factor):
+    comp = Comparison(op, Func(fname, (left,)), Func(fname, (right,)), margin, factor)
+    assert parse_condition(str(comp)) == comp
+
+
+def test_a_factor_is_written_before_the_right_side():
+    comp = parse_condition("length(T) > 2*largest_size(B,B2)+0.29")
+    assert (comp.factor, comp.offset) == (2, 0.29)
+    assert str(comp) == "length(T) > 2 * largest_size(B,B2) + 0.29"
+    assert parse_condition("Ls > Lt").factor == 1
+
+
 def test_margins_are_written_with_their_sign():
     assert str(parse_condition("Ls > Lt+0.1")) == "Ls > Lt + 0.1"
     assert str(parse_condition("Ws < Wt -0.02")) == "Ws < Wt - 0.02"
@@ -126,6 +146,9 @@ def test_margins_are_written_with_their_sign():
         "Ls > Lt +",
         "Ls > Lt + Wt",
         "Ls + 0.1 > Lt",
+        "2 * Ls > Lt",
+        "Ls > 0 * Lt",
+        "Ls > Lt * 2",
     ],
 )
 def test_malformed_text_is_a_parse_error_naming_the_column(bad):

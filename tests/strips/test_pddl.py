@@ -135,9 +135,24 @@ BAD_DOMAINS = {
         None,
     ),
     "two numbers compared": (_numeric("(> 0.1 (+ 0.05 0.02))"), "two numbers", None),
-    "multiplication": (
-        _numeric("(> (len ?x) (* (len ?x) 2))"),
-        "arithmetic (* ...) is not supported",
+    "division": (
+        _numeric("(> (len ?x) (/ (len ?x) 2))"),
+        "arithmetic (/ ...) is not supported",
+        None,
+    ),
+    "a product of two expressions": (
+        _numeric("(> (len ?x) (* (len ?x) (len ?x)))"),
+        "one side must be one",
+        None,
+    ),
+    "a factor that is not positive": (
+        _numeric("(> (len ?x) (* -2 (len ?x)))"),
+        "scales by a positive number",
+        None,
+    ),
+    "both sides scaled": (
+        _numeric("(> (* 3 (len ?x)) (* 2 (len ?x)))"),
+        "only one side of a comparison may be scaled",
         None,
     ),
 }
@@ -235,6 +250,25 @@ def test_a_comparison_rewritten_by_another_tool_reads_the_same():
             Comparison(comp.op, comp.left, comp.right, comp.offset).holds_between(tube, stick)
             == ours
         ), (stick, tube)
+
+
+def test_a_factor_reads_on_either_side_and_writes_back_on_the_right():
+    ours = read_domain(_numeric("(> (len ?x) (+ (* 2 (len ?x)) 0.29))"))
+    (comp,) = ours.action("a").precondition
+    assert (comp.factor, comp.offset, str(comp)) == (2, 0.29, "len(X) > 2 * len(X) + 0.29")
+    assert "(+ (* 2 (len ?x)) 0.29)" in domain_to_pddl(ours)
+    assert read_domain(domain_to_pddl(ours)) == ours
+    # As another tool may write it: 2 * len + 0.29 < len, the product on the left.
+    (theirs,) = read_domain(_numeric("(< (+ 0.29 (* (len ?x) 2)) (len ?x))")).action("a").precondition
+    assert theirs == comp
+    # 2 * 0.3 + 0.29 = 0.89, in decimal: a load 0.3 wide and a tray 0.89 long do not pass.
+    assert not comp.holds_between(0.89, 0.3) and comp.holds_between(0.8900001, 0.3)
+
+
+def test_the_pddl_package_reads_our_factors():
+    pytest.importorskip("pddl")
+    theirs = _parse_with_pddl(domain_to_pddl(read_domain(_numeric("(> (len ?x) (* 2 (len ?x)))"))))
+    assert "2" in str(next(iter(theirs.actions)).precondition)
 
 
 def test_a_margin_is_added_as_the_decimals_are_written():

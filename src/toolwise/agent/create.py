@@ -165,22 +165,19 @@ def _bounds(
         ground = substitute(test, theta)
         assert isinstance(ground, Comparison)
         side = _tool_attribute(ground.left, tool)
-        other, op, offset = ground.right, ground.op, ground.offset
+        other, op, flipped = ground.right, ground.op, False
         if side is None:  # the tool on the right: turn it round
             side = _tool_attribute(ground.right, tool)
-            other, op, offset = ground.left, ground.op.flipped(), -ground.offset
+            other, op, flipped = ground.left, ground.op.flipped(), True
             if side is None:
                 return None, chosen, f"{test} cannot be made true by making the tool"
-            value = state.value(other) if isinstance(other, Func) else _number(other)
-            if value is None:
-                return None, chosen, f"{test}: {other} is not known"
-            limit = value - offset  # tool OP' other - offset
-        else:
-            value = state.value(other) if isinstance(other, Func) else _number(other)
-            if value is None:
-                return None, chosen, f"{test}: {other} is not known"
-            limit = value + offset
-        if side not in bounds or not isinstance(limit, int | float):
+        value = state.value(other) if isinstance(other, Func) else _number(other)
+        if not isinstance(value, int | float):
+            return None, chosen, f"{test}: {other} is not known"
+        # tool OP factor * other + offset; or, turned round, other OP factor * tool +
+        # offset, so tool OP' (other - offset) / factor
+        limit = (value - ground.offset) / ground.factor if flipped else ground.bound(value)
+        if side not in bounds:
             return None, chosen, f"{test}: the problem does not make the {side} of a tool"
         low, high = bounds[side]
         tolerance = ranges[side][2]

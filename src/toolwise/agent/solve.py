@@ -44,7 +44,6 @@ from toolwise.core.logic import (
     evaluate_term,
     substitute,
     substitute_atom,
-    with_margin,
 )
 from toolwise.core.state import AbstractState
 from toolwise.core.syntax import parse_conditions
@@ -406,7 +405,7 @@ def _margin(
         left, right = evaluate_term(ground.left, state), evaluate_term(ground.right, state)
         if not isinstance(left, int | float) or not isinstance(right, int | float):
             return 0.0, f"{ground} cannot be judged: an attribute is unknown"
-        right = with_margin(right, ground.offset)
+        right = ground.bound(right)
         if not ground.op.holds(left, right):
             return 0.0, f"{ground} is false ({left:g} against {right:g})"
         slack = (left - right) if ground.op in (CompOp.GT, CompOp.GE) else (right - left)

@@ -190,36 +190,52 @@ class Comparison:
 
     ``offset`` is a margin added to the right side: ``length(S) > length(T) +
     0.12`` is ``Comparison(GT, length(S), length(T), 0.12)``. It is how a
-    learned precondition says "longer than the tube, by enough".
+    learned precondition says "longer than the tube, by enough". ``factor``
+    multiplies the right side first: ``length(T) > 2 * largest_size(B,B2) +
+    0.29`` says "longer than two of the largest load side by side, by enough".
     """
 
     op: CompOp
     left: Term
     right: Term
     offset: float = 0.0
+    factor: float = 1
 
     def __post_init__(self) -> None:
-        if isinstance(self.offset, bool) or not isinstance(self.offset, int | float):
-            raise TypeError(f"a comparison's offset is a number, not {self.offset!r}")
-        if not math.isfinite(self.offset):
-            raise ValueError(f"a comparison's offset must be finite, not {self.offset!r}")
+        for name, value in (("offset", self.offset), ("factor", self.factor)):
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise TypeError(f"a comparison's {name} is a number, not {value!r}")
+            if not math.isfinite(value):
+                raise ValueError(f"a comparison's {name} must be finite, not {value!r}")
+        if self.factor <= 0:
+            raise ValueError(f"a comparison's factor must be positive, not {self.factor!r}")
 
     def variables(self) -> frozenset[Var]:
         return term_variables(self.left) | term_variables(self.right)
 
     def holds_between(self, left: Value, right: Value) -> bool:
-        """Whether ``left OP right + offset`` for the two sides' values.
+        """Whether ``left OP factor * right + offset`` for the two sides' values.
 
-        A symbol on the right with a non-zero offset makes it false.
+        A symbol on the right with a margin or a factor makes it false.
         """
-        if self.offset:
+        if self.offset or self.factor != 1:
             if isinstance(right, str):
                 return False
-            right = with_margin(right, self.offset)
+            right = self.bound(right)
         return self.op.holds(left, right)
 
+    def bound(self, right: float) -> float:
+        """``factor * right + offset``: what the left side is compared with, given the
+        right side's value, in decimal as the numbers are written (:func:`with_margin`)."""
+        if self.factor != 1:
+            right = with_margin(0.0, right, self.factor)
+        return with_margin(right, self.offset) if self.offset else right
+
     def __str__(self) -> str:
-        text = f"{self.left} {self.op.value} {self.right}"
+        right = str(self.right)
+        if self.factor != 1:
+            right = f"{format_value(self.factor)} * {right}"
+        text = f"{self.left} {self.op.value} {right}"
         if not self.offset:
             return text
         sign = "+" if self.offset > 0 else "-"
@@ -229,8 +245,8 @@ class Comparison:
 Condition = Literal | Comparison
 
 
-def with_margin(value: float, offset: float) -> float:
-    """``value + offset`` as the decimals they are written as add up.
+def with_margin(value: float, offset: float, factor: float = 1) -> float:
+    """``value + offset * factor`` as the decimals they are written as add up.
 
     In floating point ``0.7 + 0.1`` is ``0.7999999999999999``, so a stick 0.8
     long would pass ``length(S) > length(T) + 0.1`` beside a 0.7 tube, where a
@@ -239,7 +255,7 @@ def with_margin(value: float, offset: float) -> float:
     """
     from decimal import Decimal  # only where a margin is used: it is start-up time otherwise
 
-    return float(Decimal(repr(value)) + Decimal(repr(offset)))
+    return float(Decimal(repr(value)) + Decimal(repr(offset)) * Decimal(repr(factor)))
 
 
 @frozen
@@ -369,6 +385,7 @@ def substitute(cond: Condition, theta: Mapping[Var, Var | Const]) -> Condition:
         substitute_term(cond.left, theta),
         substitute_term(cond.right, theta),
         cond.offset,
+        cond.factor,
     )
 
 

@@ -7,6 +7,7 @@ Examples::
     Ls > Lt                        a comparison between variables
     length(S) > length(T)          a comparison between attribute terms
     Ls > Lt + 0.12                 a comparison with a margin
+    Lt > 2 * Sb + 0.29             and with a factor
     useful(E) :- stick(E,S), length(S,Ls), Ls > 0.3     a clause
 
 Names that start with a lower-case letter are constants (hyphens allowed, as
@@ -55,7 +56,7 @@ _TOKEN_RE = re.compile(
   | (?P<neck>:-)
   | (?P<op>>=|<=|!=|>|<|=)
   | (?P<sign>[-+])
-  | (?P<punct>[(),])
+  | (?P<punct>[(),*])
     """,
     re.VERBOSE,
 )
@@ -176,8 +177,15 @@ class _Reader:
         left = self.term()
         if self.at("op"):
             op = CompOp(self.take("op").text)
+            factor: int | float = 1
+            if self.at("number") and (nxt := self.peek(1)) is not None and nxt.text == "*":
+                factor = _number(self.take("number").text)
+                self.pos += 1
+                if factor <= 0:
+                    self.pos -= 2
+                    self.fail(f"a comparison's factor must be positive, not {factor}")
             right = self.term()
-            return Comparison(op, left, right, self.offset())
+            return Comparison(op, left, right, self.offset(), factor)
         self.pos = start
         return Literal(self.atom(), positive=True)
 

@@ -276,8 +276,9 @@ class Checker:
         else:
             self.check_term(cond.left, where)
             self.check_term(cond.right, where)
-            if cond.offset and isinstance(cond.right, Const) and not cond.right.is_number:
-                raise DomainError(f"{where}: {cond} adds a margin to a symbol")
+            symbol = isinstance(cond.right, Const) and not cond.right.is_number
+            if (cond.offset or cond.factor != 1) and symbol:
+                raise DomainError(f"{where}: {cond} adds a margin to a symbol, or scales it")
         if not allow_free and cond.variables():
             names = ", ".join(sorted(v.name for v in cond.variables()))
             raise DomainError(f"{where}: {cond} has variables {names}; it must be ground")

@@ -151,7 +151,8 @@ class Reader:
             raise self.fail(
                 node,
                 f"arithmetic ({name} ...) is not supported here; a comparison may add a "
-                "margin, as in (> (length ?s) (+ (length ?t) 0.1))",
+                "margin, as in (> (length ?s) (+ (length ?t) 0.1)), and scale its right "
+                "side, as in (> (length ?t) (+ (* 2 (size ?b)) 0.29))",
             )
         func = Func(name, tuple(self.term(a, scope) for a in node.items[1:]))
         if self.checker is not None:
@@ -182,48 +183,63 @@ class Reader:
         return [Literal(self.atom(node, scope))]
 
     def comparison(self, node: SList, scope: dict[Var, str]) -> Comparison:
-        """A comparison of two sums, each at most one term and numbers: ``(> (length
-        ?s) (+ (length ?t) 0.1))``, or as another tool rewrites it, ``(< (+ 0.1
-        (length ?t)) (length ?s))``. It is kept as ``left OP right + offset``."""
+        """A comparison of two sums, each at most one term, maybe scaled, and numbers:
+        ``(> (length ?s) (+ (length ?t) 0.1))``, or as another tool rewrites it,
+        ``(< (+ 0.1 (length ?t)) (length ?s))``. It is kept as ``left OP factor *
+        right + offset``, so only the side that is not kept on the left may be
+        scaled."""
         if len(node.items) != 3:
             raise self.fail(node, f"({node.head()} ...) takes two arguments")
         op = _COMPARISONS[node.head() or ""]
-        (left, a), (right, b) = (self.linear(n, scope) for n in node.items[1:])
+        (left, k, a), (right, m, b) = (self.linear(n, scope) for n in node.items[1:])
         if left is None and right is None:
             raise self.fail(node, "a comparison of two numbers says nothing about a state")
-        if left is None:  # a OP right + b is right FLIPPED a - b
-            op, left, a, right, b = op.flipped(), right, b, None, a
+        if left is None or (k != 1 and right is not None and m == 1):
+            # a OP m * right + b is right FLIPPED a - b (and so, scaled on the left)
+            op, left, k, a, right, m, b = op.flipped(), right, m, b, left, k, a
         assert left is not None
+        if k != 1:
+            raise self.fail(node, "only one side of a comparison may be scaled, and not alone")
         if right is None:  # left + a OP b: a threshold
             return Comparison(op, left, Const(b - a), 0.0)
-        return Comparison(op, left, right, float(b - a))
+        return Comparison(op, left, right, float(b - a), m)
 
-    def linear(self, node: SExpr, scope: dict[Var, str]) -> tuple[Term | None, int | float]:
-        """An expression as one term (None if there is none) plus a number: a number,
-        ``(- number)``, a function or object, or ``(+ x y)`` and ``(- x y)`` of
-        those, with at most one term that is not a number, and none subtracted."""
-        if not (isinstance(node, SList) and node.head() in {"+", "-"}):
+    def linear(
+        self, node: SExpr, scope: dict[Var, str]
+    ) -> tuple[Term | None, int | float, int | float]:
+        """An expression as one term (None if there is none) times a factor, plus a
+        number: a number, ``(- number)``, a function or object, ``(+ x y)`` and ``(-
+        x y)`` of those, with at most one term that is not a number, and none
+        subtracted, and ``(* k x)`` of a positive number and one of those."""
+        if not (isinstance(node, SList) and node.head() in {"+", "-", "*"}):
             term = self.fexp(node, scope)
             if isinstance(term, Const) and term.is_number:
                 assert not isinstance(term.value, str)
-                return None, term.value
-            return term, 0
+                return None, 1, term.value
+            return term, 1, 0
         head, args = node.head(), node.items[1:]
         if head == "-" and len(args) == 1:
-            inner, value = self.linear(args[0], scope)
+            inner, _, value = self.linear(args[0], scope)
             if inner is not None:
                 raise self.fail(node, "(- x) negates a number here, not an expression")
-            return None, -value
+            return None, 1, -value
         if len(args) != 2:
             raise self.fail(node, f"({head} ...) takes two expressions")
-        (x, a), (y, b) = (self.linear(n, scope) for n in args)
+        (x, k, a), (y, m, b) = (self.linear(n, scope) for n in args)
+        if head == "*":
+            if x is not None and y is not None:
+                raise self.fail(node, "(* x y) scales by a number here: one side must be one")
+            (scaled, factor, number), scale = ((x, k, a), b) if y is None else ((y, m, b), a)
+            if scale <= 0:
+                raise self.fail(node, "(* k x) scales by a positive number here")
+            return scaled, (factor * scale if scaled is not None else 1), number * scale
         if head == "-":
             if y is not None:
                 raise self.fail(node, "(- x y) subtracts a number here, not an expression")
-            return x, a - b
+            return x, k, a - b
         if x is not None and y is not None:
             raise self.fail(node, "(+ x y) adds a number here: one side must be a number")
-        return (x if x is not None else y), a + b
+        return (x, k, a + b) if x is not None else (y, m, a + b)
 
     def negation(
         self, node: SList, scope: dict[Var, str], quantified: list[Parameter]
@@ -233,7 +249,7 @@ class Reader:
         inner = node.items[1]
         if inner.head() in _COMPARISONS:
             comp = self.comparison(inner, scope)
-            return Comparison(comp.op.negated(), comp.left, comp.right, comp.offset)
+            return Comparison(comp.op.negated(), comp.left, comp.right, comp.offset, comp.factor)
         if inner.head() == "exists":
             if len(inner.items) != 3 or not isinstance(inner.items[1], SList):
                 raise self.fail(inner, "expected (exists (?v - type ...) (atom ...))")

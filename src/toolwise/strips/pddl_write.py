@@ -113,9 +113,13 @@ def requirements(domain: Domain) -> list[str]:
 
 
 def _is_numeric(comp: Comparison) -> bool:
-    return bool(comp.offset) or any(
-        isinstance(t, Func) or (isinstance(t, Const) and t.is_number)
-        for t in (comp.left, comp.right)
+    return (
+        bool(comp.offset)
+        or comp.factor != 1
+        or any(
+            isinstance(t, Func) or (isinstance(t, Const) and t.is_number)
+            for t in (comp.left, comp.right)
+        )
     )
 
 
@@ -219,6 +223,8 @@ def _condition(
 ) -> str:
     if isinstance(cond, Comparison):
         left, right = _term(cond.left, names), _term(cond.right, names)
+        if cond.factor != 1:
+            right = f"(* {pddl_number(cond.factor)} {right})"
         if cond.offset:
             sign = "+" if cond.offset > 0 else "-"
             right = f"({sign} {right} {pddl_number(abs(cond.offset))})"

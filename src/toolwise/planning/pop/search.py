@@ -267,6 +267,7 @@ class _POP:
     def constrain(bindings: Bindings, comp: Comparison) -> Bindings | None:
         objects = (
             not comp.offset
+            and comp.factor == 1
             and isinstance(comp.left, Var | Const)
             and isinstance(comp.right, Var | Const)
         )
