@@ -27,3 +27,14 @@ def test_a_state_works_group_functions_out_from_the_members_sizes():
     assert state.value(Func("largest_size", both)) == 0.07
     assert state.value(Func("count_of", both)) == 2
     assert state.value(Func("total_area", (Const("a"), Const("nobody")))) is None
+
+
+def test_an_attribute_is_weighed_against_the_group_facts_in_its_unit_that_it_exceeds():
+    from toolwise.core.aggregates import comparable
+
+    facts = group_values([(0.05, 0.04), (0.07, 0.03)])  # size 0.07 m, area 0.0041 m2
+    units = {"length": "m", "rim": "m", "area": "m2", "mass": "kg"}
+    tray = {"length": 0.5, "rim": 0.02, "area": 0.2, "mass": 0.6}
+    # The rim is lower than the largest load: no question of how much larger it must be.
+    # The area is compared with the group's own area already, by its name.
+    assert comparable(tray, facts, units) == {"length": frozenset({"size"})}

@@ -345,3 +345,83 @@ def test_no_constant_is_placed_between_values_closer_than_the_resolution():
         parse_examples({"target": "useful", "examples": examples}), ILPConfig(resolution=0.0)
     )
     assert any(c[2] == "<" and c[3] == "height" for c in comparisons(loose))  # the rounding cut
+
+
+def _group_examples(rows):
+    """A board and a group of parts: the board works when it is longer than its
+    largest part by more than 0.3 (id, label, board length, the parts' largest size)."""
+    examples = []
+    for ident, label, length, size in rows:
+        board, parts = f"{ident}_board", f"{ident}_parts"
+        facts = (
+            ("board", (ident, board)),
+            ("parts", (ident, parts)),
+            ("length", (board, length)),
+            ("size", (parts, size)),
+        )
+        examples.append(Example(ident, label, facts))
+    return examples
+
+
+GROUPED = [
+    ("e0", 1, 0.45, 0.07),
+    ("e1", 0, 0.36, 0.07),
+    ("e2", 1, 0.36, 0.04),
+    ("e3", 0, 0.32, 0.04),
+    ("e4", 1, 0.40, 0.05),
+    ("e5", 0, 0.34, 0.05),
+]
+
+
+def test_kinds_declared_comparable_are_compared_with_a_margin_and_no_others():
+    examples = _group_examples(GROUPED)
+    alone = learn(ExampleSet("useful", tuple(examples)))
+    assert alone.train_accuracy < 1.0  # no threshold on the length separates these
+    declared = ExampleSet("useful", tuple(examples), comparable={"length": frozenset({"size"})})
+    theory = learn(declared)
+    assert theory.train_accuracy == 1.0
+    assert comparisons(theory) == {("length", "board", ">", "size", "parts")}
+    (cut,) = [c.offset for c in theory.clauses[0].clause.body if isinstance(c, Comparison)]
+    assert 0.29 < cut < 0.31
+    # The declared kind goes on the right, whichever fact was bound first.
+    (seed,) = _group_examples(GROUPED[:1])
+    size_first = Example(seed.id, 1, tuple(reversed(seed.facts)))
+    bottom = bottom_clause(
+        size_first, infer_modes([size_first]), "useful", comparable={"length": {"size"}}
+    )
+    margins = [t for t in bottom.tests if t.kind is Kind.MARGIN]
+    assert margins and all(
+        (bottom.kind_of[t.left], bottom.kind_of[t.right]) == ("length", "size") for t in margins
+    )
+
+
+def test_a_declaration_of_comparable_kinds_travels_with_the_examples():
+    declared = ExampleSet(
+        "useful", tuple(_group_examples(GROUPED)), comparable={"length": frozenset({"size"})}
+    )
+    again = parse_examples(declared.to_json())
+    assert again.comparable == {"length": frozenset({"size"})}
+    assert learn(again).clauses == learn(declared).clauses
+    with pytest.raises(InputError, match="'comparable' maps kinds"):
+        parse_examples({**declared.to_json(), "comparable": {"length": "size"}})
+
+
+def test_a_margin_may_weigh_a_comparable_number_at_a_multiple():
+    # Two parts side by side: the board must be longer than twice the largest by 0.28.
+    # No threshold, and no margin of one part, separates these.
+    rows = [
+        ("e0", 1, 0.43, 0.07),
+        ("e1", 0, 0.41, 0.07),
+        ("e2", 1, 0.37, 0.04),
+        ("e3", 0, 0.35, 0.04),
+        ("e4", 1, 0.39, 0.05),
+        ("e5", 0, 0.37, 0.05),
+    ]
+    declared = ExampleSet(
+        "useful", tuple(_group_examples(rows)), comparable={"length": frozenset({"size"})}
+    )
+    theory = learn(declared)
+    assert theory.train_accuracy == 1.0
+    (comp,) = [c for c in theory.clauses[0].clause.body if isinstance(c, Comparison)]
+    assert comp.factor == 2 and 0.27 < comp.offset < 0.29, str(theory)
+    assert str(comp).startswith("Lb > 2 * Sp + 0.2")

@@ -14,7 +14,11 @@ The literals fall in two groups:
   (``Ls > Lt``), a comparison of a number with a constant (``Ls > c``), or
   of two numbers of one kind with a margin (``Ls > Lt + c``). The constant
   of the last two is left open until the search places it (Aleph's lazy
-  evaluation; see :mod:`toolwise.generaliser.coverage`).
+  evaluation; see :mod:`toolwise.generaliser.coverage`). Numbers of two
+  kinds the caller declared ``comparable`` are compared as numbers of one
+  kind are, the declared kind on the right, and their margins may also
+  scale it by a small whole number, how many side by side (``Lt > 2 * Sg +
+  c``, for each of ``FACTORS``).
 
 Each test records its *support*, the generators that bind its variables. A
 clause is a set of tests; its body is the tests with their supports, which is
@@ -25,7 +29,7 @@ look-ahead).
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from enum import Enum
 
@@ -44,6 +48,9 @@ from toolwise.generaliser.examples import Example
 from toolwise.generaliser.modes import Mode
 
 DEPTH = 3
+# The multiples of a number of another, comparable, kind that a margin may weigh a
+# number against (two loads side by side); numbers of one kind are compared as they are.
+FACTORS = (1, 2, 3)
 
 
 class TestKind(Enum):
@@ -78,6 +85,7 @@ class Test:
     op: CompOp | None = None  # all but FACT
     left: Var | None = None
     right: Var | None = None  # RELATION and MARGIN
+    factor: int = 1  # MARGIN: left OP factor * right + c
 
 
 @dataclass(frozen=True, slots=True)
@@ -108,7 +116,7 @@ class Bottom:
         assert constant is not None
         if test.kind is TestKind.MARGIN:
             assert test.right is not None
-            return Comparison(op or test.op, test.left, test.right, constant)
+            return Comparison(op or test.op, test.left, test.right, constant, test.factor)
         return Comparison(op or test.op, test.left, Const(constant))
 
     def clause(self, conditions: Sequence[tuple[int, Condition]]) -> Clause:
@@ -124,8 +132,15 @@ class Bottom:
         return Clause(Atom(self.target, (self.head_var,)), tuple(body))
 
 
-def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int = DEPTH) -> Bottom:
-    """Return the bottom clause of ``seed``."""
+def bottom_clause(
+    seed: Example,
+    modes: dict[str, Mode],
+    target: str,
+    depth: int = DEPTH,
+    comparable: Mapping[str, Collection[str]] | None = None,
+) -> Bottom:
+    """Return the bottom clause of ``seed``; ``comparable`` maps a numeric kind to the
+    other kinds its numbers may be compared with (on the right)."""
     head = Var("E")
     var_of: dict[Value, Var] = {seed.id: head}
     value_of: dict[Var, Value] = {head: seed.id}
@@ -193,10 +208,11 @@ def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int
     for atom in facts_as_tests:
         tests.append(Test(len(tests), TestKind.FACT, support(atom.variables()), atom=atom))
     numeric = [v for g in generators for v in g.outputs if v in kind_of]
-    pairs = [(u, w) for u, w in itertools.combinations(numeric, 2) if kind_of[u] == kind_of[w]]
+    pairs = _pairs(numeric, kind_of, comparable or {})
 
-    def compare(kind: TestKind, op: CompOp, u: Var, w: Var) -> None:
-        tests.append(Test(len(tests), kind, support(frozenset((u, w))), op=op, left=u, right=w))
+    def compare(kind: TestKind, op: CompOp, u: Var, w: Var, factor: int = 1) -> None:
+        where = support(frozenset((u, w)))
+        tests.append(Test(len(tests), kind, where, op=op, left=u, right=w, factor=factor))
 
     # All relations first, then all margins: test order is the search's tie-break.
     for u, w in pairs:
@@ -211,15 +227,31 @@ def bottom_clause(seed: Example, modes: dict[str, Mode], target: str, depth: int
         )
         for op in ops:
             compare(TestKind.RELATION, op, u, w)
-    for u, w in pairs:
-        for op in (CompOp.GT, CompOp.LT):
-            compare(TestKind.MARGIN, op, u, w)
+    for factor in FACTORS:
+        for u, w in pairs:
+            if factor == 1 or kind_of[u] != kind_of[w]:
+                for op in (CompOp.GT, CompOp.LT):
+                    compare(TestKind.MARGIN, op, u, w, factor)
     for n in numeric:
         for op in (CompOp.GT, CompOp.LT):
             tests.append(
                 Test(len(tests), TestKind.THRESHOLD, support(frozenset((n,))), op=op, left=n)
             )
     return Bottom(target, head, seed.id, tuple(generators), tuple(tests), kind_of, value_of)
+
+
+def _pairs(
+    numeric: Sequence[Var], kind_of: Mapping[Var, str], comparable: Mapping[str, Collection[str]]
+) -> list[tuple[Var, Var]]:
+    """The pairs of numbers compared: of one kind, in the order they were bound, or of
+    two comparable kinds, the declared one on the right."""
+    out = []
+    for u, w in itertools.combinations(numeric, 2):
+        if kind_of[u] == kind_of[w] or kind_of[w] in comparable.get(kind_of[u], ()):
+            out.append((u, w))
+        elif kind_of[u] in comparable.get(kind_of[w], ()):
+            out.append((w, u))
+    return out
 
 
 def _name_for(pred: str, typ: str, owner: Var) -> str:

@@ -70,7 +70,7 @@ class Table:
             right = self.numbers[test.right]
         elif test.kind is TestKind.MARGIN:
             assert test.right is not None and threshold is not None
-            right = self.numbers[test.right] + threshold
+            right = test.factor * self.numbers[test.right] + threshold
         else:
             assert threshold is not None
             right = np.full_like(left, threshold)
@@ -80,12 +80,12 @@ class Table:
     def placed_values(self, index: int) -> npt.NDArray[np.float64]:
         """What the constant of threshold or margin test ``index`` is compared with,
         row by row: the number (``Ls`` of ``Ls > c``) or the difference (``Ls - Lt``
-        of ``Ls > Lt + c``)."""
+        of ``Ls > Lt + c``, ``Lt - 2 Sb`` of ``Lt > 2 * Sb + c``)."""
         test = self.bottom.tests[index]
         assert test.left is not None
         if test.kind is TestKind.MARGIN:
             assert test.right is not None
-            return self.numbers[test.left] - self.numbers[test.right]
+            return self.numbers[test.left] - test.factor * self.numbers[test.right]
         return self.numbers[test.left]
 
     def covered(self, rows: Bool) -> Bool:

@@ -12,10 +12,14 @@ The file is JSON::
      "examples": [{"id": "e0", "label": 1,
                    "facts": [["stick", "e0", "e0_s"], ["length", "e0_s", 0.43], ...]},
                   ...],
-     "modes": {"length": ["+object", "-number"], ...}}
+     "modes": {"length": ["+object", "-number"], ...},
+     "comparable": {"length": ["size"]}}
 
-``modes`` is optional (see :mod:`toolwise.generaliser.modes`); unknown keys are
-ignored. Every problem with the file is an :class:`InputError` naming the
+``modes`` is optional (see :mod:`toolwise.generaliser.modes`), and so is
+``comparable``: numbers are compared only with numbers of their own kind,
+and ``comparable`` lets a kind be compared with others as well (one
+object's ``length`` with a group's largest ``size``, both in metres). Unknown
+keys are ignored. Every problem with the file is an :class:`InputError` naming the
 example and the fact.
 """
 
@@ -57,6 +61,8 @@ class ExampleSet:
     examples: tuple[Example, ...]
     modes: Mapping[str, Sequence[str]] | None = None
     labelled: bool = True  # every example came with its label
+    # numeric kind -> other kinds its numbers may be compared with, on the right
+    comparable: Mapping[str, frozenset[str]] | None = None
 
     @property
     def positives(self) -> tuple[Example, ...]:
@@ -86,6 +92,8 @@ class ExampleSet:
         }
         if self.modes is not None:
             out["modes"] = {k: list(v) for k, v in self.modes.items()}
+        if self.comparable:
+            out["comparable"] = {k: sorted(v) for k, v in self.comparable.items()}
         return out
 
 
@@ -137,7 +145,18 @@ def parse_examples(data: Any, *, source: str = "examples", labelled: bool = True
     ):
         raise InputError(f"{source}: 'modes' maps predicates to lists like ['+object', '-number']")
     every = all(isinstance(e, dict) and "label" in e for e in raw)
-    return ExampleSet(target, examples, modes, every)
+    return ExampleSet(target, examples, modes, every, _comparable(data.get("comparable"), source))
+
+
+def _comparable(raw: Any, source: str) -> dict[str, frozenset[str]] | None:
+    if raw is None:
+        return None
+    if not isinstance(raw, dict) or not all(
+        isinstance(k, str) and isinstance(v, list) and all(isinstance(a, str) for a in v)
+        for k, v in raw.items()
+    ):
+        raise InputError(f"{source}: 'comparable' maps kinds to lists of kinds, like ['size']")
+    return {k: frozenset(v) for k, v in raw.items()}
 
 
 def check_arities(examples: Iterable[Example], source: str) -> None:

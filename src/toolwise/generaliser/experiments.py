@@ -40,7 +40,7 @@ and experiments stop when it has nothing left to ask.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -156,13 +156,15 @@ def experiment(
     target: str = "useful",
     on_record: Callable[[Record], None] | None = None,
     propose: Callable[[Theory | None], Candidate | None] | None = None,
+    comparable: Mapping[str, frozenset[str]] | None = None,
 ) -> Campaign:
     """Run experiments on candidates from ``pool`` until the hypotheses settle.
 
     ``known`` are examples the robot already has, such as the rival's own
     tool from the demonstration (a positive). With the ``designed``
     strategy, ``propose`` gives each next candidate, or None when it is done;
-    it is told the theory learned so far (None before the first).
+    it is told the theory learned so far (None before the first). ``comparable``
+    is the examples' declaration of kinds compared (:class:`ExampleSet`).
     """
     config = config or ExperimentConfig()
     rng = np.random.default_rng(config.seed)
@@ -197,7 +199,7 @@ def experiment(
             campaign.theories.append(campaign.theory or Theory(target, ()))
         else:
             examples.append(chosen.example(outcome.label))
-            campaign.theories.append(_learn(examples, config.ilp, target))
+            campaign.theories.append(_learn(examples, config.ilp, target, comparable))
         if on_record is not None:
             on_record(record)
     if config.strategy == "informative" and not campaign.settled and left:
@@ -368,10 +370,15 @@ def _hypotheses(
     return np.asarray(found) if found else None
 
 
-def _learn(examples: Sequence[Example], config: ILPConfig, target: str) -> Theory:
+def _learn(
+    examples: Sequence[Example],
+    config: ILPConfig,
+    target: str,
+    comparable: Mapping[str, frozenset[str]] | None = None,
+) -> Theory:
     if not _has_both(examples):
         return Theory(target, ())
-    return learn(ExampleSet(target, tuple(examples)), config)
+    return learn(ExampleSet(target, tuple(examples), comparable=comparable), config)
 
 
 def _has_both(examples: Sequence[Example]) -> bool:

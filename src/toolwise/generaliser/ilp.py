@@ -218,7 +218,7 @@ def learn(data: ExampleSet, config: ILPConfig | None = None) -> Theory:
         tried.update(seeds)
         best: tuple[_Candidate, Bottom] | None = None
         for s in seeds:
-            bottom = bottom_clause(examples[s], modes, data.target, config.depth)
+            bottom = bottom_clause(examples[s], modes, data.target, config.depth, data.comparable)
             table = build_table(bottom, examples)
             found = _search(table, active, negative, s, config, first=not learned)
             if found is not None:

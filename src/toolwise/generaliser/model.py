@@ -152,7 +152,7 @@ def clause_conditions(
     for cond in clause.body:
         if isinstance(cond, Comparison):
             left, right = _term(cond.left, numbers), _term(cond.right, numbers)
-            out.append(Comparison(cond.op, left, right, cond.offset))
+            out.append(Comparison(cond.op, left, right, cond.offset, cond.factor))
     return tuple(out)
 
 
