@@ -2,7 +2,8 @@
 
 import pytest
 
-from toolwise.agent.design import Designer, Quantity
+from toolwise.agent.bisection import Quantity
+from toolwise.agent.design import Designer
 from toolwise.core.errors import InputError
 from toolwise.world.objects import Kind, ObjectSpec
 
@@ -272,3 +273,67 @@ def test_alone_an_end_near_the_demonstration_is_tried_before_it_is_taken_to_fail
         rims.append(made[1]["tray1"].rim)
         d.tell(made[0], int(made[1]["tray1"].rim >= 0.004))
     assert 0.0 in rims and len(rims) <= 3
+
+
+LOADS = {"box": {"length": (0.04, 0.07, 0.005), "width": (0.04, 0.07, 0.005)}}
+
+
+def grouped_designer():
+    loads = {
+        f"item{i}": ObjectSpec(f"item{i}", Kind.BOX, 0, i, side, 0.05, 0.05)
+        for i, side in enumerate((0.05, 0.06, 0.045), start=1)
+    }
+    demonstrated = {"tray1": tray(), **loads}
+    roles = {"tray1": "tray", **dict.fromkeys(loads, "box")}
+    makeable = {"tray": {"length": (0.2, 0.7, 0.02)}, **LOADS}
+    return Designer(
+        "tray1", demonstrated, roles, makeable, {}, None, None, ("box",), {"length": {"size"}}
+    )
+
+
+def test_made_groups_keep_the_members_and_put_the_largest_at_each_end_of_what_can_be_made():
+    from toolwise.agent.design import made_groups
+
+    members = {"a": ObjectSpec("a", Kind.BOX, 0, 0, 0.05, 0.06, 0.05)}
+    members["b"] = ObjectSpec("b", Kind.BOX, 0, 0, 0.03 * 1.0, 0.045, 0.05)
+    small, large = made_groups(members, LOADS["box"])
+    assert max(small["a"].length, small["a"].width) == pytest.approx(0.04)
+    assert max(large["a"].length, large["a"].width) == pytest.approx(0.07)
+    assert large["b"].width == pytest.approx(0.0525)  # scaled with the rest
+    assert small["b"].length == 0.04  # and kept within what can be made
+    assert set(small) == set(members) and small["a"].height == members["a"].height
+
+
+def test_a_tool_larger_than_its_group_is_bracketed_against_the_largest_group_made():
+    d = grouped_designer()
+    (length,) = d.quantities
+    assert (length.other, length.against) == ("box", "size")
+    assert length.good == pytest.approx(0.55 - 0.06)
+    assert d.weighs_groups and not designer().weighs_groups
+
+    def largest(objects):
+        return max(max(o.length, o.width) for n, o in objects.items() if n != "tray1")
+
+    def works(objects):  # the physics: longer than twice the largest load by 0.29
+        return objects["tray1"].length >= 2 * largest(objects) + 0.29
+
+    sizes = set()
+    while (made := d.next()) is not None:
+        ident, chosen = made
+        sizes.add(largest(chosen))
+        d.tell(ident, int(works(chosen)))
+    # Every trial carried the loads made at their largest, the hardest case.
+    assert sizes == {0.07}
+    assert length.bad < 0.43 - 0.07 <= length.good and length.good - length.bad <= 0.02 + 1e-9
+    # A clause that bounds the length alone, where the bracket lies for those loads, is
+    # checked with the smallest loads made: the margin says the tray works there.
+    cut = 0.07 + (length.good + length.bad) / 2
+
+    def alone(objects):
+        return objects["tray1"].length > cut
+
+    ident, chosen = d.check(alone)
+    assert largest(chosen) == 0.04 and not alone(chosen) and works(chosen)
+    # A clause that weighs the length against the loads agrees: nothing more to check.
+    by_margin = lambda objects: objects["tray1"].length > largest(objects) + cut - 0.07  # noqa: E731
+    assert d.check(by_margin) is None

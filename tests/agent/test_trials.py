@@ -100,3 +100,9 @@ def test_a_role_of_several_objects_is_varied_and_described_as_one_group():
     # Facts of objects that are not a group are as before.
     single = facts_of("d", {"tray1": setting.scene.object("tray1")}, setting.roles)
     assert ("tray", ("d", "d_tray1")) in single
+    # The tray's lengths that exceed its loads' largest side may be weighed against it;
+    # its rim, lower than the loads are large, is not.
+    tray = setting.scene.object("tray1")
+    largest = max(max(setting.scene.object(n).length, setting.scene.object(n).width) for n in loads)
+    assert tray.rim < largest < min(tray.length, tray.width)
+    assert setting.comparable() == {"length": {"size"}, "width": {"size"}}

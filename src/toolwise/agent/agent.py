@@ -203,7 +203,7 @@ class Agent:
     def _generalise_and_incorporate(self, lesson: Lesson, part: Part, config: LearnConfig) -> None:
         with _timed(lesson.timings, "generalise"):
             self.progress(f"generalising what made {part.step.name} work")
-            part.theory = self.generalise(part.examples, config)
+            part.theory = self.generalise(part.examples, config, part.setting)
         with _timed(lesson.timings, "incorporate"):
             part.actions = self.incorporate(lesson, part)
 
@@ -317,9 +317,14 @@ class Agent:
 
             def propose(theory: Theory | None) -> Candidate | None:
                 made = designer.next()
-                if made is None and theory and _tests_unmade(theory, role, made_attributes):
+                if (
+                    made is None
+                    and theory
+                    and (designer.weighs_groups or _tests_unmade(theory, role, made_attributes))
+                ):
                     # Settled, but the clause drew a line with an attribute the robot did not
-                    # make (a tray's area): a trial where it and a bisection disagree.
+                    # make (a tray's area), or may bound alone what was bracketed against a
+                    # group: a trial where it and a bisection disagree.
                     made = designer.check(
                         lambda objects: theory.covers(
                             candidate(setting, "probe", objects, varied).example(1)
@@ -348,11 +353,14 @@ class Agent:
             target=TARGET,
             on_record=report,
             propose=propose,
+            comparable=setting.comparable(),
         )
 
-    def generalise(self, examples_seen: list[Example], config: LearnConfig) -> Theory:
+    def generalise(
+        self, examples_seen: list[Example], config: LearnConfig, setting: Setting
+    ) -> Theory:
         """Learn what made the tool work from every example (Generaliser)."""
-        examples = ExampleSet(TARGET, tuple(examples_seen))
+        examples = ExampleSet(TARGET, tuple(examples_seen), comparable=setting.comparable())
         if examples.positives and not examples.negatives:
             return most_general(examples)  # every trial worked: any such objects will do
         return learn(examples, config.ilp)
@@ -379,7 +387,7 @@ class Agent:
         models = learned_actions(name, behaviour, theory)
         params = {n: p.var.name for (n, _), p in zip(objects, models[0].parameters, strict=True)}
         actions = []
-        examples = ExampleSet(TARGET, tuple(part.examples))
+        examples = ExampleSet(TARGET, tuple(part.examples), comparable=setting.comparable())
         for model in models:
             action = LearnedAction(
                 model,
@@ -425,6 +433,8 @@ def designer_for(setting: Setting, trials: Trials) -> Designer:
         at_hand,
         varied_attributes(trials.pool),
         makeable_symbols(setting.problem),
+        setting.groups,
+        setting.comparable(),
     )
 
 

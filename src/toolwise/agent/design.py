@@ -39,6 +39,13 @@ at a time, by bisection:
   its clause tests an attribute that was not made (a tray's area moves with
   its length, and can draw the same line on these trials).
 
+Where the problem can make the members of a group (a tray's loads), two
+groups are made from the demonstration's, the largest side of their members
+at the least and at the greatest of what can be made (:func:`made_groups`),
+and a made attribute comparable with a group fact (the tray's length, with
+the loads' largest side) is bracketed against the group made at its
+largest: the hardest case. Every other trial takes the groups in turn.
+
 The other objects (the tube) are taken from those at hand in turn, one
 trial after another. Trials with tubes of different sizes tell a margin
 (``Ls > Lt + 0.08``) from a threshold (``Ls > 0.7``), so that every
@@ -49,9 +56,10 @@ setting and the problem.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Collection, Mapping, Sequence
 
+from toolwise.agent.bisection import Quantity
+from toolwise.core.aggregates import group_values
 from toolwise.core.errors import InputError
 from toolwise.world.objects import ObjectSpec
 
@@ -59,95 +67,6 @@ from toolwise.world.objects import ObjectSpec
 Makeable = Mapping[str, Mapping[str, tuple[float, float, float]]]
 # role -> symbolic attribute -> the values it can be made in
 MakeableSymbols = Mapping[str, Mapping[str, tuple[str, ...]]]
-
-
-@dataclass
-class Quantity:
-    """One made attribute of the tool, against the same attribute of ``other`` (if any)."""
-
-    attribute: str
-    other: str | None  # the demonstration name of the object it is compared with
-    least: float
-    greatest: float
-    tolerance: float
-    good: float  # the value nearest the boundary that worked
-    bad: float | None = None  # the value nearest it that failed
-    down: bool = True  # failures lie below ``good``
-    tried: list[float] = field(default_factory=list)
-    zero: bool | None = None  # how the trial at naught went, once made
-    gallop: int = 0  # trials since naught that went as naught did
-    flipped: bool = False  # a trial since naught went the other way
-    looked_back: bool = False  # an end of what can be made worked: it looks the other way
-    end_worked: bool = False  # and the other end worked too
-    far_said_nothing: bool = False  # a trial at the end of what can be made told nothing
-    start: float = field(init=False)  # the demonstration's value
-
-    def __post_init__(self) -> None:
-        self.start = self.good
-
-    def far_end(self, offset: float) -> float:
-        """The end of what can be made on the failing side, as a value of the quantity."""
-        return (self.least if self.down else self.greatest) - offset
-
-    def settled(self, offset: float) -> bool:
-        if self.bad is None and self.end_worked:
-            return True
-        if self.other is None and self.bad is None and not self.far_said_nothing:
-            # Alone, an end of what can be made is tried before it is taken to fail,
-            # however near it lies (a demonstrated rim of 1 cm, a rimless tray).
-            return False
-        end = self.far_end(offset)
-        bad = end if self.bad is None else self.bad  # when the far end is near, it does not matter
-        return abs(self.good - bad) <= self.tolerance * (1 + 1e-6)
-
-    def next_value(self, offset: float) -> float:
-        bad = self.far_end(offset) if self.bad is None else self.bad
-        if (
-            self.bad is None
-            and not self.far_said_nothing
-            and (self.other is None or (self.zero and not self.looked_back))
-        ):
-            # Alone, or where naught worked: the end of what can be made first. It may
-            # not matter; or the failures may lie the other way (then, alone, that end
-            # next; against another object, a gallop from the demonstration's value).
-            return bad
-        low, high = sorted((self.good, bad))
-        if self.other is not None and low < 0.0 < high and not any(map(_naught, self.tried)):
-            return 0.0
-        if self.zero is not None and not self.flipped:
-            # Gallop away from naught, doubling the step, until the outcome changes.
-            start, toward = (self.good, bad) if self.zero else (bad, self.good)
-            step = self.tolerance * float(2**self.gallop)
-            value = start + step if toward > start else start - step
-            if abs(toward - value) > self.tolerance / 2 and (value - start) * (toward - value) > 0:
-                return value
-            if self.bad is None:
-                return toward  # the gallop would pass the end of what can be made: try the end
-        return (self.good + bad) / 2
-
-    def tell(self, value: float, worked: bool, far: bool = False) -> None:
-        """How the trial at ``value`` went; ``far``: it was the end of what can be made."""
-        self.tried.append(value)
-        if self.other is not None and _naught(value):
-            self.zero = worked
-        elif self.zero is not None and not self.flipped and not far:
-            if worked == self.zero:
-                self.gallop += 1
-            else:
-                self.flipped = True
-        nearer = (value < self.good) if self.down else (value > self.good)
-        if worked and nearer:
-            self.good = value
-        elif not worked and (
-            self.bad is None or abs(value - self.good) < abs(self.bad - self.good)
-        ):
-            self.bad = value
-        if far and worked and self.bad is None:
-            if self.looked_back:
-                self.end_worked = True  # both ends worked: it does not matter
-            else:  # one end of what can be made worked: the failures may lie the other way
-                self.looked_back, self.down, self.good = True, not self.down, self.start
-                self.gallop, self.flipped = 0, False
 
 
 class Designer:
@@ -165,6 +84,12 @@ class Designer:
         symbols: the symbolic attributes the problem can make, by role (a
             tray's orientation). Each value other than the demonstration's is
             tried once, first, with everything else as the demonstration had it.
+        groups: the roles several of the demonstration's objects share (the
+            loads). Where the problem can make their members, the trials take
+            the demonstration's group in turn with two made from it
+            (:func:`made_groups`).
+        comparable: the group facts each made attribute may be taken against
+            (:func:`toolwise.core.aggregates.comparable`).
     """
 
     def __init__(
@@ -176,6 +101,8 @@ class Designer:
         at_hand: Mapping[str, Sequence[ObjectSpec]],
         varied: Mapping[str, frozenset[str]] | None = None,
         symbols: MakeableSymbols | None = None,
+        groups: Collection[str] = (),
+        comparable: Mapping[str, Collection[str]] | None = None,
     ) -> None:
         role = roles[tool]
         if role not in makeable:
@@ -185,10 +112,17 @@ class Designer:
         self.roles = dict(roles)
         self.others = [n for n in demonstrated if n != tool]
         self.at_hand = {roles[n]: list(at_hand.get(roles[n], ())) for n in self.others}
+        self.groups: dict[str, list[dict[str, ObjectSpec]]] = {}
+        for group in sorted(set(groups) & set(makeable)):
+            members = {n: demonstrated[n] for n in self.others if roles[n] == group}
+            if members:
+                self.groups[group] = [members, *made_groups(members, makeable[group])]
         self.made = 0
         self.pending: dict[str, tuple[Quantity, float, bool]] = {}
         self.quantities: list[Quantity] = []
-        self.checked: list[tuple[str, bool]] = []  # (attribute, the bisections' verdict)
+        # (attribute, the bisections' verdict, the group's turn it was checked with,
+        # and whether the rest were near their boundaries or far from them)
+        self.checked: list[tuple[str, bool, int | None, str]] = []
         self.check_tools: list[dict[str, float]] = []  # the made attributes of each check
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
@@ -203,20 +137,35 @@ class Designer:
                 (
                     n
                     for n in self.others
-                    if attribute in _values(demonstrated[n])
+                    if roles[n] not in groups
+                    and attribute in _values(demonstrated[n])
                     and (varied is None or attribute in varied.get(roles[n], frozenset()))
                 ),
                 None,
             )
-            offset = _values(demonstrated[other])[attribute] if other is not None else 0.0
+            against = attribute
+            if other is None:
+                other, against = self._group_against(attribute, comparable or {})
+            offset = self._value_of(other, against, demonstrated)
             good = made[attribute] - offset
             if other is not None:
                 down = good > 0  # the demonstration's tool was the larger: how much less will do?
             else:
                 down = good - (least - offset) > (greatest - offset) - good  # toward the far end
             self.quantities.append(
-                Quantity(attribute, other, least, greatest, tolerance, good, down=down)
+                Quantity(
+                    attribute, other, least, greatest, tolerance, good, down=down, against=against
+                )
             )
+
+    def _group_against(
+        self, attribute: str, comparable: Mapping[str, Collection[str]]
+    ) -> tuple[str | None, str]:
+        """The group (role) and its fact that a made ``attribute`` is taken against, if any."""
+        for group in self.groups:
+            for fact in sorted(comparable.get(attribute, ())):
+                return group, fact
+        return None, attribute
 
     def next(self) -> tuple[str, dict[str, ObjectSpec]] | None:
         """The next trial's objects (demonstration name -> object), or None when settled."""
@@ -250,38 +199,80 @@ class Designer:
         it, a value of its quantity that worked and one that failed. The
         clause may have drawn the line with another attribute, one that moved
         with the quantity in every trial (a tray's area, with its length). So
-        for each settled quantity two tools are considered (the unsettled
+        for each settled quantity three tools are considered (the unsettled
         quantities as demonstrated). One has the quantity at its failing value
         and every other settled quantity at the end of what can be made on
-        its working side: the bisections say it fails. The other has every
-        settled quantity at the value nearest its boundary that worked: the
-        bisections say it works. The first that the clause (``predicts``) says
-        the opposite of is tried. A clause that bounds the made quantities
-        themselves agrees with the bisections, and nothing is tried.
+        its working side: the bisections say it fails. Another has every
+        settled quantity at the value nearest its boundary that worked, and
+        the last the quantity there with the others at those far ends: the
+        bisections say both work (the last refutes a clause that bounds an
+        unmade attribute from above). The first that the clause
+        (``predicts``) says the opposite of is tried. A clause that bounds the
+        made quantities themselves agrees with the bisections, and nothing is
+        tried. A quantity bracketed against a group is checked with the other
+        groups, and the trial that tells a margin from a bound on the tool
+        alone is made whatever the clause says (:meth:`_tells_margin`).
         """
         settled = [q for q in self.quantities if q.settled(self._offset(q, self.demonstrated))]
         for quantity in settled:
             if quantity.bad is None:
                 continue
-            others = self._others(self.made + 1)
             rest = [q for q in self.quantities if q is not quantity]
-            far = self._set(rest, settled, others, near=False)
-            near = self._set(rest, settled, others, near=True)
-            checks = ((quantity.bad, far, False), (quantity.good, near, True))
-            for value, fields, works in checks:
-                key = (quantity.attribute, works)
-                if key in self.checked:
-                    continue
-                made = {**fields, quantity.attribute: self._within(quantity, value, others)}
-                if made in self.check_tools:  # every quantity at its working value, again
-                    continue
-                tool = self.demonstrated[self.tool].with_attributes(f"made{self.made + 1}", **made)
-                if predicts({self.tool: tool, **others}) != works:
-                    self.checked.append(key)
-                    self.check_tools.append(made)
-                    self.made += 1
-                    return f"m{self.made}", {self.tool: tool, **others}
+            for turn, others in self._check_others(quantity):
+                far = self._set(rest, settled, others, near=False)
+                near = self._set(rest, settled, others, near=True)
+                checks = (
+                    (quantity.bad, far, False, "far"),
+                    (quantity.good, near, True, "near"),
+                    (quantity.good, far, True, "far"),
+                )
+                for value, fields, works, side in checks:
+                    key = (quantity.attribute, works, turn, side)
+                    if key in self.checked:
+                        continue
+                    made = {**fields, quantity.attribute: self._within(quantity, value, others)}
+                    if made in self.check_tools:  # every quantity at its working value, again
+                        continue
+                    name = f"made{self.made + 1}"
+                    tool = self.demonstrated[self.tool].with_attributes(name, **made)
+                    telling = side == "near" and works and self._tells_margin(quantity, turn)
+                    if telling or predicts({self.tool: tool, **others}) != works:
+                        self.checked.append(key)
+                        self.check_tools.append(made)
+                        self.made += 1
+                        return f"m{self.made}", {self.tool: tool, **others}
         return None
+
+    def _tells_margin(self, quantity: Quantity, turn: int | None) -> bool:
+        """Whether the working value of a quantity bracketed against a group, with the
+        group of ``turn``, tells a margin from a bound on the tool alone: so when
+        the bracket is narrower than the two groups differ. There the margin says
+        the tool works and every bound the bracket allows says it fails, whatever
+        the clause so far, so the trial is made."""
+        group = self.groups.get(quantity.other or "")
+        if group is None or turn is None or quantity.bad is None:
+            return False
+        hardest, this = (
+            group_values([(m.length, m.width) for m in g.values()])[quantity.against]
+            for g in (group[-1], group[turn])
+        )
+        return abs(quantity.good - quantity.bad) < abs(hardest - this)
+
+    def _check_others(self, quantity: Quantity) -> list[tuple[int | None, dict[str, ObjectSpec]]]:
+        """The other objects a settled quantity is checked with: for one bracketed
+        against a group, each other group (the smallest first), since a clause
+        that bounds the tool alone and one that weighs it against the group
+        disagree there; else the next of those at hand."""
+        group = self.groups.get(quantity.other or "")
+        if group is None:
+            return [(None, self._others(self.made + 1))]
+        turns = [t for t in reversed(range(len(group))) if t != len(group) - 1]
+        return [(t, self._others(self.made + 1, t)) for t in turns]
+
+    @property
+    def weighs_groups(self) -> bool:
+        """Whether some quantity is bracketed against a group (its checks are worth asking)."""
+        return any(q.other in self.groups for q in self.quantities)
 
     def _set(
         self,
@@ -325,7 +316,11 @@ class Designer:
         """The tool with ``varied`` at ``value``, every other quantity at the
         demonstration's, and the other objects for it: the next of those at hand,
         in turn, with which that tool can be made (else the demonstration's own)."""
-        choices = [self._others(k) for k in range(self.made, self.made + self._turns())]
+        # A quantity weighed against a group is bracketed with the group made at its
+        # largest, the hardest of them: the margin found there holds for the rest.
+        hardest = len(self.groups[varied.other]) - 1 if varied.other in self.groups else None
+        turns = range(self.made, self.made + self._turns())
+        choices = [self._others(k, hardest) for k in turns]
         for others in [*choices, dict((n, self.demonstrated[n]) for n in self.others)]:
             tool, clamped = self._made(varied, value, others)
             if not clamped:
@@ -333,20 +328,38 @@ class Designer:
         return tool, others
 
     def _turns(self) -> int:
-        return max((len(v) for v in self.at_hand.values()), default=0) or 1
+        counts = [len(v) for v in self.at_hand.values()] + [len(g) for g in self.groups.values()]
+        return max(counts, default=0) or 1
 
-    def _others(self, turn: int) -> dict[str, ObjectSpec]:
-        """The other objects of turn ``turn``: those at hand in turn, by role."""
+    def _others(self, turn: int, group_turn: int | None = None) -> dict[str, ObjectSpec]:
+        """The other objects of turn ``turn``: those at hand in turn, by role, and each
+        group's turn (``group_turn``, else ``turn``) of the demonstration's and the
+        made ones."""
         out = {}
         for name in self.others:
+            group = self.groups.get(self.roles[name])
+            if group is not None:
+                k = turn if group_turn is None else group_turn
+                out[name] = group[k % len(group)][name]
+                continue
             offered = self.at_hand.get(self.roles[name]) or [self.demonstrated[name]]
             out[name] = offered[turn % len(offered)]
         return out
 
     def _offset(self, quantity: Quantity, objects: Mapping[str, ObjectSpec]) -> float:
-        if quantity.other is None:
+        return self._value_of(quantity.other, quantity.against, objects)
+
+    def _value_of(
+        self, other: str | None, attribute: str, objects: Mapping[str, ObjectSpec]
+    ) -> float:
+        """What a quantity is against among ``objects``: ``attribute`` of the object
+        ``other``, or the group fact of the group (role) ``other``; naught alone."""
+        if other is None:
             return 0.0
-        return _values(objects[quantity.other]).get(quantity.attribute, 0.0)
+        if other in self.groups:
+            members = [s for n, s in objects.items() if self.roles.get(n) == other]
+            return group_values([(m.length, m.width) for m in members])[attribute]
+        return _values(objects[other]).get(attribute, 0.0)
 
     def _made(
         self, varied: Quantity, value: float, others: Mapping[str, ObjectSpec]
@@ -370,9 +383,29 @@ class Designer:
         return base.with_attributes(f"made{self.made}", **fields), clamped
 
 
-def _naught(value: float) -> bool:
-    """Whether a made value is naught (the tool as large as the other object), to rounding."""
-    return abs(value) < 1e-6
+def made_groups(
+    members: Mapping[str, ObjectSpec], ranges: Mapping[str, tuple[float, float, float]]
+) -> list[dict[str, ObjectSpec]]:
+    """Two groups made from ``members``: every member's attributes of ``ranges`` scaled
+    together, so that the largest is at the least, and then at the greatest, of
+    what can be made (each member kept within it). The number of members, their
+    shapes and the rest of what they are stay the demonstration's."""
+    largest = max(_values(m)[a] for m in members.values() for a in ranges if a in _values(m))
+    least = max(low for low, _, _ in ranges.values())
+    greatest = min(high for _, high, _ in ranges.values())
+    out = []
+    for k, target in enumerate((least, greatest), start=1):
+        group = {}
+        for name, member in members.items():
+            values = _values(member)
+            scaled = {
+                a: round(min(max(values[a] * target / largest, low), high), 4)
+                for a, (low, high, _) in ranges.items()
+                if a in values
+            }
+            group[name] = member.with_attributes(f"{member.name}_made{k}", **scaled)
+        out.append(group)
+    return out
 
 
 def _values(spec: ObjectSpec) -> dict[str, float]:

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from toolwise.core.aggregates import group_values
+from toolwise.core.aggregates import comparable, group_values
 from toolwise.core.errors import SimulationError, ToolwiseError
 from toolwise.core.logic import Const, Literal
 from toolwise.core.usage import ToolUse
@@ -44,7 +44,7 @@ from toolwise.manipulation.carrying import attempt_carry
 from toolwise.manipulation.crossing import attempt_cross
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.motion.tools import ToolPrimitive
-from toolwise.world.objects import ObjectSpec
+from toolwise.world.objects import ATTRIBUTE_UNITS, ObjectSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
 
@@ -89,6 +89,18 @@ class Setting:
         kept = tuple(e for e in self.effects if not _consts(e) & set(absent))
         prior = tuple(p.without(absent) for p in self.prior)
         return replace(self, effects=kept, prior=prior)
+
+    def comparable(self) -> dict[str, frozenset[str]]:
+        """The group facts each of the tool's attributes may be weighed against, as the
+        demonstration had them (:func:`toolwise.core.aggregates.comparable`)."""
+        tool = self.scene.object(self.tool)
+        out: dict[str, frozenset[str]] = {}
+        for role in sorted(self.groups):
+            members = [self.scene.object(n) for n, r in self.roles.items() if r == role]
+            facts = group_values([(m.length, m.width) for m in members])
+            for attribute, against in comparable(tool.attributes(), facts, ATTRIBUTE_UNITS).items():
+                out[attribute] = out.get(attribute, frozenset()) | against
+        return out
 
     def tool_tried(self, candidate: Candidate) -> str | None:
         """The name of the object a candidate tries in the tool's role."""
