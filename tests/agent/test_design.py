@@ -224,6 +224,9 @@ def test_a_clause_that_drew_the_line_with_another_attribute_is_checked():
     length, width = d.quantities
     assert length.bad < 0.42 <= length.good
     by_area = lambda objects: objects["tray1"].length * objects["tray1"].width > 0.14  # noqa: E731
+    # First, whatever the clause: both at the value nearest their boundary that worked.
+    ident, corner = d.check(by_area)
+    assert (corner["tray1"].length, corner["tray1"].width) == (length.good, width.good)
     ident, chosen = d.check(by_area)
     checked = chosen["tray1"]
     # The length where the bisection failed, and the width as wide as can be made:
@@ -234,6 +237,7 @@ def test_a_clause_that_drew_the_line_with_another_attribute_is_checked():
     again = tray_designer()
     while (made := again.next()) is not None:
         again.tell(made[0], int(works(made[1]["tray1"])))
+    assert again.check(lambda objects: works(objects["tray1"])) is not None  # the corner
     assert again.check(lambda objects: works(objects["tray1"])) is None
 
 

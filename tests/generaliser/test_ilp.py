@@ -393,6 +393,8 @@ def test_kinds_declared_comparable_are_compared_with_a_margin_and_no_others():
     assert margins and all(
         (bottom.kind_of[t.left], bottom.kind_of[t.right]) == ("length", "size") for t in margins
     )
+    # How much longer than its parts the board must be: no bound on how much longer it may be.
+    assert {(t.factor, t.op.value) for t in margins} == {(1, ">"), (2, ">"), (3, ">")}
 
 
 def test_a_declaration_of_comparable_kinds_travels_with_the_examples():

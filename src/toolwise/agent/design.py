@@ -214,6 +214,9 @@ class Designer:
         alone is made whatever the clause says (:meth:`_tells_margin`).
         """
         settled = [q for q in self.quantities if q.settled(self._offset(q, self.demonstrated))]
+        corner = self._corner(settled)
+        if corner is not None:
+            return corner
         for quantity in settled:
             if quantity.bad is None:
                 continue
@@ -257,6 +260,25 @@ class Designer:
             for g in (group[-1], group[turn])
         )
         return abs(quantity.good - quantity.bad) < abs(hardest - this)
+
+    def _corner(self, settled: list[Quantity]) -> tuple[str, dict[str, ObjectSpec]] | None:
+        """Once, where two or more quantities have been bracketed: the tool with every
+        one at the value nearest its boundary that worked, at once, with the groups
+        they were bracketed against. Each bracket was found with the others as
+        demonstrated; whether they hold together (a narrow tray that is also short)
+        only this trial says, whatever the clause so far."""
+        bracketed = [q for q in settled if q.bad is not None]
+        if len(bracketed) < 2 or ("", True, None, "corner") in self.checked:
+            return None
+        others = self._others(self.made + 1, -1)  # each group at its hardest
+        made = self._set(self.quantities, settled, others, near=True)
+        self.checked.append(("", True, None, "corner"))
+        if made in self.check_tools:
+            return None
+        self.check_tools.append(made)
+        self.made += 1
+        tool = self.demonstrated[self.tool].with_attributes(f"made{self.made}", **made)
+        return f"m{self.made}", {self.tool: tool, **others}
 
     def _check_others(self, quantity: Quantity) -> list[tuple[int | None, dict[str, ObjectSpec]]]:
         """The other objects a settled quantity is checked with: for one bracketed

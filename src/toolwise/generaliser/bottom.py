@@ -18,7 +18,9 @@ The literals fall in two groups:
   kinds the caller declared ``comparable`` are compared as numbers of one
   kind are, the declared kind on the right, and their margins may also
   scale it by a small whole number, how many side by side (``Lt > 2 * Sg +
-  c``, for each of ``FACTORS``).
+  c``, for each of ``FACTORS``). Such a margin only bounds the difference on
+  the side the seed is on: how much longer a tray must be than its loads,
+  never how much longer it may be.
 
 Each test records its *support*, the generators that bind its variables. A
 clause is a set of tests; its body is the tests with their supports, which is
@@ -229,9 +231,16 @@ def bottom_clause(
             compare(TestKind.RELATION, op, u, w)
     for factor in FACTORS:
         for u, w in pairs:
-            if factor == 1 or kind_of[u] != kind_of[w]:
-                for op in (CompOp.GT, CompOp.LT):
-                    compare(TestKind.MARGIN, op, u, w, factor)
+            if kind_of[u] == kind_of[w]:
+                if factor == 1:
+                    for op in (CompOp.GT, CompOp.LT):
+                        compare(TestKind.MARGIN, op, u, w)
+                continue
+            # Two comparable kinds: the question is how much the one exceeds the other
+            # (or falls short of it), as in the seed; not a bound the other way.
+            x, y = value_of[u], value_of[w]
+            assert isinstance(x, int | float) and isinstance(y, int | float)
+            compare(TestKind.MARGIN, CompOp.GT if x > factor * y else CompOp.LT, u, w, factor)
     for n in numeric:
         for op in (CompOp.GT, CompOp.LT):
             tests.append(

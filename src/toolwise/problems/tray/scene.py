@@ -52,7 +52,7 @@ BACK_ROOM = 0.8  # m kept free of loads behind a tray's handle: the robot takes 
 LOAD_REGION = (-3.6, -0.5, -3.0, 3.0)  # m: x_min, x_max, y_min, y_max
 # What the robot can make for its experiments: (least, greatest, tolerance), m.
 MAKEABLE = {
-    "tray": {"length": (0.2, 0.7, 0.02), "width": (0.18, 0.44, 0.12), "rim": (0.0, 0.05, 0.02)},
+    "tray": {"length": (0.2, 0.7, 0.025), "width": (0.18, 0.44, 0.03), "rim": (0.0, 0.05, 0.02)},
     # the loads: each side, within what the instances draw
     "box": {"length": (*LOAD_SIDES, 0.005), "width": (*LOAD_SIDES, 0.005)},
 }
