@@ -295,16 +295,16 @@ def grouped_designer():
     )
 
 
-def test_made_groups_keep_the_members_and_put_the_largest_at_each_end_of_what_can_be_made():
+def test_made_groups_keep_the_members_and_put_each_at_an_end_of_what_can_be_made():
     from toolwise.agent.design import made_groups
 
-    members = {"a": ObjectSpec("a", Kind.BOX, 0, 0, 0.05, 0.06, 0.05)}
-    members["b"] = ObjectSpec("b", Kind.BOX, 0, 0, 0.03 * 1.0, 0.045, 0.05)
+    members = {
+        n: ObjectSpec(n, Kind.BOX, 0, 0, 0.05, side, 0.05)
+        for n, side in (("a", 0.06), ("b", 0.045))
+    }
     small, large = made_groups(members, LOADS["box"])
-    assert max(small["a"].length, small["a"].width) == pytest.approx(0.04)
-    assert max(large["a"].length, large["a"].width) == pytest.approx(0.07)
-    assert large["b"].width == pytest.approx(0.0525)  # scaled with the rest
-    assert small["b"].length == 0.04  # and kept within what can be made
+    assert {(m.length, m.width) for m in small.values()} == {(0.04, 0.04)}
+    assert {(m.length, m.width) for m in large.values()} == {(0.07, 0.07)}  # the hardest
     assert set(small) == set(members) and small["a"].height == members["a"].height
 
 

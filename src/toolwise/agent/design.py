@@ -40,8 +40,8 @@ at a time, by bisection:
   its length, and can draw the same line on these trials).
 
 Where the problem can make the members of a group (a tray's loads), two
-groups are made from the demonstration's, the largest side of their members
-at the least and at the greatest of what can be made (:func:`made_groups`),
+groups are made from the demonstration's, every member at the least and at
+the greatest of what can be made (:func:`made_groups`),
 and a made attribute comparable with a group fact (the tray's length, with
 the loads' largest side) is bracketed against the group made at its
 largest: the hardest case. Every other trial takes the groups in turn.
@@ -408,24 +408,16 @@ class Designer:
 def made_groups(
     members: Mapping[str, ObjectSpec], ranges: Mapping[str, tuple[float, float, float]]
 ) -> list[dict[str, ObjectSpec]]:
-    """Two groups made from ``members``: every member's attributes of ``ranges`` scaled
-    together, so that the largest is at the least, and then at the greatest, of
-    what can be made (each member kept within it). The number of members, their
-    shapes and the rest of what they are stay the demonstration's."""
-    largest = max(_values(m)[a] for m in members.values() for a in ranges if a in _values(m))
-    least = max(low for low, _, _ in ranges.values())
-    greatest = min(high for _, high, _ in ranges.values())
+    """Two groups made from ``members``: every member with each attribute of
+    ``ranges`` at the least, and then at the greatest, of what can be made. The
+    number of members and the rest of what they are stay the demonstration's;
+    the second is the hardest group there can be."""
     out = []
-    for k, target in enumerate((least, greatest), start=1):
+    for k, end in enumerate((0, 1), start=1):
         group = {}
         for name, member in members.items():
-            values = _values(member)
-            scaled = {
-                a: round(min(max(values[a] * target / largest, low), high), 4)
-                for a, (low, high, _) in ranges.items()
-                if a in values
-            }
-            group[name] = member.with_attributes(f"{member.name}_made{k}", **scaled)
+            made = {a: bounds[end] for a, bounds in ranges.items() if a in _values(member)}
+            group[name] = member.with_attributes(f"{member.name}_made{k}", **made)
         out.append(group)
     return out
 
