@@ -189,10 +189,12 @@ def test_learn_tray_loads_the_tray_itself_and_learns_which_trays_will_do(tray_le
     said = " ".join(carry["precondition"])
     # The loads must be on the tray first: the robot's own put_on does that.
     assert "on(Box,Tray)" in said and "on(Box5,Tray)" in said
-    # What it learned speaks of the rim (or the orientation) and of the tray's size: its
-    # length or its area against the loads' (the robot made each trial's tray).
+    # What it learned speaks of the rim (or the orientation) and of the tray's size against
+    # the loads: its length (or its area) against theirs (the robot made each trial's tray,
+    # and loads of the least and the greatest size).
     assert "rim(Tray)" in said or "orientation(Tray" in said
-    assert "length(Tray) >" in said or "total_area(Box,Box2,Box3,Box4,Box5)" in said
+    loads = "(Box,Box2,Box3,Box4,Box5)"
+    assert f"length(Tray) > largest_size{loads}" in said or f"total_area{loads}" in said
     assert summary["strategy"] == "designed" and summary["n_made"] == summary["n_experiments"]
     assert summary["n_experiments"] <= 12
     (solved,) = summary["solved"]

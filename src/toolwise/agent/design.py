@@ -44,7 +44,8 @@ groups are made from the demonstration's, every member at the least and at
 the greatest of what can be made (:func:`made_groups`),
 and a made attribute comparable with a group fact (the tray's length, with
 the loads' largest side) is bracketed against the group made at its
-largest: the hardest case. Every other trial takes the groups in turn.
+largest: the hardest case. Any other is bracketed with the demonstration's
+group; the checks take the others.
 
 The other objects (the tube) are taken from those at hand in turn, one
 trial after another. Trials with tubes of different sizes tell a margin
@@ -339,10 +340,11 @@ class Designer:
         demonstration's, and the other objects for it: the next of those at hand,
         in turn, with which that tool can be made (else the demonstration's own)."""
         # A quantity weighed against a group is bracketed with the group made at its
-        # largest, the hardest of them: the margin found there holds for the rest.
-        hardest = len(self.groups[varied.other]) - 1 if varied.other in self.groups else None
+        # largest, the hardest of them: the margin found there holds for the rest. Any
+        # other is bracketed with the demonstration's group, so that a failure is its own.
+        group = -1 if varied.other in self.groups else 0
         turns = range(self.made, self.made + self._turns())
-        choices = [self._others(k, hardest) for k in turns]
+        choices = [self._others(k, group) for k in turns]
         for others in [*choices, dict((n, self.demonstrated[n]) for n in self.others)]:
             tool, clamped = self._made(varied, value, others)
             if not clamped:
