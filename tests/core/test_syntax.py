@@ -99,21 +99,11 @@ def test_every_comparison_round_trips(op, fname, var, number):
     variables,
     variables,
     st.floats(-5, 5),
+    st.one_of(st.just(1), st.integers(2, 9), st.floats(0.01, 9)),
 )
-def test_every_comparison_with_a_margin_round_trips(op, fname, left, right, margin):
-    comp = Comparison(op, Func(fname, (left,)), Func(fname, (right,)), margin)
-    assert parse_condition(str(comp)) == comp
-
-
-@given(
-    st.sampled_from([CompOp.GT, CompOp.LT, CompOp.GE, CompOp.LE]),
-    names,
-    variables,
-    variables,
-    st.floats(-5, 5),
-    st.one_of(st.integers(1, 9), st.floats(0.01, 9)),
-)
-def test_every_comparison_with_a_factor_round_trips(op, fname, left, right, margin, factor):
+def test_every_comparison_with_a_margin_and_a_factor_round_trips(
+    op, fname, left, right, margin, factor
+):
     comp = Comparison(op, Func(fname, (left,)), Func(fname, (right,)), margin, factor)
     assert parse_condition(str(comp)) == comp
 

@@ -125,6 +125,7 @@ class Designer:
         # and whether the rest were near their boundaries or far from them)
         self.checked: list[tuple[str, bool, int | None, str]] = []
         self.check_tools: list[dict[str, float]] = []  # the made attributes of each check
+        self.cornered = False  # whether the trial with every quantity near its boundary was made
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
             (attribute, value)
@@ -256,10 +257,7 @@ class Designer:
         group = self.groups.get(quantity.other or "")
         if group is None or turn is None or quantity.bad is None:
             return False
-        hardest, this = (
-            group_values([(m.length, m.width) for m in g.values()])[quantity.against]
-            for g in (group[-1], group[turn])
-        )
+        hardest, this = (self._offset(quantity, g) for g in (group[-1], group[turn]))
         return abs(quantity.good - quantity.bad) < abs(hardest - this)
 
     def _corner(self, settled: list[Quantity]) -> tuple[str, dict[str, ObjectSpec]] | None:
@@ -269,11 +267,11 @@ class Designer:
         demonstrated; whether they hold together (a narrow tray that is also short)
         only this trial says, whatever the clause so far."""
         bracketed = [q for q in settled if q.bad is not None]
-        if len(bracketed) < 2 or ("", True, None, "corner") in self.checked:
+        if len(bracketed) < 2 or self.cornered:
             return None
         others = self._others(self.made + 1, -1)  # each group at its hardest
         made = self._set(self.quantities, settled, others, near=True)
-        self.checked.append(("", True, None, "corner"))
+        self.cornered = True
         if made in self.check_tools:
             return None
         self.check_tools.append(made)
@@ -352,8 +350,7 @@ class Designer:
         return tool, others
 
     def _turns(self) -> int:
-        counts = [len(v) for v in self.at_hand.values()] + [len(g) for g in self.groups.values()]
-        return max(counts, default=0) or 1
+        return max((len(v) for v in self.at_hand.values()), default=0) or 1
 
     def _others(self, turn: int, group_turn: int | None = None) -> dict[str, ObjectSpec]:
         """The other objects of turn ``turn``: those at hand in turn, by role, and each
