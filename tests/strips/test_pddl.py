@@ -259,7 +259,8 @@ def test_a_factor_reads_on_either_side_and_writes_back_on_the_right():
     assert "(+ (* 2 (len ?x)) 0.29)" in domain_to_pddl(ours)
     assert read_domain(domain_to_pddl(ours)) == ours
     # As another tool may write it: 2 * len + 0.29 < len, the product on the left.
-    (theirs,) = read_domain(_numeric("(< (+ 0.29 (* (len ?x) 2)) (len ?x))")).action("a").precondition
+    rewritten = read_domain(_numeric("(< (+ 0.29 (* (len ?x) 2)) (len ?x))"))
+    (theirs,) = rewritten.action("a").precondition
     assert theirs == comp
     # 2 * 0.3 + 0.29 = 0.89, in decimal: a load 0.3 wide and a tray 0.89 long do not pass.
     assert not comp.holds_between(0.89, 0.3) and comp.holds_between(0.8900001, 0.3)
