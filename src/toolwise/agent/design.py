@@ -86,9 +86,10 @@ class Designer:
             tray's orientation). Each value other than the demonstration's is
             tried once, first, with everything else as the demonstration had it.
         groups: the roles several of the demonstration's objects share (the
-            loads). Where the problem can make their members, the trials take
-            the demonstration's group in turn with two made from it
-            (:func:`made_groups`).
+            loads). Where the problem can make their members, two groups are
+            made from the demonstration's (:func:`made_groups`): a quantity
+            weighed against the group is bracketed with the largest, any
+            other with the demonstration's, and the checks take the rest.
         comparable: the group facts each made attribute may be taken against
             (:func:`toolwise.core.aggregates.comparable`).
     """
@@ -163,11 +164,12 @@ class Designer:
     def _group_against(
         self, attribute: str, comparable: Mapping[str, Collection[str]]
     ) -> tuple[str | None, str]:
-        """The group (role) and its fact that a made ``attribute`` is taken against, if any."""
-        for group in self.groups:
-            for fact in sorted(comparable.get(attribute, ())):
-                return group, fact
-        return None, attribute
+        """The group (role) and its fact that a made ``attribute`` is taken against, if any:
+        the first group, and the first of the facts the attribute is comparable with."""
+        facts = sorted(comparable.get(attribute, ()))
+        if not self.groups or not facts:
+            return None, attribute
+        return next(iter(self.groups)), facts[0]
 
     def next(self) -> tuple[str, dict[str, ObjectSpec]] | None:
         """The next trial's objects (demonstration name -> object), or None when settled."""

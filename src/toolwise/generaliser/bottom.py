@@ -231,16 +231,16 @@ def bottom_clause(
             compare(TestKind.RELATION, op, u, w)
     for factor in FACTORS:
         for u, w in pairs:
-            if kind_of[u] == kind_of[w]:
-                if factor == 1:
-                    for op in (CompOp.GT, CompOp.LT):
-                        compare(TestKind.MARGIN, op, u, w)
-                continue
-            # Two comparable kinds: the question is how much the one exceeds the other
-            # (or falls short of it), as in the seed; not a bound the other way.
-            x, y = value_of[u], value_of[w]
-            assert isinstance(x, int | float) and isinstance(y, int | float)
-            compare(TestKind.MARGIN, CompOp.GT if x > factor * y else CompOp.LT, u, w, factor)
+            if kind_of[u] != kind_of[w]:
+                # Two comparable kinds: the question is how much the one exceeds the other
+                # (or falls short of it), as in the seed; not a bound the other way.
+                x, y = value_of[u], value_of[w]
+                assert isinstance(x, int | float) and isinstance(y, int | float)
+                op = CompOp.GT if x > factor * y else CompOp.LT
+                compare(TestKind.MARGIN, op, u, w, factor)
+            elif factor == 1:
+                for op in (CompOp.GT, CompOp.LT):
+                    compare(TestKind.MARGIN, op, u, w)
     for n in numeric:
         for op in (CompOp.GT, CompOp.LT):
             tests.append(
