@@ -8,7 +8,8 @@ latter two with a budget of ``BUDGET``. After each experiment its theory is
 graded on held-out candidates by the measured truth (the learning curve of
 :mod:`toolwise.bench.curve`). Reported, per strategy: how many experiments
 it took to reach ``TARGET_ACCURACY`` held-out accuracy (a run that never
-reached it counts as the budget plus one), and the final accuracy. The peer
+reached it counts as the budget plus one, the least it could have needed),
+and the final accuracy. The peer
 is random choice. Target: designed needs at most half the experiments that
 random needs.
 """
@@ -23,7 +24,7 @@ from toolwise.bench.backends import LOCAL, Where, run_jobs
 
 PROBLEM = "stick-tube"
 STRATEGIES = ("designed", "informative", "random")
-BUDGET = 10
+BUDGET = 20  # the peers': with 10, random reached the target on one run in four
 TARGET_ACCURACY = 0.95
 MAX_RATIO = 0.5
 
