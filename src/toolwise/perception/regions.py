@@ -32,8 +32,10 @@ def object_region(
     """Return a test of whether ``literals`` hold with ``obj`` moved to a floor pose.
 
     With ``settle_m``, they must also hold with the object ``settle_m`` back
-    toward where it starts: the effect must be reached with room to spare,
-    not on its very edge.
+    toward where it starts, turned as it is and as it started: the effect
+    must be reached with room to spare, not on its very edge. Turned as it
+    started too, since a box turned by a radian just out of a tube's mouth
+    pokes a corner out even 8 cm back, and squares up again as it is taken.
     """
     checks = []
     for lit in literals:
@@ -62,6 +64,7 @@ def object_region(
         if travelled < 1e-9:
             return True
         back = min(settle_m, travelled) / travelled
-        return holds_at((pose[0] - dx * back, pose[1] - dy * back, pose[2]))
+        x, y = pose[0] - dx * back, pose[1] - dy * back
+        return holds_at((x, y, pose[2])) and holds_at((x, y, start.yaw))
 
     return region
