@@ -69,17 +69,6 @@ def test_each_trial_varies_one_quantity_and_keeps_the_others_as_demonstrated():
         assert s.name.startswith("made") and s.kind is Kind.STICK and s.colour == "red"
 
 
-def test_the_quantities_are_bracketed_in_turn_the_least_tried_first():
-    d = designer()
-    varied = []
-    for chosen in run(d, physics(0.09, 0.003))[:4]:
-        s, t = chosen["stick1"], chosen["tube1"]
-        varied.append("width" if abs((s.length - t.length) - (0.935 - 0.59)) < 1e-3 else "length")
-    # A clause learned after the first trials speaks of both (one at a time would
-    # leave the width unseen until the length was settled).
-    assert varied == ["length", "width", "length", "width"]
-
-
 def test_the_other_objects_are_taken_from_those_at_hand_in_turn():
     trials = run(designer(), physics(0.09, 0.003))
     tubes = [c["tube1"].name for c in trials]

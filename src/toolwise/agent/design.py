@@ -4,8 +4,7 @@ Choosing among the objects at hand (``informative``) can only halve a gap
 where some object happens to lie. Where the problem can make objects (its
 ``MAKEABLE`` ranges: a stick's length and width, a ramp's height and
 slope), the robot designs each trial's tool instead, one compared quantity
-at a time, by bisection, the quantities in turn (the one tried least so far
-goes next):
+at a time, by bisection:
 
 * a **quantity** is one made attribute of the tool, taken against the
   attribute of the same name of another object the experiments vary (the
@@ -180,11 +179,10 @@ class Designer:
             base = self.demonstrated[self.tool].with_attributes(f"made{self.made}")
             made = base.with_symbols(**{attribute: symbol})
             return f"m{self.made}", {self.tool: made, **self._others(0)}
-        open_ = [q for q in self.quantities if not q.settled(self._offset(q, self.demonstrated))]
-        # In turn: the quantity tried least so far, so that each is bracketed as soon as
-        # another (a clause that has not yet seen the width fail says nothing of it).
-        for quantity in sorted(open_, key=lambda q: len(q.tried))[:1]:
+        for quantity in self.quantities:
             offset = self._offset(quantity, self.demonstrated)
+            if quantity.settled(offset):
+                continue
             value = quantity.next_value(offset)
             far = quantity.bad is None and abs(value - quantity.far_end(offset)) < 1e-9
             self.made += 1
