@@ -4,7 +4,7 @@ import pytest
 
 import toolwise.agent.trials as trials
 from toolwise.agent.trials import Setting, Trials
-from toolwise.core.errors import SimulationError
+from toolwise.core.errors import SimulationError, SpecError
 from toolwise.manipulation.attempt import AttemptResult
 from toolwise.problems.stick_tube.scene import experiment_pool, experiment_scene, make_scene
 
@@ -63,6 +63,20 @@ def test_twice_without_using_the_tool_is_no_label(monkeypatch):
     outcome = run(candidate)
     assert outcome.label is None and outcome.verdict == "inconclusive"
     assert outcome.reason.startswith("inconclusive: could not pick up")
+
+
+def test_an_instance_that_cannot_be_set_up_is_no_label_and_is_tried_afresh(monkeypatch):
+    run, candidate, seeds = trials_with(monkeypatch, [])
+    made = []
+
+    def no_room(objects, seed):
+        made.append(seed)
+        raise SpecError("could not place 'stick1' on free floor in 200 tries")
+
+    run.make_scene = no_room
+    outcome = run(candidate)
+    assert outcome.label is None and outcome.verdict == "inconclusive"
+    assert "could not be set up" in outcome.reason and made == [100, 101] and seeds == []
 
 
 def test_a_role_of_several_objects_is_varied_and_described_as_one_group():

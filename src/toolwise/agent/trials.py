@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from toolwise.core.aggregates import comparable, group_values
-from toolwise.core.errors import SimulationError, ToolwiseError
+from toolwise.core.errors import SimulationError, SpecError, ToolwiseError
 from toolwise.core.logic import Const, Literal
 from toolwise.core.usage import ToolUse
 from toolwise.executor.behaviours import Context
@@ -322,7 +322,10 @@ class Trials:
         fresh instance; ``ident`` names its picture."""
         seed = self.seed + self.ran
         self.ran += 1
-        scene = self.make_scene(chosen, seed)
+        try:
+            scene = self.make_scene(chosen, seed)
+        except SpecError as exc:  # a made ramp longer than the floor has room for
+            return Outcome(None, f"inconclusive: the instance could not be set up: {exc}")
         setting = self.setting.without(self._absent(chosen))
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
