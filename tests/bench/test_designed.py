@@ -37,4 +37,5 @@ def test_the_summary_counts_experiments_to_the_target_and_the_ratio_to_random(mo
     assert s["random"]["mean_experiments_to_target"] == designed.BUDGET + 1
     assert report["peer"]["experiments_ratio"] == 3 / (designed.BUDGET + 1)
     assert report["target"]["met"]
-    assert f"designed/random experiments: {3 / (designed.BUDGET + 1):.2f}" in designed.render_table(report)
+    ratio = f"designed/random experiments: {3 / (designed.BUDGET + 1):.2f}"
+    assert ratio in designed.render_table(report)

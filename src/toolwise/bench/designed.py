@@ -9,9 +9,8 @@ graded on held-out candidates by the measured truth (the learning curve of
 :mod:`toolwise.bench.curve`). Reported, per strategy: how many experiments
 it took to reach ``TARGET_ACCURACY`` held-out accuracy (a run that never
 reached it counts as the budget plus one, the least it could have needed),
-and the final accuracy. The peer
-is random choice. Target: designed needs at most half the experiments that
-random needs.
+and the final accuracy. The peer is random choice. Target: designed needs
+at most half the experiments that random needs.
 """
 
 from __future__ import annotations
