@@ -23,7 +23,7 @@ def test_a_stick_beyond_both_bands_will_do_and_one_short_of_either_will_not():
 
 
 def test_inside_a_band_is_neither():
-    assert truth.judged(stick(0.09, 0.03), TUBE) is None
+    assert truth.judged(stick(sum(truth.LENGTH_BAND_M) / 2, 0.03), TUBE) is None
     assert truth.judged(stick(0.2, 0.01), TUBE) is None
 
 
@@ -31,11 +31,12 @@ def test_an_instance_is_graded_by_its_best_stick():
     scene = natural_instance("stick-tube", 0)
     (tube,) = scene.of_kind(Kind.TUBE)
     sticks = scene.of_kind(Kind.STICK)
+    inside = sum(truth.LENGTH_BAND_M) / 2  # longer than the tube by a length inside the band
     ambiguous = replace(
         scene,
         objects=(
             tube,
-            *(replace(s, length=tube.length + 0.09, width=tube.width - 0.05) for s in sticks),
+            *(replace(s, length=tube.length + inside, width=tube.width - 0.05) for s in sticks),
         ),
     )
     assert truth.grade(ambiguous) == "ambiguous"
