@@ -245,10 +245,17 @@ class Designer:
                     telling = side == "near" and works and self._tells_margin(quantity, turn)
                     if telling or predicts({self.tool: tool, **others}) != works:
                         self.checked.append(key)
-                        self.check_tools.append(made)
-                        self.made += 1
-                        return f"m{self.made}", {self.tool: tool, **others}
+                        return self._checking(made, tool, others)
         return None
+
+    def _checking(
+        self, made: dict[str, float], tool: ObjectSpec, others: dict[str, ObjectSpec]
+    ) -> tuple[str, dict[str, ObjectSpec]]:
+        """A check trial of ``tool`` with ``others``, its made attributes ``made`` kept
+        so that the same check is not made twice."""
+        self.check_tools.append(made)
+        self.made += 1
+        return f"m{self.made}", {self.tool: tool, **others}
 
     def _tells_margin(self, quantity: Quantity, turn: int | None) -> bool:
         """Whether the working value of a quantity bracketed against a group, with the
@@ -276,10 +283,8 @@ class Designer:
         self.cornered = True
         if made in self.check_tools:
             return None
-        self.check_tools.append(made)
-        self.made += 1
-        tool = self.demonstrated[self.tool].with_attributes(f"made{self.made}", **made)
-        return f"m{self.made}", {self.tool: tool, **others}
+        tool = self.demonstrated[self.tool].with_attributes(f"made{self.made + 1}", **made)
+        return self._checking(made, tool, others)
 
     def _check_others(self, quantity: Quantity) -> list[tuple[int | None, dict[str, ObjectSpec]]]:
         """The other objects a settled quantity is checked with: for one bracketed
