@@ -65,6 +65,7 @@ def object_region(
             return True
         back = min(settle_m, travelled) / travelled
         x, y = pose[0] - dx * back, pose[1] - dy * back
-        return holds_at((x, y, pose[2])) and holds_at((x, y, start.yaw))
+        turned = holds_at((x, y, pose[2]))
+        return turned and (pose[2] == start.yaw or holds_at((x, y, start.yaw)))
 
     return region
