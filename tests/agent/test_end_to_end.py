@@ -117,7 +117,11 @@ def test_learn_ramp_learns_the_push_and_the_climb(ramp_learned):
     # and bounds its steepness: the robot made the ramps it climbed, of every slope.
     assert any(c.startswith("slope(Ramp) <") for c in climb["precondition"])
     assert summary["strategy"] == "designed" and summary["n_made"] == summary["n_experiments"]
-    assert summary["n_experiments"] <= 12
+    assert summary["n_experiments"] <= 8
+    # Every climb's trial pushes its made ramp first: the push learns from those alone.
+    pushing, climbing = summary["behaviours"]
+    assert pushing["n_experiments"] == 0
+    assert pushing["n_examples"] == climbing["n_examples"] > 1
     (solved,) = summary["solved"]
     assert solved["answer"] == "solved"
     assert solved["plan"][-1] == "pickup(reward,platform1)"

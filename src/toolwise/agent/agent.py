@@ -156,6 +156,9 @@ class Agent:
         does the earlier ones with the same objects. What those did is an
         example of them too, so an earlier behaviour takes a third of its
         share, and is generalised again at the end with every example it has.
+        With designed experiments, an earlier behaviour whose tool a later one
+        also uses (the ramp pushed, then climbed) has no trials of its own:
+        every later trial makes that tool and does the earlier behaviour first.
         """
         config = config or LearnConfig()
         timings: dict[str, float] = {}
@@ -183,6 +186,10 @@ class Agent:
             if budget is None and strategy_for(setting, config.strategy) == "designed":
                 # One behaviour has the whole designed budget; several share theirs.
                 share = min(share, DESIGNED_BUDGET) if len(steps) > 1 else DESIGNED_BUDGET
+                if any(later.tool == step.tool for later in steps[k + 1 :]):
+                    # A later behaviour makes this one's tool for each of its trials and
+                    # does this behaviour with it first: its examples come from those.
+                    share = 0
             with _timed(timings, "experiment"):
                 part.trials = self.trials(setting, config)
                 part.campaign = self.experiment(part.trials, replace(config, max_experiments=share))
