@@ -120,7 +120,9 @@ def test_when_one_end_works_a_lone_quantity_looks_the_other_way():
     q.tell(q.next_value(0.0), True, far=True)  # the light end worked
     assert not q.settled(0.0) and not q.down and q.good == pytest.approx(2.0)
     assert q.next_value(0.0) == pytest.approx(3.0)
-    q.tell(3.0, True, far=True)  # and the heavy one: the mass does not matter
+    q.tell(3.0, True, far=True)  # and the heavy one
+    assert not q.settled(0.0) and q.next_value(0.0) == pytest.approx(0.1)  # the light, again
+    q.tell(0.1, True)  # it worked again: the mass does not matter
     assert q.settled(0.0)
 
 
@@ -169,6 +171,43 @@ def test_a_slope_is_made_through_the_length_and_bracketed_like_any_quantity():
         assert r_ == pytest.approx(0.02, abs=1e-3) or s_ == pytest.approx(ramp.slope, abs=1e-3)
 
 
+def test_an_end_that_worked_once_by_luck_is_not_taken_not_to_matter():
+    # A steep ramp worked once, by luck; the slope is bounded.
+    ramp = ObjectSpec("ramp1", Kind.RAMP, 0.0, 0.0, 0.8, 0.5, 0.18)
+    at_hand = [platform(f"platform_{k}", h) for k, h in zip("abc", (0.12, 0.16, 0.2), strict=True)]
+    d = Designer(
+        "ramp1",
+        {"ramp1": ramp, "platform1": platform("platform1", 0.16)},
+        {"ramp1": "ramp", "platform1": "platform"},
+        RAMP_MAKEABLE,
+        {"platform": at_hand},
+        {"platform": frozenset({"height"})},
+    )
+    d.quantities[0].settled = lambda offset: True  # the height is known: look at the slope
+    slope = d.quantities[1]
+    tried = []
+    while (made := d.next()) is not None:
+        ident, chosen = made
+        r, p = chosen["ramp1"], chosen["platform1"]
+        tried.append((round(r.slope, 3), p.name))
+        d.tell(ident, int(r.slope <= 0.47 or len(tried) == 1))
+    # The steepest ramp was made first and worked; so did the gentlest. Tried again (in
+    # turn, up to another platform), the steepest failed.
+    (steep, first), (gentle, _), (again, other) = tried[:3]
+    assert steep == again == 0.7 and gentle == 0.07 and other != first
+    assert slope.good <= 0.47 < slope.bad and slope.bad - slope.good <= 0.044 + 1e-9
+    assert not slope.end_worked
+
+
+def test_a_quantity_whose_both_ends_work_twice_does_not_matter():
+    d = tray_designer()
+    d.quantities[0].settled = lambda offset: True
+    width = d.quantities[1]
+    made = run_trays(d, lambda t: True)
+    assert width.end_worked and width.bad is None
+    assert len(made) == 3  # one end, the other, and the first again
+
+
 def test_an_end_of_what_can_be_made_that_told_nothing_is_not_made_again():
     # A stick as wide as the opening worked; the widest that can be made cannot be gripped.
     d = designer(demo_stick=stick(0.935, 0.09))
@@ -198,6 +237,15 @@ def tray_designer(symbols=None):
     # The loads are offered as groups: they differ in their group's facts, not their length.
     varied = {"tray": frozenset({"length", "width"}), "box": frozenset({"count"})}
     return Designer("tray1", demonstrated, roles, TRAYS, {}, varied, symbols)
+
+
+def run_trays(d, works):
+    made = []
+    while (trial := d.next()) is not None:
+        ident, chosen = trial
+        made.append(chosen["tray1"])
+        d.tell(ident, int(works(chosen["tray1"])))
+    return made
 
 
 def test_a_symbol_that_can_be_made_is_tried_once_at_each_other_value_first():

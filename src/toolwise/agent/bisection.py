@@ -30,7 +30,8 @@ class Quantity:
     gallop: int = 0  # trials since naught that went as naught did
     flipped: bool = False  # a trial since naught went the other way
     looked_back: bool = False  # an end of what can be made worked: it looks the other way
-    end_worked: bool = False  # and the other end worked too
+    end_worked: bool = False  # and the other end worked too, and the first again
+    recheck: bool = False  # both ends worked once: the first is tried again
     far_said_nothing: bool = False  # a trial at the end of what can be made told nothing
     against: str = ""  # the other's attribute it is against (default: ``attribute``)
     start: float = field(init=False)  # the demonstration's value
@@ -43,7 +44,13 @@ class Quantity:
         """The end of what can be made on the failing side, as a value of the quantity."""
         return (self.least if self.down else self.greatest) - offset
 
+    def first_end(self, offset: float) -> float:
+        """The end of what can be made that was tried first, once the search turned round."""
+        return (self.greatest if self.down else self.least) - offset
+
     def settled(self, offset: float) -> bool:
+        if self.recheck:
+            return False
         if self.bad is None and self.end_worked:
             return True
         if self.other is None and self.bad is None and not self.far_said_nothing:
@@ -55,6 +62,8 @@ class Quantity:
         return abs(self.good - bad) <= self.tolerance * (1 + 1e-6)
 
     def next_value(self, offset: float) -> float:
+        if self.recheck:
+            return self.first_end(offset)
         bad = self.far_end(offset) if self.bad is None else self.bad
         if (
             self.bad is None
@@ -82,6 +91,9 @@ class Quantity:
     def tell(self, value: float, worked: bool, far: bool = False) -> None:
         """How the trial at ``value`` went; ``far``: it was the end of what can be made."""
         self.tried.append(value)
+        if self.recheck:
+            self._rechecked(value, worked)
+            return
         if self.other is not None and _naught(value):
             self.zero = worked
         elif self.zero is not None and not self.flipped and not far:
@@ -98,10 +110,26 @@ class Quantity:
             self.bad = value
         if far and worked and self.bad is None:
             if self.looked_back:
-                self.end_worked = True  # both ends worked: it does not matter
+                # Both ends worked. The first may have worked by luck, or only with the
+                # objects it was tried with: it is tried again, in a fresh instance,
+                # before the quantity is taken not to matter.
+                self.recheck = True
             else:  # one end of what can be made worked: the failures may lie the other way
                 self.looked_back, self.down, self.good = True, not self.down, self.start
                 self.gallop, self.flipped = 0, False
+
+    def _rechecked(self, value: float, worked: bool) -> None:
+        """How the first end went when tried again: if it worked, the quantity does not
+        matter; if not, the failures lie that way after all, beyond the value nearest
+        it that worked (the demonstration's, or naught's where naught worked)."""
+        self.recheck = False
+        if worked:
+            self.end_worked = True
+            return
+        working = [self.start, *([0.0] if self.zero else [])]
+        self.down = value < self.start
+        self.good, self.bad = (min(working) if self.down else max(working)), value
+        self.gallop, self.flipped = 0, False
 
 
 def _naught(value: float) -> bool:

@@ -30,8 +30,9 @@ at a time, by bisection:
   may be one the problem makes through others (a ramp's slope, through its
   length at its height: :meth:`~toolwise.world.objects.ObjectSpec.with_attributes`);
 * a quantity is **settled** when its bracket is narrower than the
-  tolerance its attribute was given, or when the far end of what can be
-  made worked (it does not matter);
+  tolerance its attribute was given, or when both ends of what can be made
+  worked, the first of them twice (it does not matter: a single success may
+  be luck);
 * a **symbolic attribute** the problem can make (a tray's orientation) is
   tried once at each of its other values, first;
 * a **check** (:meth:`Designer.check`) is a trial where the clause learned
