@@ -34,8 +34,9 @@ from toolwise.manipulation.experiments import (
 )
 from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.manipulation.steering import steered, tip_along
+from toolwise.motion.approach import Step
 from toolwise.motion.carrying import CarryPrimitive
-from toolwise.motion.generator import GeneratorConfig, Step, plan_tool_motion
+from toolwise.motion.generator import GeneratorConfig, plan_tool_motion
 from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
 from toolwise.motion.primitives import Displacement, Pose, Primitive, relative
@@ -49,7 +50,7 @@ from toolwise.world.robot import FINGER_REACH, FINGER_Y
 ROBOT_DRIFT_M = 0.06  # m off the planned tip position, the tool at work
 OBJECT_DRIFT_M = 0.04  # m off the planned object pose
 SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to grasp it
-MAX_REPLANS = 10  # a long push drifts from its plan now and then: each drift is a replan
+MAX_REPLANS = 20  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
 UNMOVED_M = 0.02  # m: an object pushed less than this was never got at
 FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet

@@ -11,13 +11,21 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from toolwise.core.errors import PlanningFailure, PlanningTimeout
+from toolwise.motion.escape import escape_route, uniform_sampler
+from toolwise.motion.freepath import free_path
 from toolwise.motion.geometry import Footprint, Workspace
-from toolwise.motion.holding import GAP, Both, HeldTool, clear_of_object
-from toolwise.motion.primitives import Pose, wrap
+from toolwise.motion.holding import GAP, AvoidingObject, Both, HeldTool, clear_of_object
+from toolwise.motion.primitives import CalibratedPrimitive, Displacement, Pose, compose, wrap
+from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
 from toolwise.motion.tools import ToolPrimitive
+
+if TYPE_CHECKING:
+    from toolwise.motion.generator import GeneratorConfig
 
 APPROACH_BACK = 0.3  # m of straight line before the tip comes near anything (room to steer it)
 NARROW_M = 0.12  # m: the tip this near a low obstacle is in a narrow place
@@ -36,6 +44,19 @@ class LineUp:
     start: Pose  # where the approach starts, tool pointing at the contact
     contact: Pose  # where it ends, the tip at the face
     tool: ToolPrimitive
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One edge of a tool-use plan, with the poses it should end at."""
+
+    kind: str  # "free", "approach" or "tool"
+    name: str  # the robot primitive, or the tool primitive's name
+    robot: Pose
+    object: Pose
+    via: Pose | None = None  # an approach's line-up pose, before it drives straight in
+    primitive: str = ""  # the robot primitive a tool edge runs
+    scale: float = 1.0  # of the primitive's duration: a last push may be cut short
 
 
 @dataclass
@@ -149,3 +170,68 @@ def at_contact(
         and abs(across) < CONTACT_TOLERANCE_M
         and abs(angle) < CONTACT_TOLERANCE_RAD
     )
+
+
+def push_once(
+    robot: Pose,
+    obj: Pose,
+    tool: ToolPrimitive,
+    held: HeldTool,
+    half: tuple[float, float],
+    straight: frozenset[str],
+    with_tool: Both,
+    obj_space: Workspace,
+) -> tuple[Pose, Pose, float] | None:
+    """One push with ``tool`` from a contact: the robot's and the object's poses after
+    it, at the largest of ``SCALES`` at which neither collides, and that scale; or
+    None when every scale collides.
+
+    A straight push is executed with the tool's tip steered along its line, so the
+    robot is modelled as going straight along its heading (:func:`straight_travel`);
+    other primitives move it by their measured mean.
+    """
+    move = (
+        Displacement(straight_travel(tool), 0.0, 0.0)
+        if tool.primitive in straight
+        else robot_move(tool, robot, obj, held, half)
+    )
+    for scale in SCALES:
+        moved_robot = compose(robot, scaled(move, scale))
+        moved_obj = scaled_apply(tool, obj, scale, robot[2])
+        if with_tool.clearance_ok(*moved_robot) and obj_space.clearance_ok(*moved_obj):
+            return moved_robot, moved_obj, scale
+    return None
+
+
+def free_route(
+    robot: Pose,
+    obj: Pose,
+    half: tuple[float, float],
+    lineup: LineUp,
+    carrying: Both,
+    free: Sequence[CalibratedPrimitive],
+    rng: np.random.Generator,
+    config: GeneratorConfig,
+) -> list[tuple[str, Pose]] | str:
+    """The free primitives, each with the pose it ends at, that take the robot to the
+    line-up's start, the tool carried high (``carrying``) and the body kept off the
+    object; or why there are none.
+
+    A robot too close to something first gets clear (:func:`escape_route`).
+    """
+    space = AvoidingObject(carrying, obj, half, carrying.body.footprint)
+    route: list[tuple[str, Pose]] = []
+    if not space.clearance_ok(*robot):
+        escape = escape_route(free, space, robot)
+        if escape is None:
+            return "boxed in: no primitive leads to a free pose"
+        for prim in escape:
+            robot = compose(robot, prim.mean)
+            route.append((prim.name, robot))
+    sample = uniform_sampler(carrying.bounds)
+    try:
+        path = free_path(robot, lineup.start, free, space, sample, rng, config)
+    except (PlanningFailure, PlanningTimeout) as exc:
+        return str(exc)
+    route.extend(zip(path.primitives, path.poses[1:], strict=True))
+    return route

@@ -37,12 +37,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from toolwise.core.errors import PlanningFailure, PlanningTimeout
-from toolwise.motion.approach import ApproachCounts, LineUp, at_contact, lineups, on_line
-from toolwise.motion.escape import escape_route
-from toolwise.motion.freepath import free_path
+from toolwise.motion.approach import (
+    ApproachCounts,
+    LineUp,
+    Step,
+    at_contact,
+    free_route,
+    lineups,
+    on_line,
+)
 from toolwise.motion.geometry import Footprint, Workspace
 from toolwise.motion.holding import (
-    AvoidingObject,
     Both,
     HeldTool,
     object_discs,
@@ -57,6 +62,7 @@ from toolwise.motion.primitives import (
 from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
 from toolwise.motion.targets import Targets, goal_targets
 from toolwise.motion.tools import ToolPrimitive
+from toolwise.motion.toolsearch import search_tool_motion
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,19 +78,8 @@ class GeneratorConfig:
     max_stages: int = 6  # a heavy object drifts off the tip: a long push takes several
     lineup_m: float = 0.1  # m from a line-up pose that the free path must reach
     lineup_rad: float = 0.2
-
-
-@dataclass(frozen=True, slots=True)
-class Step:
-    """One edge of a tool-use plan, with the poses it should end at."""
-
-    kind: str  # "free", "approach" or "tool"
-    name: str  # the robot primitive, or the tool primitive's name
-    robot: Pose
-    object: Pose
-    via: Pose | None = None  # an approach's line-up pose, before it drives straight in
-    primitive: str = ""  # the robot primitive a tool edge runs
-    scale: float = 1.0  # of the primitive's duration: a last push may be cut short
+    search_expansions: int = 600  # of the search (motion/toolsearch.py), when the chain fails
+    search_free_paths: int = 6  # branches to the goal whose free paths are planned, at most
 
 
 @dataclass
@@ -207,6 +202,32 @@ def plan_tool_motion(
             if all(search.nodes[i].obj != search.nodes[j].obj for j in frontier):
                 frontier.append(i)
         frontier = frontier[:2]
+    if search.counts.free:  # the object can be reached: a search may find a way round
+        obj_space = low.with_footprint(object_discs(object_half))
+        steps = search_tool_motion(
+            robot,
+            obj,
+            object_half,
+            goal,
+            held,
+            free,
+            tools,
+            with_tool,
+            carrying,
+            obj_space,
+            targets,
+            straight,
+            rng,
+            config,
+        )
+        if steps is not None:
+            return ToolPlan(
+                steps,
+                len(search.nodes),
+                time.perf_counter() - started,
+                search.counts.tried,
+                search.counts.free,
+            )
     raise PlanningFailure(f"tool motion: {_reason(search)}")
 
 
@@ -229,53 +250,17 @@ def _reach_lineup(
     if on_line(node.robot, lineup):
         via = node.robot
     else:
-        space = AvoidingObject(carrying, node.obj, half, carrying.body.footprint)
-        bounds = carrying.bounds
-
-        def sample(r: np.random.Generator) -> Pose:
-            return (
-                float(r.uniform(bounds[0], bounds[1])),
-                float(r.uniform(bounds[2], bounds[3])),
-                float(r.uniform(-math.pi, math.pi)),
-            )
-
-        start = _escape(search, index, free, space)
-        if start is None:
-            search.free_failure = "boxed in: no primitive leads to a free pose"
+        route = free_route(node.robot, node.obj, half, lineup, carrying, free, rng, config)
+        if isinstance(route, str):
+            search.free_failure = route
             return None
-        index, node = start, search.nodes[start]
-        try:
-            path = free_path(node.robot, lineup.start, free, space, sample, rng, config)
-        except (PlanningFailure, PlanningTimeout) as exc:
-            search.free_failure = str(exc)
-            return None
-        parent = index
-        for name, pose in zip(path.primitives, path.poses[1:], strict=True):
-            search.nodes.append(_Node(pose, node.obj, parent, Step("free", name, pose, node.obj)))
-            parent = len(search.nodes) - 1
-        index, via = parent, lineup.start
+        for name, pose in route:
+            search.nodes.append(_Node(pose, node.obj, index, Step("free", name, pose, node.obj)))
+            index = len(search.nodes) - 1
+        via = lineup.start
     step = Step("approach", lineup.tool.name, lineup.contact, node.obj, via)
     search.nodes.append(_Node(lineup.contact, node.obj, index, step))
     return len(search.nodes) - 1
-
-
-def _escape(
-    search: _Search, index: int, free: Sequence[CalibratedPrimitive], space: AvoidingObject
-) -> int | None:
-    """Return ``index``, or, if its pose is too close to something, the node at the
-    end of an escape route (one free primitive or two) that is not."""
-    node = search.nodes[index]
-    if space.clearance_ok(*node.robot):
-        return index
-    route = escape_route(free, space, node.robot)
-    if route is None:
-        return None
-    end = node.robot
-    for prim in route:
-        end = compose(end, prim.mean)
-        search.nodes.append(_Node(end, node.obj, index, Step("free", prim.name, end, node.obj)))
-        index = len(search.nodes) - 1
-    return index
 
 
 def _reason(search: _Search) -> str:
