@@ -71,10 +71,12 @@ def attempt_row(
     obj: str | None,
     effects: tuple[Any, ...],
     primitives: Any,
+    config: Any = None,
 ) -> dict[str, Any]:
     """Attempt ``effects`` with ``tool`` on ``obj`` in a fresh simulator of ``scene``
-    (with ``obj`` None, by carrying what the effects are about on ``tool``); return
-    what the benchmarks report of it (a blow-up is a failure)."""
+    (with ``obj`` None, by carrying what the effects are about on ``tool``), the tool
+    motion planned with ``config`` (None: the default); return what the benchmarks
+    report of it (a blow-up is a failure)."""
     import numpy as np
 
     from toolwise.core.errors import SimulationError
@@ -90,7 +92,7 @@ def attempt_row(
         if obj is None:
             result = attempt_carry(ctx, tool, effects, seed=seed)
         else:
-            result = attempt(ctx, tool, obj, effects, seed=seed)
+            result = attempt(ctx, tool, obj, effects, seed=seed, config=config)
     except SimulationError as exc:
         result = AttemptResult(False, tool, f"the simulation diverged: {exc}")
     return row_of(seed, result, sim.time)
