@@ -17,9 +17,9 @@ def stick(length_margin, width_margin):
 
 def test_a_stick_beyond_both_bands_will_do_and_one_short_of_either_will_not():
     assert truth.judged(stick(0.2, 0.03), TUBE) is True
-    assert truth.judged(stick(0.05, 0.03), TUBE) is False  # too short by the physics
+    assert truth.judged(stick(0.03, 0.03), TUBE) is False  # too short by the physics
     assert truth.judged(stick(0.2, -0.005), TUBE) is False  # too wide
-    assert truth.useful(stick(0.05, 0.03), TUBE)  # Figure 3's concept says it would do
+    assert truth.useful(stick(0.03, 0.03), TUBE)  # Figure 3's concept says it would do
 
 
 def test_inside_a_band_is_neither():

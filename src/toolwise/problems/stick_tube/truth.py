@@ -7,14 +7,16 @@ their lengths and widths spread over what the generator draws, in a fresh
 instance):
 
 * length, the stick's less the tube's (the stick 3.5 cm narrower than the
-  opening): up to +0.10 m failed 5 of 5 runs (the tool motion cannot bring
-  the reward out with room to grasp it), +0.12 m worked 4 of 5, from
-  +0.14 m 5 of 5. Boundary 0.1125 m (where half the runs work), band
-  [0.10, 0.14] m. Near the boundary it is the motion planner that decides,
-  and its search differs from one tube to the next. (Measured in December
-  2026, once a push had to leave the reward out by 8 cm turned as it
-  started, too; before, +0.08 and +0.10 m worked 1 of 5, from +0.12 m 5 of
-  5: boundary 0.107 m, band [0.06, 0.12] m.);
+  opening): up to +0.04 m failed 5 of 5 runs (the tool motion cannot bring
+  the reward out with room to grasp it), +0.06 m worked 2 of 5, from
+  +0.08 m 5 of 5. Boundary 0.0633 m (where half the runs work), band
+  [0.04, 0.08] m. Near the boundary it is the motion planner that decides.
+  (Measured in December 2026, once the generator searched over its pushes
+  and re-contacts where the greedy chain of pushes finds no way,
+  ``motion/toolsearch.py``: a stick too short to push the reward out in
+  one line now takes it part way, lets go and pushes again. With the chain
+  alone, up to +0.10 m failed 5 of 5, +0.12 m worked 4 of 5, from +0.14 m 5
+  of 5: boundary 0.1125 m, band [0.10, 0.14] m.);
 * width, the tube's opening less the stick's (the stick 0.3 m longer than
   the tube): -0.01 and -0.005 m failed 4 of 4 (the fifth could not be picked
   up), 0 worked 1 of 5, +0.005 m 2 of 5, +0.01 m 4 of 5, +0.015 m 3 of 5 (a
@@ -40,8 +42,8 @@ from toolwise.problems.stick_tube.scene import TUBE_LENGTHS, TUBE_WIDTHS, make_s
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.scene import SceneSpec
 
-LENGTH_BOUNDARY_M = 0.1125
-LENGTH_BAND_M = (0.10, 0.14)
+LENGTH_BOUNDARY_M = 0.0633
+LENGTH_BAND_M = (0.04, 0.08)
 WIDTH_BOUNDARY_M = 0.006
 WIDTH_BAND_M = (-0.005, 0.02)
 
