@@ -202,7 +202,7 @@ def plan_tool_motion(
             if all(search.nodes[i].obj != search.nodes[j].obj for j in frontier):
                 frontier.append(i)
         frontier = frontier[:2]
-    if search.counts.free:  # the object can be reached: a search may find a way round
+    if search.counts.free and config.search_expansions:  # reachable: a search may go round
         obj_space = low.with_footprint(object_discs(object_half))
         steps = search_tool_motion(
             robot,
