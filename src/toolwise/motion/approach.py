@@ -9,7 +9,7 @@ but it must fit.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -181,10 +181,11 @@ def push_once(
     straight: frozenset[str],
     with_tool: Both,
     obj_space: Workspace,
+    accept: Callable[[Pose], bool] = lambda _: True,
 ) -> tuple[Pose, Pose, float] | None:
     """One push with ``tool`` from a contact: the robot's and the object's poses after
-    it, at the largest of ``SCALES`` at which neither collides, and that scale; or
-    None when every scale collides.
+    it, at the largest of ``SCALES`` at which neither collides and the object's pose
+    is one to ``accept``, and that scale; or None when there is none.
 
     A straight push is executed with the tool's tip steered along its line, so the
     robot is modelled as going straight along its heading (:func:`straight_travel`);
@@ -198,7 +199,11 @@ def push_once(
     for scale in SCALES:
         moved_robot = compose(robot, scaled(move, scale))
         moved_obj = scaled_apply(tool, obj, scale, robot[2])
-        if with_tool.clearance_ok(*moved_robot) and obj_space.clearance_ok(*moved_obj):
+        if (
+            accept(moved_obj)
+            and with_tool.clearance_ok(*moved_robot)
+            and obj_space.clearance_ok(*moved_obj)
+        ):
             return moved_robot, moved_obj, scale
     return None
 

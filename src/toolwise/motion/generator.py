@@ -33,6 +33,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
@@ -45,6 +46,7 @@ from toolwise.motion.approach import (
     free_route,
     lineups,
     on_line,
+    push_once,
 )
 from toolwise.motion.geometry import Footprint, Workspace
 from toolwise.motion.holding import (
@@ -55,11 +57,9 @@ from toolwise.motion.holding import (
 )
 from toolwise.motion.primitives import (
     CalibratedPrimitive,
-    Displacement,
     Pose,
-    compose,
 )
-from toolwise.motion.pushes import SCALES, robot_move, scaled, scaled_apply, straight_travel
+from toolwise.motion.pushes import SCALES, scaled_apply
 from toolwise.motion.targets import Targets, goal_targets
 from toolwise.motion.tools import ToolPrimitive
 from toolwise.motion.toolsearch import search_tool_motion
@@ -295,12 +295,10 @@ def _push_on(
 ) -> int:
     """From a node at a contact, apply tool primitives greedily; return the last node.
 
-    Of the primitives at the contact that make progress (each at the largest
-    of ``SCALES`` that collides with nothing), the one that leaves the object
-    nearest a target is taken; without targets, the first. A straight push is
-    executed with the tool's tip steered along its line, so the robot is
-    modelled as going straight along its heading, by
-    :func:`straight_travel`; other primitives move it by their measured mean.
+    Of the primitives at the contact that make progress (each pushed once by
+    :func:`~toolwise.motion.approach.push_once`, at the largest of ``SCALES``
+    that collides with nothing and makes progress), the one that leaves the
+    object nearest a target is taken; without targets, the first.
     """
     obj_space = low.with_footprint(object_discs(half))
     current = index
@@ -310,22 +308,14 @@ def _push_on(
         for tool in tools:
             if not at_contact(node.robot, node.obj, tool, held, half):
                 continue
-            for scale in SCALES:
-                move = (
-                    Displacement(straight_travel(tool), 0.0, 0.0)
-                    if tool.primitive in straight
-                    else robot_move(tool, node.robot, node.obj, held, half)
-                )
-                robot = compose(node.robot, scaled(move, scale))
-                obj = scaled_apply(tool, node.obj, scale, node.robot[2])
-                search.tool_moves += 1
-                if (
-                    search.targets.towards(node.obj, obj)
-                    and with_tool.clearance_ok(*robot)
-                    and obj_space.clearance_ok(*obj)
-                ):
-                    moves.append((search.targets.cost(obj), len(moves), tool, robot, obj, scale))
-                    break
+            search.tool_moves += 1
+            toward = partial(search.targets.towards, node.obj)  # progress only
+            pushed = push_once(
+                node.robot, node.obj, tool, held, half, straight, with_tool, obj_space, toward
+            )
+            if pushed is not None:
+                robot, obj, scale = pushed
+                moves.append((search.targets.cost(obj), len(moves), tool, robot, obj, scale))
         if not moves:
             return current
         _, _, tool, robot, obj, scale = min(moves)
