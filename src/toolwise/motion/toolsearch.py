@@ -66,6 +66,7 @@ if TYPE_CHECKING:
 WEIGHT = 4.0  # of the heuristic: greedy, and still round obstacles (the field goes round)
 RECONTACT = 6.0  # what letting go and touching again costs, in pushes
 HEADING_M_PER_RAD = 0.3  # what a radian of the object's heading counts, in metres
+TURN_PUSHES = 3.0  # what the heuristic counts a turning push as, in pushes (see heuristic)
 MIN_TURN_RAD = 0.02  # a push that turns the object less leaves its heading out of the heuristic
 GOAL_DRAWS = 2000  # random positions drawn to find goal poses, a round
 GOAL_ROUNDS = 5  # rounds of draws, while neither they nor the rays found any
@@ -90,7 +91,12 @@ class _Node:
 class _Field:
     """How far the object is from the goal poses going round what is in the way: the
     length of the shortest 8-connected path over a ``FIELD_M`` grid of the positions
-    its footprint fits at (at its heading at the start)."""
+    its footprint fits at, at its heading at the start or at a goal pose's heading.
+
+    A goal pose is where the field starts even where its cell's centre does not fit
+    (the pose itself does, a little off the centre). Counting a cell free at any of
+    those headings keeps the field a relaxation: an object turned as it starts may
+    not fit against what the goal is about, where turned as the goal is it does."""
 
     def __init__(self, goals: list[Pose], space: Workspace, heading: float) -> None:
         x0, x1, y0, y1 = space.bounds
@@ -104,13 +110,15 @@ class _Field:
         xs = x0 + FIELD_M * np.arange(self.shape[0])
         ys = y0 + FIELD_M * np.arange(self.shape[1])
         grid = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1)
-        poses = np.concatenate([grid, np.full(grid.shape[:2] + (1,), heading)], axis=-1)
-        free = space.valid(poses)
+        free = np.zeros(self.shape, dtype=bool)
+        for h in {wrap(heading), *(wrap(g[2]) for g in goals)}:
+            free |= space.valid(np.concatenate([grid, np.full(grid.shape[:2] + (1,), h)], axis=-1))
         self.metres = np.full(self.shape, np.inf)
         frontier: list[tuple[float, int, int]] = []
         for g in goals:
             i, j = self._cell(g)
-            if self._inside(i, j) and free[i, j] and self.metres[i, j] > 0.0:
+            if self._inside(i, j) and self.metres[i, j] > 0.0:
+                free[i, j] = True
                 self.metres[i, j] = 0.0
                 frontier.append((0.0, i, j))
         heapq.heapify(frontier)
@@ -155,7 +163,14 @@ class _Search:
     def heuristic(self, obj: Pose) -> float:
         """Pushes to the goal, about: round what is in the way where the field knows
         the way, straight otherwise; and the pushes that turn the object to the
-        nearest goal pose's heading, at the most a primitive turns it."""
+        nearest goal pose's heading, at the most a primitive turns it.
+
+        A turning push counts ``TURN_PUSHES``: it moves the object as well, and
+        a goal against something leaves no room to turn in beside it, so an
+        object that arrives turned must be backed off and come again. Counted
+        as one push, the search turns late: three ramps in six turned by 0.6 to
+        1 rad reach the platform in ``bench obstacles``; counted as two, five;
+        as three, all six."""
         if not self.goals:
             return 0.0
         nearest = min(self.goals, key=lambda g: _distance(obj, g))
@@ -163,7 +178,7 @@ class _Search:
         if metres is None:
             metres = math.dist(obj[:2], nearest[:2])
         turns = abs(wrap(obj[2] - nearest[2])) / self.turn_rad if self.turn_rad else 0.0
-        return metres / self.step_m + turns
+        return metres / self.step_m + TURN_PUSHES * turns
 
 
 def search_tool_motion(
