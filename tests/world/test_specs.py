@@ -148,3 +148,59 @@ def test_a_made_tray_prints_as_toml_that_loads_as_the_same_tray(tmp_path):
     path.write_text("[robot]\nx = 0.0\ny = 0.0\n" + text + "\n")
     (loaded,) = load_scene(path).objects
     assert loaded == tray
+
+
+def test_a_hook_has_its_tip_across_the_far_end_on_the_side_its_sign_says():
+    hook = ObjectSpec("hook1", Kind.HOOK, 0.0, 0.0, 0.6, 0.03, 0.03, tip=-0.08)
+    handle, tip = hook.parts()
+    assert tip.x == pytest.approx(0.3 - 0.015) and tip.y == pytest.approx(-(0.015 + 0.04))
+    assert tip.half[1] == pytest.approx(0.04)
+    assert hook.attributes()["tip"] == pytest.approx(0.08)
+    assert hook.symbols()["tip_side"] == "right"
+    left = hook.with_symbols(tip_side="left")
+    assert left.tip == pytest.approx(0.08) and left.with_symbols(tip_side="right") == hook
+    assert hook.with_attributes("made1", tip=0.05).tip == pytest.approx(-0.05)  # keeps its side
+
+
+def test_a_hook_needs_a_tip_a_tip_needs_a_hook_and_only_a_tube_is_closed():
+    with pytest.raises(SpecError, match="tip must be nonzero on a hook"):
+        ObjectSpec("hook1", Kind.HOOK, 0.0, 0.0, 0.6, 0.03, 0.03)
+    with pytest.raises(SpecError, match="tip must be nonzero on a hook"):
+        ObjectSpec("stick1", Kind.STICK, 0.0, 0.0, 0.6, 0.03, 0.03, tip=0.05)
+    with pytest.raises(SpecError, match="closed must be true or false"):
+        ObjectSpec("box1", Kind.BOX, 0.0, 0.0, 0.1, 0.1, 0.1, closed=True)
+    with pytest.raises(SpecError, match="cannot set tip"):
+        ObjectSpec("stick1", Kind.STICK, 0.0, 0.0, 0.6, 0.03, 0.03).with_attributes("s", tip=0.1)
+
+
+def test_a_closed_tube_has_an_end_wall_at_its_far_end_and_still_holds_a_reward(tmp_path):
+    from dataclasses import replace
+
+    closed = GOOD.replace("height = 0.08", "height = 0.08\nclosed = true")
+    tube = load_scene(write(tmp_path, closed)).object("tube1")
+    assert tube.closed and len(tube.parts()) == len(replace(tube, closed=False).parts()) + 1
+    end = tube.parts()[-1]
+    assert end.x == pytest.approx(0.25 + 0.01) and end.half[1] > tube.width / 2
+
+
+def test_a_hook_and_a_closed_tube_print_as_toml_that_loads_the_same(tmp_path):
+    from toolwise.commands.create import to_toml
+
+    hook = ObjectSpec("hook1", Kind.HOOK, 0.5, 0.5, 0.6, 0.03, 0.03, mass=0.15, tip=0.07)
+    tube = ObjectSpec("tube1", Kind.TUBE, 1.5, 0.0, 0.4, 0.2, 0.08, closed=True)
+    path = tmp_path / "hook.toml"
+    path.write_text("[robot]\nx = 0.0\ny = 0.0\n" + to_toml(hook) + "\n" + to_toml(tube) + "\n")
+    assert load_scene(path).objects == (hook, tube)
+
+
+def test_a_hooks_room_when_placed_covers_its_tip():
+    hook = ObjectSpec("hook1", Kind.HOOK, 1.0, 2.0, 0.6, 0.03, 0.03, yaw=0.7, tip=0.12)
+    cover = hook.padded(0.0)
+    assert cover.kind is Kind.STICK and cover.width == pytest.approx(0.15)
+    # The tip's outer end, in the world, lies inside the cover.
+    c, s = math.cos(hook.yaw), math.sin(hook.yaw)
+    px, py = 0.29, 0.015 + 0.12
+    wx, wy = hook.x + c * px - s * py, hook.y + s * px + c * py
+    lx = c * (wx - cover.x) + s * (wy - cover.y)
+    ly = -s * (wx - cover.x) + c * (wy - cover.y)
+    assert abs(lx) <= cover.length / 2 and abs(ly) <= cover.width / 2 + 1e-9

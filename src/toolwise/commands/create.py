@@ -17,7 +17,7 @@ import sys
 from toolwise.commands import flags
 
 FIELDS = ("name", "kind", "x", "y", "yaw", "length", "width", "height", "mass", "colour")
-SHAPE_FIELDS = ("rim", "upside_down")  # written when set
+SHAPE_FIELDS = ("rim", "upside_down", "tip", "closed")  # written when set
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -58,8 +58,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def to_toml(spec: object) -> str:
-    """An object as a scene spec's ``[[objects]]`` table (a tray's rim and orientation
-    too, where they are not the defaults)."""
+    """An object as a scene spec's ``[[objects]]`` table (a tray's rim and orientation,
+    a hook's tip and a tube's closed end too, where they are not the defaults)."""
     lines = ["[[objects]]"]
     for name in FIELDS + tuple(n for n in SHAPE_FIELDS if getattr(spec, n)):
         value = getattr(spec, name)

@@ -44,7 +44,7 @@ from toolwise.world.objects import Kind
 from toolwise.world.robot import GRIPPER_X
 from toolwise.world.scene import SceneSpec
 
-GRASPABLE = (Kind.BOX, Kind.STICK)
+GRASPABLE = (Kind.BOX, Kind.STICK, Kind.HOOK)
 STICK_END_X = 0.19  # m ahead of the robot's origin, where a stick's end sits in a grip
 BOX_CENTRE_X = GRIPPER_X + 0.06  # m, a box centred between the fingers
 APPROACH_M = 0.3  # m back from the grasp pose, where the final straight approach starts
@@ -236,8 +236,9 @@ def grasp_poses(ctx: Context, obj: str) -> list[Pose]:
     body = state.body(obj)
     robot = pose_of(state, ctx.scene.robot.name)
     poses: list[Pose] = []
-    if spec.kind is Kind.STICK:
-        for sign in (1.0, -1.0):
+    if spec.kind.held_by_end:
+        # A hook is taken by its handle's end, away from the tip (at +x).
+        for sign in (1.0, -1.0) if spec.kind is Kind.STICK else (-1.0,):
             # Approach an end along the stick: u points from that end into the stick.
             ux, uy = -sign * math.cos(body.yaw), -sign * math.sin(body.yaw)
             ex = body.x + sign * math.cos(body.yaw) * spec.length / 2
@@ -344,7 +345,7 @@ def _approach(ctx: Context, obj: str, first: int = 0) -> Outcome:
     first %= max(len(choices), 1)
     # A stick, gripped by its end with little to spare, is the one a careless
     # approach sweeps aside, and the ones near it too (see _come_in).
-    careful = ctx.scene.object(obj).kind is Kind.STICK
+    careful = ctx.scene.object(obj).kind.held_by_end
     unsteerable: set[Pose] = set()
     for grasp, back, _, ignore in choices[first:] + choices[:first]:
         if grasp in unsteerable:  # another way to it is no second chance
@@ -392,7 +393,7 @@ def _settle_on(ctx: Context, obj: str, planned: Pose, corrections: int = 3) -> b
     opening as it goes in; so for a stick the robot tries to come in straighter,
     and settles for the usual grip when it cannot.
     """
-    careful = ctx.scene.object(obj).kind is Kind.STICK  # see _come_in
+    careful = ctx.scene.object(obj).kind.held_by_end  # see _come_in
     straight = STICK_GRIP_RAD if careful else GRIP_RAD
     holds, straightened = False, 0
     for _ in range(corrections + 1):

@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from toolwise.core.primitive import PrimitiveState
 from toolwise.motion.geometry import ROBOT_FOOTPRINT, Footprint, Rect, Workspace
 from toolwise.perception.predicates import PREDICATES, View
-from toolwise.world.objects import Kind
+from toolwise.world.objects import HOOK_TIP, Kind
 from toolwise.world.robot import GRIPPER_X, footprint_half
 from toolwise.world.scene import SceneSpec
 
@@ -98,4 +98,11 @@ def holding_footprint(scene: SceneSpec, state: PrimitiveState, plate: bool = Fal
     start = max(GRIPPER_X, reach - spec.length)
     if plate:
         return ROBOT_FOOTPRINT.with_plate(spec.length, spec.width, start)
-    return ROBOT_FOOTPRINT.with_tool(spec.length, spec.width, start)
+    footprint = ROBOT_FOOTPRINT.with_tool(spec.length, spec.width, start)
+    if spec.kind is not Kind.HOOK:
+        return footprint
+    # Held by the other end, a hook's tip is across the far end, on its side.
+    x = start + spec.length - HOOK_TIP / 2
+    side = math.copysign(1.0, spec.tip)
+    a, b = (x, side * spec.width / 2), (x, side * (spec.width / 2 + abs(spec.tip)))
+    return footprint.with_bar(a, b, HOOK_TIP)

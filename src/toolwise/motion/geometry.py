@@ -46,6 +46,21 @@ class Footprint:
         xs = np.linspace(start + radius, start + length - radius, count)
         return Footprint(self.discs + tuple((float(x), 0.0, radius) for x in xs))
 
+    def with_bar(self, a: tuple[float, float], b: tuple[float, float], width: float) -> Footprint:
+        """Return this footprint plus a bar ``width`` wide from point ``a`` to ``b``
+        (a hook's tip, across the end of its handle)."""
+        radius = max(width / 2, 0.015)
+        length = float(np.hypot(b[0] - a[0], b[1] - a[1]))
+        count = max(1, int(np.ceil(length / (1.5 * radius))))
+        ts = np.linspace(0.0, 1.0, count + 1)
+        return Footprint(
+            self.discs
+            + tuple(
+                (float(a[0] + t * (b[0] - a[0])), float(a[1] + t * (b[1] - a[1])), radius)
+                for t in ts
+            )
+        )
+
     def with_plate(
         self, length: float, width: float, start: float, cell: float = 0.08
     ) -> Footprint:

@@ -111,7 +111,7 @@ IN_TUBE_HEIGHT_MARGIN = 0.01  # m below the floor an object may read, through no
 IN_TUBE_TOLERANCE = 0.02  # m a footprint may read outside the passage: twice 1 cm of noise
 
 
-@predicate("in", {Kind.BOX.value, Kind.STICK.value}, {Kind.TUBE.value})
+@predicate("in", {Kind.BOX.value, Kind.STICK.value, Kind.HOOK.value}, {Kind.TUBE.value})
 def inside(view: View, obj: str, tube: str) -> bool:
     """All of ``obj``'s footprint lies in the tube's passage, below its roof.
 

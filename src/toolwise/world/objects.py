@@ -8,7 +8,12 @@ fields. Dimensions are metres and mean the same thing for every kind:
 the width of the opening and the clearance under the roof.
 
 * ``box`` (a reward or any small load) and ``stick``: movable boxes.
-* ``tube``: two side walls and a roof, open at both ends, fixed to the floor.
+* ``hook``: a stick (its handle, ``length`` by ``width``) with a short tip at
+  right angles at its +x end, ``HOOK_TIP`` thick, reaching ``tip`` out from
+  the handle's side: toward +y when positive, toward -y when negative. It is
+  held by its other end, so a positive tip is on the holder's left.
+* ``tube``: two side walls and a roof, open at both ends, fixed to the floor;
+  with ``closed`` its +x end is walled up too.
 * ``platform``: a fixed block to climb onto.
 * ``ramp``: a movable wedge rising along +x to ``height``, from a low
   pair of low lugs at its toe (``RAMP_LUGS``) that a robot's fingers push it by.
@@ -39,6 +44,7 @@ class Kind(Enum):
 
     BOX = "box"
     STICK = "stick"
+    HOOK = "hook"
     TUBE = "tube"
     PLATFORM = "platform"
     RAMP = "ramp"
@@ -47,7 +53,12 @@ class Kind(Enum):
 
     @property
     def movable(self) -> bool:
-        return self in (Kind.BOX, Kind.STICK, Kind.RAMP, Kind.TRAY)
+        return self in (Kind.BOX, Kind.STICK, Kind.HOOK, Kind.RAMP, Kind.TRAY)
+
+    @property
+    def held_by_end(self) -> bool:
+        """Gripped by an end, as a tool: a stick by either, a hook by its handle's."""
+        return self in (Kind.STICK, Kind.HOOK)
 
 
 _NAME = re.compile(r"[a-z][a-z0-9_]*")
@@ -58,12 +69,14 @@ ATTRIBUTE_UNITS = {
     "width": "m",
     "height": "m",
     "rim": "m",
+    "tip": "m",
     "slope": "rad",
     "area": "m2",
     "mass": "kg",
 }
 
 TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
+HOOK_TIP = 0.03  # m, a hook's tip along its handle
 TRAY_PLATE = 0.01  # m, thickness of a tray's plate
 TRAY_RIM = 0.008  # m, thickness of a tray's rim
 TRAY_HANDLE = (0.08, 0.03, 0.03)  # m: length, width, height of a tray's handle
@@ -86,7 +99,7 @@ COLOURS: dict[str, tuple[float, float, float]] = {
     "black": (0.1, 0.1, 0.1),
 }
 
-DEFAULT_MASS = {Kind.BOX: 0.2, Kind.STICK: 0.3, Kind.RAMP: 4.0, Kind.TRAY: 0.6}
+DEFAULT_MASS = {Kind.BOX: 0.2, Kind.STICK: 0.3, Kind.HOOK: 0.15, Kind.RAMP: 4.0, Kind.TRAY: 0.6}
 
 
 @dataclass(frozen=True, slots=True)
@@ -118,6 +131,8 @@ class ObjectSpec:
     upside_down: bool = False
     doorway: float = 0.0
     door_offset: float = 0.0
+    tip: float = 0.0
+    closed: bool = False
     z: float = field(default=0.0, compare=True)
 
     def __post_init__(self) -> None:
@@ -136,7 +151,7 @@ class ObjectSpec:
                     field=fname,
                     value=value,
                 )
-        for fname in ("x", "y", "yaw", "z"):
+        for fname in ("x", "y", "yaw", "z", "tip"):
             value = getattr(self, fname)
             if not finite_number(value):
                 raise SpecError(
@@ -164,6 +179,18 @@ class ObjectSpec:
                 f"{where}: rim must be 0, or positive on a tray, not {self.rim!r}",
                 field="rim",
                 value=self.rim,
+            )
+        if (self.kind is Kind.HOOK) != (self.tip != 0):
+            raise SpecError(
+                f"{where}: tip must be nonzero on a hook and 0 on anything else, not {self.tip!r}",
+                field="tip",
+                value=self.tip,
+            )
+        if not isinstance(self.closed, bool) or (self.closed and self.kind is not Kind.TUBE):
+            raise SpecError(
+                f"{where}: closed must be true or false, and true only on a tube",
+                field="closed",
+                value=self.closed,
             )
         if self.doorway < 0 or (self.doorway > 0 and self.kind is not Kind.WALL):
             raise SpecError(
@@ -228,16 +255,45 @@ class ObjectSpec:
             roof = Part(
                 0, 0, self.height + TUBE_WALL / 2, (half_l, half_w + TUBE_WALL, TUBE_WALL / 2)
             )
-            return (
+            sides = (
                 Part(0, wall_y, self.height / 2, half_wall),
                 Part(0, -wall_y, self.height / 2, half_wall),
                 roof,
+            )
+            if not self.closed:
+                return sides
+            end = (TUBE_WALL / 2, half_w + TUBE_WALL, self.height / 2)
+            return (*sides, Part(half_l + TUBE_WALL / 2, 0, self.height / 2, end))
+        if self.kind is Kind.HOOK:
+            reach = abs(self.tip) / 2
+            tip = (HOOK_TIP / 2, reach, self.height / 2)
+            side = math.copysign(half_w + reach, self.tip)
+            return (
+                Part(0, 0, self.height / 2, (half_l, half_w, self.height / 2)),
+                Part(half_l - HOOK_TIP / 2, side, self.height / 2, tip),
             )
         if self.kind is Kind.TRAY:
             return _tray_parts(self)
         if self.kind is Kind.WALL and self.doorway > 0:
             return _wall_parts(self)
         return (Part(0, 0, self.height / 2, (half_l, half_w, self.height / 2)),)
+
+    def padded(self, margin: float) -> ObjectSpec:
+        """A stand-in ``margin`` larger all round than the object's footprint, for
+        keeping floor free about it: itself, larger; for a hook, a stick over its
+        handle and tip."""
+        if self.kind is not Kind.HOOK:
+            return replace(self, length=self.length + 2 * margin, width=self.width + 2 * margin)
+        shift = self.tip / 2
+        return replace(
+            self,
+            kind=Kind.STICK,
+            tip=0.0,
+            x=self.x - math.sin(self.yaw) * shift,
+            y=self.y + math.cos(self.yaw) * shift,
+            length=self.length + 2 * margin,
+            width=self.width + abs(self.tip) + 2 * margin,
+        )
 
     def attributes(self) -> dict[str, float]:
         """Return the numeric attributes a learner may use as background facts."""
@@ -249,13 +305,18 @@ class ObjectSpec:
         if self.kind is Kind.TRAY:
             out["rim"] = self.rim
             out["area"] = self.length * self.width
+        if self.kind is Kind.HOOK:
+            out["tip"] = abs(self.tip)
         return out
 
     def with_attributes(self, name: str, **values: float) -> ObjectSpec:
         """A copy named ``name`` with the given numeric attributes (those of
         :meth:`attributes`). A ramp's ``slope`` is set through its length, at its
-        new height; ``area`` and ``mass`` cannot be set."""
-        settable = {"length", "width", "height", "rim"}
+        new height; a hook's ``tip`` keeps its side; ``area`` and ``mass`` cannot
+        be set."""
+        settable = {"length", "width", "height", "rim"} | (
+            {"tip"} if self.kind is Kind.HOOK else set()
+        )
         fields = {k: v for k, v in values.items() if k != "slope"}
         unknown = sorted(set(fields) - settable)
         if unknown or ("slope" in values and self.kind is not Kind.RAMP):
@@ -274,24 +335,32 @@ class ObjectSpec:
                     value=slope,
                 )
             fields["length"] = round(fields.get("height", self.height) / math.tan(slope), 4)
+        if "tip" in fields:
+            fields["tip"] = math.copysign(fields["tip"], self.tip)
         return replace(self, name=name, **fields)  # type: ignore[arg-type]
 
     def symbols(self) -> dict[str, str]:
-        """Return the symbolic attributes: colour and, for trays, orientation."""
+        """Return the symbolic attributes: colour; for trays, orientation; for hooks,
+        the side of the tip (``left`` or ``right``, held by the other end)."""
         out = {"colour": self.colour}
         if self.kind is Kind.TRAY:
             out["orientation"] = "down" if self.upside_down else "up"
+        if self.kind is Kind.HOOK:
+            out["tip_side"] = "left" if self.tip > 0 else "right"
         return out
 
     def with_symbols(self, **values: str) -> ObjectSpec:
         """A copy with the given symbolic attributes (those of :meth:`symbols`): a
-        tray's ``orientation`` is ``up`` or ``down``."""
+        tray's ``orientation`` is ``up`` or ``down``, a hook's ``tip_side``
+        ``left`` or ``right``."""
         fields: dict[str, object] = {}
         for name, value in values.items():
             if name == "colour" and isinstance(value, str):
                 fields["colour"] = value
             elif name == "orientation" and self.kind is Kind.TRAY and value in ("up", "down"):
                 fields["upside_down"] = value == "down"
+            elif name == "tip_side" and self.kind is Kind.HOOK and value in ("left", "right"):
+                fields["tip"] = math.copysign(self.tip, 1.0 if value == "left" else -1.0)
             else:
                 raise SpecError(
                     f"object {self.name!r}: cannot set {name} to {value!r}",

@@ -49,11 +49,8 @@ def place_all(
             candidate = replace(obj, x=x, y=y, yaw=yaw)
             if _too_close_to_start(candidate, make(tuple(placed))):
                 continue
-            padded = replace(
-                candidate, length=obj.length + 2 * CLEARANCE, width=obj.width + 2 * CLEARANCE
-            )
             try:
-                make((*placed, padded))
+                make((*placed, candidate.padded(CLEARANCE)))
             except SpecError:
                 continue
             placed.append(candidate)
@@ -69,6 +66,7 @@ def place_all(
 
 def _too_close_to_start(obj: ObjectSpec, scene: SceneSpec) -> bool:
     """Keep a free circle around the robot's start, wide enough to turn in."""
-    reach = math.hypot(obj.length, obj.width) / 2
-    gap = math.hypot(obj.x - scene.robot.x, obj.y - scene.robot.y) - reach
+    cover = obj.padded(0.0)
+    reach = math.hypot(cover.length, cover.width) / 2
+    gap = math.hypot(cover.x - scene.robot.x, cover.y - scene.robot.y) - reach
     return gap < ROBOT_CLEARANCE

@@ -20,7 +20,7 @@ A spec file looks like this (lengths in metres, angles in radians)::
 
     [[objects]]
     name = "tube1"
-    kind = "tube"         # box, stick, tube, platform, ramp, tray or wall
+    kind = "tube"         # box, stick, hook, tube, platform, ramp, tray or wall
     x = 1.5
     y = 0.0
     yaw = 1.5708
@@ -48,7 +48,9 @@ from toolwise.world.scene import Room, SceneSpec
 
 _OBJECT_FIELDS = {f.name for f in fields(ObjectSpec)} - {"kind", "z"}
 _REQUIRED = ("name", "kind", "x", "y", "length", "width", "height")
-_NUMBERS = {"x", "y", "yaw", "length", "width", "height", "mass", "rim", "doorway", "door_offset"}
+_NUMBERS = {
+    "x", "y", "yaw", "length", "width", "height", "mass", "rim", "doorway", "door_offset", "tip"
+}  # fmt: skip
 
 
 def load_scene(path: str | Path) -> SceneSpec:
