@@ -1,4 +1,4 @@
-"""The tool-use problems: stick and tube, ramp, tray.
+"""The tool-use problems: stick and tube, ramp, tray, hook.
 
 Each problem is a subpackage that knows its a-priori actions and, as later
 issues add them, its scenes, rival and ground truth. Problems register here
@@ -25,6 +25,7 @@ PROBLEMS: dict[str, str] = {
     "stick-tube": "toolwise.problems.stick_tube",
     "ramp": "toolwise.problems.ramp",
     "tray": "toolwise.problems.tray",
+    "hook-tube": "toolwise.problems.hook_tube",
 }
 
 

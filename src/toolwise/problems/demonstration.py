@@ -30,6 +30,7 @@ RIVALS = {
     "stick-tube": "toolwise.problems.stick_tube.rival",
     "ramp": "toolwise.problems.ramp.rival",
     "tray": "toolwise.problems.tray.rival",
+    "hook-tube": "toolwise.problems.hook_tube.rival",
 }
 
 
