@@ -52,6 +52,16 @@ def test_render_writes_a_picture_with_the_scene_in_it(tmp_path, camera):
     assert red.sum() > 50 and yellow.sum() > 10
 
 
+def test_a_run_that_fails_before_its_first_frame_leaves_no_video_and_its_own_error(tmp_path):
+    from toolwise.core.errors import InputError
+    from toolwise.world.render import VideoWriter
+
+    out = tmp_path / "demonstration.mp4"
+    with pytest.raises(InputError, match="no frame yet"), VideoWriter(out):
+        raise InputError("no frame yet")
+    assert list(tmp_path.iterdir()) == []
+
+
 @needs_gl
 def test_render_writes_a_video_of_a_drive(tmp_path):
     out = tmp_path / "drive.mp4"

@@ -127,7 +127,7 @@ class VideoWriter:
     def close(self, *, keep: bool = True) -> None:
         """Finish the file; keep it at ``path`` or, when not ``keep``, throw it away."""
         self._writer.close()
-        if keep:
+        if keep and self._partial.exists():  # no frame at all leaves no file to keep
             os.replace(self._partial, self.path)
         else:
             self._partial.unlink(missing_ok=True)
