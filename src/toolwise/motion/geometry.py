@@ -41,24 +41,20 @@ class Footprint:
 
     def with_tool(self, length: float, width: float, start: float) -> Footprint:
         """Return this footprint plus a held tool: discs along +x from ``start``."""
-        radius = max(width / 2, 0.02)
-        count = max(1, int(np.ceil(length / (1.5 * radius))))
-        xs = np.linspace(start + radius, start + length - radius, count)
-        return Footprint(self.discs + tuple((float(x), 0.0, radius) for x in xs))
+        return self.with_bar((start, 0.0), (start + length, 0.0), width)
 
     def with_bar(self, a: tuple[float, float], b: tuple[float, float], width: float) -> Footprint:
-        """Return this footprint plus a bar ``width`` wide from point ``a`` to ``b``
-        (a hook's tip, across the end of its handle)."""
-        radius = max(width / 2, 0.015)
+        """Return this footprint plus a bar ``width`` wide (2 cm at least) from point
+        ``a`` to ``b``: discs along it, each a radius in from its ends (a held tool,
+        or a hook's tip across the end of its handle)."""
+        radius = max(width / 2, 0.02)
         length = float(np.hypot(b[0] - a[0], b[1] - a[1]))
         count = max(1, int(np.ceil(length / (1.5 * radius))))
-        ts = np.linspace(0.0, 1.0, count + 1)
+        ux, uy = (b[0] - a[0]) / length, (b[1] - a[1]) / length
+        xs = np.linspace(a[0] + ux * radius, b[0] - ux * radius, count)
+        ys = np.linspace(a[1] + uy * radius, b[1] - uy * radius, count)
         return Footprint(
-            self.discs
-            + tuple(
-                (float(a[0] + t * (b[0] - a[0])), float(a[1] + t * (b[1] - a[1])), radius)
-                for t in ts
-            )
+            self.discs + tuple((float(x), float(y), radius) for x, y in zip(xs, ys, strict=True))
         )
 
     def with_plate(
