@@ -40,7 +40,7 @@ MIN_TURN = 0.04  # rad/s: slower, the wheels do not turn the robot
 MAX_SWING = 0.08  # rad/s: turning the hook behind the reward
 SWING_ROUNDS = 4  # turns toward the target, each read again at rest
 OUT_CLEAR = 0.14  # m the reward's centre comes out past the mouth: clear for the fingers
-BACK_OUT = 0.35  # m the robot backs away with the tip freed, before it drops the hook
+BACK_OUT = 0.5  # m the robot backs away with the tip freed, before it drops the hook
 
 
 @dataclass(frozen=True, slots=True)
