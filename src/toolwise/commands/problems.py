@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 from toolwise.commands import flags
 from toolwise.problems import PROBLEMS, get_problem, make_scene
+from toolwise.world.objects import ATTRIBUTE_UNITS
 
 if TYPE_CHECKING:
     from toolwise.strips.domain import Domain, Problem
@@ -75,12 +76,7 @@ def run(args: argparse.Namespace) -> int:
                         "yaw_rad": o.yaw,
                         "movable": o.movable,
                         "attributes": {
-                            **{
-                                f"{k}_m"
-                                if k in ("length", "width", "height", "rim")
-                                else _unit(k): v
-                                for k, v in o.attributes().items()
-                            },
+                            **{f"{k}_{ATTRIBUTE_UNITS[k]}": v for k, v in o.attributes().items()},
                             **o.symbols(),
                         },
                     }
@@ -90,10 +86,6 @@ def run(args: argparse.Namespace) -> int:
         )
     print(json.dumps({"problems": out}, indent=2))
     return 0
-
-
-def _unit(key: str) -> str:
-    return {"mass": "mass_kg", "slope": "slope_rad", "area": "area_m2"}.get(key, key)
 
 
 def _pddl(problem: str, seed: int, knowledge: str | None) -> str:

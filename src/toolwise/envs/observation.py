@@ -10,7 +10,7 @@ slots past the last object have kind 0 and zeros elsewhere. The keys:
 - ``poses``: each object's x, y, z (m) and heading (rad);
 - ``kinds``: 1 + the index of each object's kind in :class:`Kind`, 0 for an empty slot;
 - ``attributes``: each object's numeric attributes in the order of
-  :data:`ATTRIBUTE_UNITS` (length, width, height, rim, slope, area, mass),
+  :data:`ATTRIBUTE_UNITS` (length, width, height, rim, slope, area, mass, tip),
   0 where an object has none;
 - ``colours``: the index of each object's colour in :data:`COLOURS`;
 - ``down``: 1 for a tray that lies upside down.

@@ -44,12 +44,12 @@ class Kind(Enum):
 
     BOX = "box"
     STICK = "stick"
-    HOOK = "hook"
     TUBE = "tube"
     PLATFORM = "platform"
     RAMP = "ramp"
     TRAY = "tray"
     WALL = "wall"
+    HOOK = "hook"  # last, so that the other kinds keep their places (envs/observation.py)
 
     @property
     def movable(self) -> bool:
@@ -69,10 +69,10 @@ ATTRIBUTE_UNITS = {
     "width": "m",
     "height": "m",
     "rim": "m",
-    "tip": "m",
     "slope": "rad",
     "area": "m2",
     "mass": "kg",
+    "tip": "m",  # last, as the Gymnasium observation's columns keep the others' places
 }
 
 TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
