@@ -177,12 +177,25 @@ def _end(state: PrimitiveState, hook: ObjectSpec, tube: ObjectSpec) -> tuple[flo
     return lx, ly, wrap(body.yaw - frame.yaw)
 
 
-def _reach(state: PrimitiveState, ctx: Context, hook: ObjectSpec) -> float:
-    """How far ahead of the robot's origin the handle's far end is."""
+def _steer_end(
+    state: PrimitiveState,
+    ctx: Context,
+    hook: ObjectSpec,
+    v: float,
+    off: float,
+    turn: float,
+    limit: float,
+) -> float:
+    """The turn rate that brings the handle's far end, ``off`` from its line, back
+    onto it at 1.5 per second, driving at ``v`` with the handle ``turn`` off the
+    line's heading: the end is a rigid point ``R`` ahead of the robot's origin,
+    ``d(off)/dt = v sin(turn) + R cos(turn) omega``. At most ``limit`` rad/s."""
     robot, body = pose_of(state, ctx.scene.robot.name), state.body(hook.name)
     x = body.x + math.cos(body.yaw) * hook.length / 2
     y = body.y + math.sin(body.yaw) * hook.length / 2
-    return max(math.hypot(x - robot[0], y - robot[1]), 0.2)
+    reach = max(math.hypot(x - robot[0], y - robot[1]), 0.2)
+    omega = (-1.5 * off - v * math.sin(turn)) / (reach * math.cos(turn))
+    return max(-limit, min(limit, omega))
 
 
 def _drive_in(
@@ -197,10 +210,7 @@ def _drive_in(
             ctx.robot.advance(0.3)
             return True
         v = SLOW if x > tip_x - SLOW_M else SPEED
-        omega = (-1.5 * (y - line_y) - v * math.sin(turn)) / (
-            _reach(state, ctx, hook) * math.cos(turn)
-        )
-        ctx.robot.drive(v, max(-0.5, min(0.5, omega)))
+        ctx.robot.drive(v, _steer_end(state, ctx, hook, v, y - line_y, turn, 0.5))
         ctx.robot.advance(0.05)
     ctx.robot.drive(0.0, 0.0)
     return False
@@ -234,11 +244,10 @@ def _pull(
 ) -> bool:
     """Back out, the handle's end kept at ``target_y``, until ``obj`` is past ``out_x``.
 
-    Backing, the end is steered as a rigid point ahead of the robot:
-    ``dy/dt = v sin(turn) + R cos(turn) omega`` for the handle's turn off the axis
-    and the end's distance ``R`` from the robot's origin. Held on its line so, the
-    turn grows as the robot backs (by e over R of travel), which the short turn
-    of the swing leaves room for. It gives up when the reward stops coming.
+    Backing, the end is steered as a rigid point ahead of the robot
+    (:func:`_steer_end`). Held on its line so, the handle's turn grows as the
+    robot backs (by e over R of travel), which the short turn of the swing
+    leaves room for. It gives up when the reward stops coming.
     """
     best, stalled = math.inf, 0
     for _ in range(1200):
@@ -254,11 +263,7 @@ def _pull(
         if stalled > 40:  # two seconds backing without the reward coming
             break
         _, y, turn = _end(state, hook, tube)
-        v = -SPEED
-        omega = (-1.5 * (y - target_y) - v * math.sin(turn)) / (
-            _reach(state, ctx, hook) * math.cos(turn)
-        )
-        ctx.robot.drive(v, max(-0.4, min(0.4, omega)))
+        ctx.robot.drive(-SPEED, _steer_end(state, ctx, hook, -SPEED, y - target_y, turn, 0.4))
         ctx.robot.advance(0.05)
     ctx.robot.drive(0.0, 0.0)
     return False
