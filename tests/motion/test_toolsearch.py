@@ -35,19 +35,21 @@ def in_goal(pose):
     return math.dist(pose[:2], GOAL) < 0.15
 
 
-def plan(iterations, seed=0, goal=in_goal):
+def plan(iterations, seed=0, goal=in_goal, obj=(BOX, HALF), tools=PUSHES, space=SPACE):
+    """Plan with a 0.5 m stick held from (-1.5, -1, 0), the greedy chain and the
+    search with ``iterations`` expansions, in ``space`` (the robot's, the tool's
+    and the object's alike)."""
     held = HeldTool(Displacement(0.19 + 0.5, 0.0, 0.0), 0.5, 0.03)
     return plan_tool_motion(
         (-1.5, -1.0, 0.0),
-        BOX,
-        HALF,
+        *obj,
         goal,
         held,
         uncalibrated(),
-        PUSHES,
-        SPACE,
-        SPACE,
-        SPACE,
+        tools,
+        space,
+        space,
+        space,
         np.random.default_rng(seed),
         GeneratorConfig(search_expansions=iterations, rrt_nodes=5_000),
     )
@@ -101,21 +103,8 @@ def square_against(pose):
 
 
 def plan_turn(expansions=600, seed=0):
-    held = HeldTool(Displacement(0.19 + 0.5, 0.0, 0.0), 0.5, 0.03)
-    return plan_tool_motion(
-        (-1.5, -1.0, 0.0),
-        (0.0, 0.0, 1.0),
-        WIDE,
-        square_against,
-        held,
-        uncalibrated(),
-        TURNING,
-        BESIDE,
-        BESIDE,
-        BESIDE,
-        np.random.default_rng(seed),
-        GeneratorConfig(search_expansions=expansions, rrt_nodes=5_000),
-    )
+    turned = ((0.0, 0.0, 1.0), WIDE)
+    return plan(expansions, seed, square_against, turned, TURNING, BESIDE)
 
 
 def test_the_search_turns_an_object_on_the_way_to_stand_square_against_a_platform():
