@@ -3,10 +3,11 @@
 It is the only code that knows the trick, which is its role. It picks a hook
 whose tip is on the reward's side, short enough to pass in the gap beside
 the reward and long enough to catch it, with a handle long enough to reach
-past it. Holding it low, it drives the handle in along the gap's far wall
-until the tip is past the reward, turns on the spot until the tip is behind
-it, and backs out, steering the tip along the reward's side, so that the
-reward comes out with it. Then it drops the hook and picks up the reward.
+past it. Holding it just off the floor, it drives the handle in along the
+gap, the tip just clear of the reward, until the tip is past it; turns on
+the spot until the tip is behind it; and backs out, steering the handle's
+end along the reward's side, so that the reward comes out with it. Then it
+frees the tip, backs away, drops the hook and picks up the reward.
 Nothing on the learning path imports this module
 (``tests/test_architecture.py`` checks it).
 """
