@@ -39,8 +39,10 @@ def test_sim_benchmark_reports_real_time_factors():
     from toolwise.bench.sim import render_table
     from toolwise.bench.sim import run_benchmark as run_sim
 
+    from toolwise.problems import PROBLEMS
+
     report = run_sim(repeats=1, render=False)
-    assert {row["scene"] for row in report["scenes"]} == {"stick-tube", "ramp", "tray"}
+    assert {row["scene"] for row in report["scenes"]} == set(PROBLEMS)
     for row in report["scenes"]:
         assert row["sim_time_s"] == 10.0 and row["headless_real_time_factor"] > 1.0
     assert report["target"]["min_headless_real_time_factor"] == 100.0
