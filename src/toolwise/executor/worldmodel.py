@@ -14,7 +14,7 @@ from collections.abc import Iterable
 from toolwise.core.primitive import PrimitiveState
 from toolwise.motion.geometry import ROBOT_FOOTPRINT, Footprint, Rect, Workspace
 from toolwise.perception.predicates import PREDICATES, View
-from toolwise.world.objects import HOOK_TIP, Kind
+from toolwise.world.objects import Kind
 from toolwise.world.robot import GRIPPER_X, footprint_half
 from toolwise.world.scene import SceneSpec
 
@@ -99,10 +99,10 @@ def holding_footprint(scene: SceneSpec, state: PrimitiveState, plate: bool = Fal
     if plate:
         return ROBOT_FOOTPRINT.with_plate(spec.length, spec.width, start)
     footprint = ROBOT_FOOTPRINT.with_tool(spec.length, spec.width, start)
-    if spec.kind is not Kind.HOOK:
-        return footprint
-    # Held by the other end, a hook's tip is across the far end, on its side.
-    x = start + spec.length - HOOK_TIP / 2
-    side = math.copysign(1.0, spec.tip)
-    a, b = (x, side * spec.width / 2), (x, side * (spec.width / 2 + abs(spec.tip)))
-    return footprint.with_bar(a, b, HOOK_TIP)
+    # A part that stands out beside the tool (a hook's tip) is covered across it,
+    # from the handle outward.
+    for part in spec.parts()[1:]:
+        if abs(part.y) - part.half[1] >= spec.width / 2 - 1e-9:
+            x, out = start + spec.length / 2 + part.x, math.copysign(part.half[1], part.y)
+            footprint = footprint.with_bar((x, part.y - out), (x, part.y + out), 2 * part.half[0])
+    return footprint
