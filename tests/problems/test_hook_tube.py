@@ -4,6 +4,7 @@ import math
 
 import pytest
 
+from toolwise.motion.primitives import relative
 from toolwise.perception.predicates import PREDICATES, View
 from toolwise.problems import apriori_domain, make_scene
 from toolwise.problems.hook_tube.rival import CATCH_MIN, layout, suitable_hook
@@ -13,11 +14,8 @@ SEEDS = range(40)
 
 
 def local(tube, obj):
-    c, s = math.cos(tube.yaw), math.sin(tube.yaw)
-    return (
-        c * (obj.x - tube.x) + s * (obj.y - tube.y),
-        -s * (obj.x - tube.x) + c * (obj.y - tube.y),
-    )
+    d = relative((tube.x, tube.y, tube.yaw), (obj.x, obj.y, 0.0))
+    return d.dx, d.dy
 
 
 def test_the_same_seed_gives_the_same_instance():

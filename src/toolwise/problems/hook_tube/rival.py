@@ -66,7 +66,8 @@ def layout(tube: ObjectSpec, reward: tuple[float, float], half: float) -> Layout
 def suitable_hook(scene: SceneSpec, tube: ObjectSpec, reward: ObjectSpec) -> ObjectSpec | None:
     """Return the hook the rival would use: tip on the reward's side, passing and
     catching, long enough; of those, the one whose tip best fills the gap."""
-    where = layout(tube, _local(tube, reward.x, reward.y), reward.length / 2)
+    local = relative((tube.x, tube.y, tube.yaw), (reward.x, reward.y, 0.0))
+    where = layout(tube, (local.dx, local.dy), reward.length / 2)
     # The handle's far end goes to the tip's depth, the palm still out of the mouth.
     reach = where.back - where.mouth + HOOK_TIP + PAST_REWARD - 0.02 + PALM_OUT
     fits = [
@@ -77,11 +78,6 @@ def suitable_hook(scene: SceneSpec, tube: ObjectSpec, reward: ObjectSpec) -> Obj
         and h.length >= reach
     ]
     return max(fits, key=lambda h: (abs(h.tip), h.name), default=None)
-
-
-def _local(tube: ObjectSpec, x: float, y: float) -> tuple[float, float]:
-    c, s = math.cos(tube.yaw), math.sin(tube.yaw)
-    return (c * (x - tube.x) + s * (y - tube.y), -s * (x - tube.x) + c * (y - tube.y))
 
 
 def demonstrate(ctx: Context) -> Outcome:
