@@ -165,13 +165,20 @@ def pull_out(ctx: Context, hook: ObjectSpec, tube: ObjectSpec, obj: str) -> Outc
     return Outcome(True)
 
 
+def _far_end(state: PrimitiveState, hook: ObjectSpec) -> tuple[float, float]:
+    """The handle's far end (the +x one, where the tip is), in the world."""
+    body = state.body(hook.name)
+    return (
+        body.x + math.cos(body.yaw) * hook.length / 2,
+        body.y + math.sin(body.yaw) * hook.length / 2,
+    )
+
+
 def _end(state: PrimitiveState, hook: ObjectSpec, tube: ObjectSpec) -> tuple[float, float, float]:
     """The handle's far end in the tube's frame (x, y), and the handle's turn off its axis."""
-    body, frame = state.body(hook.name), state.body(tube.name)
-    x = body.x + math.cos(body.yaw) * hook.length / 2
-    y = body.y + math.sin(body.yaw) * hook.length / 2
-    lx, ly = to_local(frame, x, y)
-    return lx, ly, wrap(body.yaw - frame.yaw)
+    frame = state.body(tube.name)
+    lx, ly = to_local(frame, *_far_end(state, hook))
+    return lx, ly, wrap(state.body(hook.name).yaw - frame.yaw)
 
 
 def _steer_end(
@@ -187,9 +194,7 @@ def _steer_end(
     onto it at 1.5 per second, driving at ``v`` with the handle ``turn`` off the
     line's heading: the end is a rigid point ``R`` ahead of the robot's origin,
     ``d(off)/dt = v sin(turn) + R cos(turn) omega``. At most ``limit`` rad/s."""
-    robot, body = pose_of(state, ctx.scene.robot.name), state.body(hook.name)
-    x = body.x + math.cos(body.yaw) * hook.length / 2
-    y = body.y + math.sin(body.yaw) * hook.length / 2
+    robot, (x, y) = pose_of(state, ctx.scene.robot.name), _far_end(state, hook)
     reach = max(math.hypot(x - robot[0], y - robot[1]), 0.2)
     omega = (-1.5 * off - v * math.sin(turn)) / (reach * math.cos(turn))
     return max(-limit, min(limit, omega))
