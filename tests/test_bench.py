@@ -38,7 +38,6 @@ def test_bench_command_rejects_unknown_names():
 def test_sim_benchmark_reports_real_time_factors():
     from toolwise.bench.sim import render_table
     from toolwise.bench.sim import run_benchmark as run_sim
-
     from toolwise.problems import PROBLEMS
 
     report = run_sim(repeats=1, render=False)
