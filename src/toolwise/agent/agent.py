@@ -50,10 +50,10 @@ from toolwise.generaliser.experiments import (
 )
 from toolwise.generaliser.ilp import ILPConfig, Theory, learn, most_general
 from toolwise.generaliser.model import Behaviour, action_name, learned_actions
-from toolwise.manipulation.experiments import run_experiments
+from toolwise.manipulation.experiments import experiment_contacts, run_experiments
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.manipulation.learner import learn_tool_primitives
-from toolwise.motion.tools import ToolPrimitive, contacts
+from toolwise.motion.tools import ToolPrimitive
 from toolwise.observer.explain import Explanation, Step, explain
 from toolwise.observer.traces import Demonstration, parse_trace
 from toolwise.problems import (
@@ -283,7 +283,7 @@ class Agent:
             return known
         # A tool that is itself what moves is pushed with the open fingers.
         held = tool if setting.use is ToolUse.HELD else None
-        trials = run_experiments(held, obj, contacts(obj.length / 2, obj.width / 2))
+        trials = run_experiments(held, obj, experiment_contacts(held, obj))
         primitives = learn_tool_primitives(trials)
         self.knowledge.tool_primitives = with_primitives(
             self.knowledge.tool_primitives, tool, obj, primitives

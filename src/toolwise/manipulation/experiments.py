@@ -8,6 +8,10 @@ few millimetres of seeded jitter, which is where the spread comes from).
 A straight forward primitive is run as the attempt runs it, its tip steered
 along its line (:mod:`.steering`); the others run open loop.
 
+A tool works with its tip and with any other working point its shape gives
+it (:mod:`.working`): at the inside of a hook's tip the object is put beside
+the handle, behind the tip, and a reverse primitive pulls it.
+
 With no tool (``tool=None``) the robot pushes with its own open fingers,
 lowered to the floor: the tip is then the finger tips, ``FINGER_TIP_X`` ahead
 of the robot, and the experiments learn how the robot moves the object
@@ -25,6 +29,7 @@ import numpy as np
 from toolwise.core.primitive import PrimitiveState
 from toolwise.executor.drive import pose_of, run_primitive
 from toolwise.manipulation.steering import steered, tip_along
+from toolwise.manipulation.working import tool_contacts, working_points
 from toolwise.motion.primitives import (
     ROBOT_PRIMITIVES,
     Displacement,
@@ -88,6 +93,27 @@ def tool_tip(state: PrimitiveState, robot: Pose, tool: ObjectSpec | None) -> Pos
     return tip_pose(pose_of(state, tool.name), robot, tool.length)
 
 
+def working_pose(
+    state: PrimitiveState, robot: Pose, tool: ObjectSpec | None, point: int = 0
+) -> Pose:
+    """Return working point ``point`` of the held tool (:mod:`.working`), heading the
+    way it pushes: the tip (0), or the inside of a part standing out beside the
+    handle (a hook's tip), heading back toward the robot."""
+    if point == 0:
+        return tool_tip(state, robot, tool)
+    assert tool is not None, "the fingers have one working point"
+    at = pose_of(state, tool.name)
+    tip = tip_pose(at, robot, tool.length)
+    far_is_plus_x = math.cos(at[2] - tip[2]) > 0
+    return compose(tip, working_points(tool, far_is_plus_x)[point - 1])
+
+
+def experiment_contacts(tool: ObjectSpec | None, obj: ObjectSpec) -> list[Contact]:
+    """The contacts the experiments try: at the tip, and at any other working point
+    the tool has, those that leave the object clear of the tool."""
+    return tool_contacts(tool, obj, GAP, JITTER_M)
+
+
 def tip_pose(state_pose: Pose, robot: Pose, length: float) -> Pose:
     """Return the tool's far end and the heading from its near end to it."""
     x, y, yaw = state_pose
@@ -149,7 +175,7 @@ def _trial(
 ) -> Trial:
     state = sim.observe()
     robot = pose_of(state, scene.robot.name)
-    tip = tool_tip(state, robot, tool)
+    tip = working_pose(state, robot, tool, contact.point)
     heading = tip[2] - contact.angle
     jitter_along, jitter_across = rng.uniform(-JITTER_M, JITTER_M, 2)
     ahead = GAP + jitter_across
@@ -162,21 +188,21 @@ def _trial(
     sim.place(obj.name, *start, z=0.0)
     begin = sim.observe()
     obj_start = pose_of(begin, obj.name)
-    tip_start = tool_tip(begin, robot, tool)
+    tip_start = working_pose(begin, robot, tool, contact.point)
     if steered(primitive):
         # A straight push is steered along its line, as the attempt carries it out.
         name = scene.robot.name
         end = tip_along(
             sim,
             lambda st: tool_tip(st, pose_of(st, name), tool),
-            tip_start,
+            tool_tip(begin, robot, tool),  # the tip is steered, whichever point works
             primitive.v * primitive.duration,
             speed=primitive.v / 2,
         )
     else:
         end = run_primitive(sim, primitive)
     robot_end = pose_of(end, scene.robot.name)
-    tip_end = tool_tip(end, robot_end, tool)
+    tip_end = working_pose(end, robot_end, tool, contact.point)
     return Trial(
         contact,
         primitive.name,

@@ -24,24 +24,70 @@ TOOL_SLACK_M = 0.005
 
 @dataclass(frozen=True, slots=True)
 class HeldTool:
-    """The tool in the gripper: where its tip is in the robot's frame, and its size."""
+    """The tool in the gripper: where its tip is in the robot's frame, and its size.
+
+    The tip (the far end, working point 0) pushes what is ahead of it. A tool
+    may have more working points (``points``), each a pose in the tip's frame
+    whose heading is the way it pushes: the inside of a hook's tip, facing
+    back toward the robot, pulls what is behind it when the robot reverses.
+    ``reaches`` says how far each of those points' faces runs either side of
+    it, across the tool: an object is caught anywhere along it. ``bumps`` are
+    discs (x, y, radius) in the tip's frame that cover what stands out beside
+    the handle (that tip).
+    """
 
     tip: Displacement  # of the tip, with the heading of the tool's axis
     length: float
     width: float
+    points: tuple[Displacement, ...] = ()  # working points 1, 2, ...
+    bumps: tuple[tuple[float, float, float], ...] = ()
+    reaches: tuple[float, ...] = ()  # m, of each of ``points``' faces, either side of it
+
+    def reach(self, k: int) -> float:
+        """How far working point ``k``'s face runs either side of it (0 for the tip)."""
+        return 0.0 if k == 0 else self.reaches[k - 1]
 
     def tip_pose(self, robot: Pose) -> Pose:
         return compose(robot, self.tip)
 
     def robot_for_tip(self, tip: Pose) -> Pose:
         """Return the robot pose that puts the tip at ``tip`` (heading included)."""
-        heading = wrap(tip[2] - self.tip.dtheta)
+        return self.robot_for_point(tip, 0)
+
+    def point(self, k: int) -> Displacement:
+        """Working point ``k`` in the robot's frame, heading the way it pushes."""
+        if k == 0:
+            return self.tip
+        if not 0 < k <= len(self.points):
+            raise ValueError(f"the tool has no working point {k}")
+        x, y, th = compose((self.tip.dx, self.tip.dy, self.tip.dtheta), self.points[k - 1])
+        return Displacement(x, y, th)
+
+    def point_pose(self, robot: Pose, k: int) -> Pose:
+        return compose(robot, self.point(k))
+
+    def robot_for_point(self, pose: Pose, k: int) -> Pose:
+        """Return the robot pose that puts working point ``k`` at ``pose``."""
+        at = self.point(k)
+        heading = wrap(pose[2] - at.dtheta)
         c, s = math.cos(heading), math.sin(heading)
         return (
-            tip[0] - (c * self.tip.dx - s * self.tip.dy),
-            tip[1] - (s * self.tip.dx + c * self.tip.dy),
+            pose[0] - (c * at.dx - s * at.dy),
+            pose[1] - (s * at.dx + c * at.dy),
             heading,
         )
+
+    def pushes(self, robot: Pose, k: int) -> float:
+        """The heading working point ``k`` pushes along, for the robot at ``robot``,
+        taking the tool's axis as the robot's heading (as the plan does)."""
+        if k == 0:
+            return robot[2]
+        return wrap(robot[2] + self.point(k).dtheta - self.tip.dtheta)
+
+    def straight(self) -> HeldTool:
+        """The same tool held straight ahead, its tip as far from the robot."""
+        ahead = Displacement(math.hypot(self.tip.dx, self.tip.dy), 0.0, 0.0)
+        return HeldTool(ahead, self.length, self.width, self.points, self.bumps, self.reaches)
 
 
 class Both:
@@ -68,6 +114,8 @@ def tool_discs(held: HeldTool) -> tuple[tuple[float, float, float], ...]:
     for k in range(count):
         back = radius + (held.length - 2 * radius) * k / (count - 1)
         out.append((held.tip.dx - c * back, held.tip.dy - s * back, radius))
+    for x, y, r in held.bumps:
+        out.append((held.tip.dx + c * x - s * y, held.tip.dy + s * x + c * y, r))
     return tuple(out)
 
 

@@ -1,8 +1,9 @@
 """Tool motion primitives: what one robot primitive does to an object through a tool.
 
-A held tool touches an object at a :class:`Contact`: a face of the object's
-footprint, an offset along that face, and the angle between the tool's axis
-and the face's inward normal. The *contact frame* has its origin at the
+A held tool touches an object at a :class:`Contact`: with one of its working
+points (its tip, or the inside of a hook's tip), at a face of the object's
+footprint, an offset along that face, and the angle between the way that
+point pushes and the face's inward normal. The *contact frame* has its origin at the
 contact point and its x axis along the inward normal, so x is "into the
 object" whatever the object's heading.
 
@@ -30,7 +31,8 @@ class Contact:
 
     face: int
     offset: float  # m along the face from its middle, counter-clockwise positive
-    angle: float  # rad from the face's inward normal to the tool's axis
+    angle: float  # rad from the face's inward normal to the way the point pushes
+    point: int = 0  # the tool's working point: 0 its tip, 1... others (a hook's inside)
 
     def frame(self, obj: Pose, half_length: float, half_width: float) -> Pose:
         """Return the contact frame in the world, for an object at ``obj``."""
@@ -53,15 +55,22 @@ class Contact:
         return (frame[0] - (c * px - s * py), frame[1] - (s * px + c * py), yaw)
 
     def tool_heading(self, frame: Pose) -> float:
-        """Return the heading of the tool's axis (tip pointing into the object)."""
+        """Return the heading the working point pushes along (into the object); for the
+        tip, the tool's axis."""
         return wrap(frame[2] + self.angle)
 
     def to_json(self) -> dict[str, Any]:
-        return {"face": self.face, "offset_m": self.offset, "angle_rad": self.angle}
+        return {
+            "face": self.face,
+            "offset_m": self.offset,
+            "angle_rad": self.angle,
+            "point": self.point,
+        }
 
     @staticmethod
     def from_json(raw: dict[str, Any]) -> Contact:
-        return Contact(int(raw["face"]), float(raw["offset_m"]), float(raw["angle_rad"]))
+        point = int(raw.get("point", 0))  # files from before working points: the tip
+        return Contact(int(raw["face"]), float(raw["offset_m"]), float(raw["angle_rad"]), point)
 
 
 def contacts(
@@ -69,15 +78,17 @@ def contacts(
     half_width: float,
     offsets: tuple[float, ...] = (-0.5, 0.0, 0.5),
     angles: tuple[float, ...] = (-0.35, 0.0, 0.35),
+    point: int = 0,
 ) -> list[Contact]:
-    """Return the contacts to try: each face, at ``offsets`` (fractions of its half
-    length) along it, with the tool at each of ``angles`` to its normal."""
+    """Return the contacts to try with working point ``point``: each face, at
+    ``offsets`` (fractions of its half length) along it, with the point pushing at
+    each of ``angles`` to its normal."""
     out = []
     for face in range(FACES):
         along = half_width if face % 2 == 0 else half_length
         for fraction in offsets:
             for angle in angles:
-                out.append(Contact(face, round(fraction * along, 4), angle))
+                out.append(Contact(face, round(fraction * along, 4), angle, point))
     return out
 
 
