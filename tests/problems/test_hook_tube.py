@@ -85,3 +85,42 @@ def test_the_rival_pulls_the_reward_out_with_a_hook_and_takes_it():
     assert demo.outcome.success, demo.outcome.reason
     first, last = demo.trace["states"][0]["atoms"], demo.trace["states"][-1]["atoms"]
     assert "in(reward,tube1)" in first and "holding(robot,reward)" in last
+
+
+def _pull_out_with(hook, seed=1):
+    """Attempt to take the reward out of instance ``seed``'s tube with ``hook``
+    standing in for the one of that name, its primitives learned afresh."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from toolwise.core.syntax import parse_literal
+    from toolwise.executor.behaviours import Context
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.manipulation.attempt import attempt
+    from toolwise.world.sim import SimConfig, Simulator
+
+    scene = make_scene("hook-tube", seed)
+    scene = replace(scene, objects=tuple(hook if o.name == hook.name else o for o in scene.objects))
+    sim = Simulator(scene, SimConfig(seed=seed))
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
+    effects = (parse_literal("not in(reward,tube1)"),)
+    return attempt(ctx, hook.name, "reward", effects, seed=seed)
+
+
+@pytest.mark.slow
+def test_a_suitable_hook_pulls_the_reward_out_held_tip_toward_it_and_not_held_the_other_way():
+    # Instance 1's reward lies against the tube's right wall; hook3's tip is on
+    # its right, short enough to pass beside the reward, long enough to catch it.
+    hook = make_scene("hook-tube", 1).object("hook3")
+    assert hook.symbols()["tip_side"] == "right"
+    done = _pull_out_with(hook)
+    assert done.success, done.reason
+    pulls = [p for p in done.primitives if p.contact.point == 1]
+    assert pulls and pulls[0].primitive.startswith("reverse")
+    # The same hook with its tip on the other side can go in beside the reward
+    # only with its tip away from it: the planner finds no way to catch it, and
+    # nothing is tried.
+    wrong = hook.with_symbols(tip_side="left")
+    failed = _pull_out_with(wrong)
+    assert not failed.success and failed.refused, failed.reason

@@ -28,21 +28,23 @@ from toolwise.executor.worldmodel import workspace
 from toolwise.manipulation.experiments import (
     FINGER_TIP_X,
     TOOL_LIFT,
+    experiment_contacts,
     run_experiments,
     tip_pose,
     tool_tip,
 )
 from toolwise.manipulation.learner import learn_tool_primitives
 from toolwise.manipulation.steering import steered, tip_along
+from toolwise.manipulation.working import held_tool
 from toolwise.motion.approach import Step
 from toolwise.motion.carrying import CarryPrimitive
 from toolwise.motion.generator import GeneratorConfig, plan_tool_motion
 from toolwise.motion.geometry import FINGER_FOOTPRINT
 from toolwise.motion.holding import HeldTool
-from toolwise.motion.primitives import Displacement, Pose, Primitive, relative
+from toolwise.motion.primitives import Displacement, Pose, Primitive, relative, wrap
 from toolwise.motion.pushes import straight_travel
 from toolwise.motion.rrt import PoseGoal, RRTConfig
-from toolwise.motion.tools import ToolPrimitive, contacts
+from toolwise.motion.tools import ToolPrimitive
 from toolwise.perception.regions import object_region
 from toolwise.world.objects import ObjectSpec
 from toolwise.world.robot import FINGER_REACH, FINGER_Y
@@ -115,7 +117,9 @@ def attempt(
     tool_spec = None if pushing else ctx.scene.object(tool)
     half = (obj_spec.length / 2, obj_spec.width / 2)
     if primitives is None:
-        trials = run_experiments(tool_spec, obj_spec, contacts(*half), seed=seed)
+        trials = run_experiments(
+            tool_spec, obj_spec, experiment_contacts(tool_spec, obj_spec), seed=seed
+        )
         primitives = learn_tool_primitives(trials)
     result.primitives = primitives
     state = averaged(ctx.robot)
@@ -126,6 +130,7 @@ def attempt(
     aim = reached if pushing else object_region(ctx.scene, state, obj, effects, settle_m=SETTLE_M)
     by_name = {p.name: p.primitive for p in ctx.primitives}
     learned = {p.name: p for p in primitives}
+    swung: list[float] = []  # the turn of each swinging approach made, undone at the end
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
         robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
@@ -135,9 +140,7 @@ def attempt(
         # robot where that would put the tip that is observed; executing, the
         # controller steers the real tip (a grip is never quite straight).
         real = _held(state, ctx.scene.robot.name, tool_spec)
-        held = HeldTool(
-            Displacement(math.hypot(real.tip.dx, real.tip.dy), 0.0, 0.0), real.length, real.width
-        )
+        held = real.straight()
         robot = held.robot_for_tip(real.tip_pose(robot))
         # The robot's body may drive off things lying flat, as goto's escapes do.
         flat = tuple(
@@ -171,12 +174,15 @@ def attempt(
             result.refused = not result.planning_s  # nothing was tried with the tool
             break
         result.planning_s.append(plan.planning_s)
-        if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned):
+        if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned, swung):
             result.replans += 1
     else:
         result.reason = f"the object is not there after {MAX_REPLANS} replans"
-    # Reverse straight back, drawing the tool out of wherever it went; then judge
-    # by where the object is: the effects hold, even if short of the margin, or not.
+    # Reverse straight back, drawing the tool out of wherever it went (a tool that
+    # swung in behind the object first swings back off it); then judge by where
+    # the object is: the effects hold, even if short of the margin, or not.
+    if swung:
+        _turn_by(ctx, swung[-1])
     back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
     ended = pose_of(averaged(ctx.robot), obj)
     result.success = reached(ended)
@@ -195,9 +201,9 @@ def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> He
     no tool, the fingers)."""
     if tool is None:
         return FINGERS
-    robot = pose_of(state, robot_name)
-    tip = tip_pose(pose_of(state, tool.name), robot, tool.length)
-    return HeldTool(relative(robot, tip), tool.length, tool.width)
+    robot, at = pose_of(state, robot_name), pose_of(state, tool.name)
+    tip = tip_pose(at, robot, tool.length)
+    return held_tool(tool, relative(robot, tip), far_is_plus_x=math.cos(at[2] - tip[2]) > 0)
 
 
 def _height(tool: ObjectSpec | None) -> float:
@@ -214,12 +220,14 @@ def _execute(
     ideal: HeldTool,
     by_name: dict[str, Primitive],
     learned: dict[str, ToolPrimitive],
+    swung: list[float],
 ) -> bool:
     """Run the plan's steps; return False as soon as the world drifts from it.
 
     An approach lines up, then drives the tool's tip straight in along the
-    planned line; a straight tool push carries on along that line; other
-    steps run their primitive. Planned poses are of the ideal tool, so the
+    planned line (and a swinging one turns on the spot at the end of it, its
+    turn added to ``swung``); a straight tool push carries on along that
+    line; other steps run their primitive. Planned poses are of the ideal tool, so the
     robot is sent where the real tool's tip goes where the ideal one would.
     """
     line: Pose | None = None
@@ -251,7 +259,12 @@ def _execute(
             steer_to(ctx.robot, start, tolerance_m=0.01, tolerance_rad=0.02, timeout_s=8.0)
             ctx.robot.set_lift(TOOL_LIFT if tool is not None else 0.0)
             ctx.robot.advance(0.6)
-            _tip_along(ctx, tool, line, math.dist(step.via[:2], step.robot[:2]))
+            end = step.robot if step.swing is None else step.swing
+            _tip_along(ctx, tool, line, math.dist(step.via[:2], end[:2]))
+            if step.swing is not None:
+                _swing_tip(ctx, tool, ideal.tip_pose(step.robot))
+                swung.append(wrap(step.swing[2] - step.robot[2]))
+                line = None
         elif step.kind == "tool" and steered(by_name[step.primitive]):
             prim = by_name[step.primitive]
             if line is None:
@@ -274,6 +287,38 @@ def _execute(
         if math.dist(now[:2], step.object[:2]) > OBJECT_DRIFT_M:
             return False
     return True
+
+
+SWING_GAIN = 4.0  # rad/s of turn per m the tip is off to one side of where it should be
+SWING_MAX_RAD_S = 0.4
+SWING_TOLERANCE_M = 0.004
+
+
+def _swing_tip(ctx: Context, tool: ObjectSpec | None, target: Pose, timeout_s: float = 6.0) -> None:
+    """Turn on the spot until the tool's tip is across from ``target`` (to within
+    ``SWING_TOLERANCE_M`` as the robot sees it), or stops coming nearer."""
+    name = ctx.scene.robot.name
+    waited, best, stalled = 0.0, math.inf, 0
+    while waited < timeout_s and stalled < 10:
+        state = averaged(ctx.robot)
+        robot = pose_of(state, name)
+        tip = tool_tip(state, robot, tool)
+        off = relative(robot, target).dy - relative(robot, tip).dy
+        if abs(off) < SWING_TOLERANCE_M:
+            break
+        best, stalled = (abs(off), 0) if abs(off) < best - 1e-3 else (best, stalled + 1)
+        omega = max(-SWING_MAX_RAD_S, min(SWING_MAX_RAD_S, SWING_GAIN * off))
+        ctx.robot.drive(0.0, omega)
+        ctx.robot.advance(0.05)
+        waited += 0.05
+    ctx.robot.drive(0.0, 0.0)
+    ctx.robot.advance(0.3)
+
+
+def _turn_by(ctx: Context, angle: float) -> None:
+    """Turn on the spot by ``angle`` from the robot's heading now."""
+    x, y, th = pose_of(averaged(ctx.robot), ctx.scene.robot.name)
+    steer_to(ctx.robot, (x, y, wrap(th + angle)), tolerance_m=0.05, timeout_s=4.0)
 
 
 def _tip_along(

@@ -1,9 +1,15 @@
 """Approaches to a tool primitive's contact: the tool-use Motion Generator's approach edges.
 
-An approach drives straight in along the tool's axis until its tip is at
-the contact of a learned tool primitive (:mod:`.generator` plans the pushes
-from there). The tool may pass where the robot's body cannot, into a tube,
-but it must fit.
+An approach drives straight in along the tool's axis until its working point
+is at the contact of a learned tool primitive (:mod:`.generator` plans the
+pushes from there). The tool may pass where the robot's body cannot, into a
+tube, but it must fit.
+
+A working point that pushes back toward the robot (the inside of a hook's
+tip) cannot be driven straight onto its contact: the tip would sweep through
+the object on the way. Its approach *swings*: it drives in along a line
+turned a little off the contact's, the whole tool clear beside the object,
+then turns on the spot until the point is behind the object, at its face.
 """
 
 from __future__ import annotations
@@ -35,6 +41,9 @@ ON_LINE_M = 0.02  # m off an approach line (or past its contact) a robot may be 
 CONTACT_TOLERANCE_M = 0.03  # m off a contact that still counts as at it
 CONTACT_TOLERANCE_RAD = 0.65  # a pushed box turns; the tip is still on its face
 SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square, tried in turn
+SWINGS = tuple(s * k * 0.04 for k in range(1, 9) for s in (1.0, -1.0))  # rad, smallest first
+SWING_STEP_RAD = 0.02  # between the poses checked along a swing
+SLIDE_STEP_M = 0.01  # between the places along an inside face tried for its contact
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,8 +51,9 @@ class LineUp:
     """An approach: the line-up pose it starts at and the contact it ends at."""
 
     start: Pose  # where the approach starts, tool pointing at the contact
-    contact: Pose  # where it ends, the tip at the face
+    contact: Pose  # where it ends, the working point at the face
     tool: ToolPrimitive
+    swing: Pose | None = None  # where the line ends, to turn on the spot to the contact
 
 
 @dataclass(frozen=True, slots=True)
@@ -57,6 +67,12 @@ class Step:
     via: Pose | None = None  # an approach's line-up pose, before it drives straight in
     primitive: str = ""  # the robot primitive a tool edge runs
     scale: float = 1.0  # of the primitive's duration: a last push may be cut short
+    swing: Pose | None = None  # a swinging approach's end of line, before it turns
+
+
+def approach_step(lineup: LineUp, obj: Pose, via: Pose) -> Step:
+    """The plan's edge for ``lineup``, started from ``via`` (on its line)."""
+    return Step("approach", lineup.tool.name, lineup.contact, obj, via, swing=lineup.swing)
 
 
 @dataclass
@@ -117,13 +133,80 @@ def _lineup(
     backs: np.ndarray,
     with_tool: Both,
 ) -> LineUp | str:
-    """The approach to one contact at one slant, or what blocks it ("tool", "body", ...)."""
+    """The approach to one contact at one slant, or what blocks it ("tool", "body", ...).
+
+    The tip is driven straight onto its contact. Another working point, where
+    the straight line would take the tool through the object, swings onto it
+    (the smallest of ``SWINGS`` that is free)."""
+    point = tool.contact.point
     heading = wrap(tool.contact.tool_heading(frame) + slant)
-    tip = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
-    contact = held.robot_for_tip(tip)
-    c, s = math.cos(contact[2]), math.sin(contact[2])
+    at = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
+    if point == 0:
+        return _line(obj, half, held, tool, held.robot_for_tip(at), narrow, backs, with_tool)
+    # An inside face catches the object anywhere along it: slid along the face,
+    # the point finds room beside a wall that the learned contact leaves none.
+    found: LineUp | str = "tool"
+    reach = held.reach(point)
+    c, s = math.cos(heading), math.sin(heading)
+    for slide in sorted(np.arange(-reach, reach + 1e-9, SLIDE_STEP_M), key=abs):
+        slid = (at[0] - slide * s, at[1] + slide * c, heading)
+        found = _swung(
+            obj, half, held, tool, held.robot_for_point(slid, point), narrow, backs, with_tool
+        )
+        if isinstance(found, LineUp):
+            return found
+    return found
+
+
+def _swung(
+    obj: Pose,
+    half: tuple[float, float],
+    held: HeldTool,
+    tool: ToolPrimitive,
+    contact: Pose,
+    narrow: Workspace,
+    backs: np.ndarray,
+    with_tool: Both,
+) -> LineUp | str:
+    """The approach to ``contact`` straight in, or where that takes the tool through
+    the object, swinging onto it; or what blocks it."""
+    if not bool(with_tool.valid(np.array([contact])).all()):
+        return "tool"
+    found = _line(obj, half, held, tool, contact, narrow, backs, with_tool)
+    if found != "object":
+        return found
+    for swing in SWINGS:
+        turned = (contact[0], contact[1], wrap(contact[2] + swing))
+        steps = max(2, int(math.ceil(abs(swing) / SWING_STEP_RAD)))
+        turn = np.array(
+            [(contact[0], contact[1], turned[2] - swing * k / steps) for k in range(steps)]
+        )
+        if not (
+            bool(with_tool.valid(turn).all()) and bool(clear_of_object(turn, obj, half, held).all())
+        ):
+            continue
+        lined = _line(obj, half, held, tool, turned, narrow, backs, with_tool, from_end=True)
+        if isinstance(lined, LineUp):
+            return LineUp(lined.start, contact, tool, turned)
+    return found
+
+
+def _line(
+    obj: Pose,
+    half: tuple[float, float],
+    held: HeldTool,
+    tool: ToolPrimitive,
+    end: Pose,
+    narrow: Workspace,
+    backs: np.ndarray,
+    with_tool: Both,
+    from_end: bool = False,
+) -> LineUp | str:
+    """The straight line in to ``end``, or what blocks it. The pose at the end is
+    the contact, and may touch the object, unless ``from_end`` (a swing's start)."""
+    c, s = math.cos(end[2]), math.sin(end[2])
     line = np.stack(
-        [contact[0] - backs * c, contact[1] - backs * s, np.full(backs.shape, contact[2])],
+        [end[0] - backs * c, end[1] - backs * s, np.full(backs.shape, end[2])],
         axis=1,
     )
     tight = np.nonzero(~narrow.valid(line))[0]
@@ -135,9 +218,9 @@ def _lineup(
         return "tool"
     if not bool(with_tool.body.valid(used).all()):
         return "body"
-    if not bool(clear_of_object(used[1:], obj, half, held).all()):
+    if not bool(clear_of_object(used if from_end else used[1:], obj, half, held).all()):
         return "object"
-    return LineUp((float(used[-1][0]), float(used[-1][1]), contact[2]), contact, tool)
+    return LineUp((float(used[-1][0]), float(used[-1][1]), end[2]), end, tool)
 
 
 def on_line(robot: Pose, lineup: LineUp) -> bool:
@@ -146,7 +229,8 @@ def on_line(robot: Pose, lineup: LineUp) -> bool:
     c, s = math.cos(lineup.start[2]), math.sin(lineup.start[2])
     dx, dy = robot[0] - lineup.start[0], robot[1] - lineup.start[1]
     along, across = c * dx + s * dy, -s * dx + c * dy
-    contact = c * (lineup.contact[0] - lineup.start[0]) + s * (lineup.contact[1] - lineup.start[1])
+    end = lineup.contact if lineup.swing is None else lineup.swing
+    contact = c * (end[0] - lineup.start[0]) + s * (end[1] - lineup.start[1])
     turn = abs(wrap(robot[2] - lineup.start[2]))
     return 0.0 <= along <= contact + ON_LINE_M and abs(across) < ON_LINE_M and turn < 0.1
 
@@ -154,20 +238,21 @@ def on_line(robot: Pose, lineup: LineUp) -> bool:
 def at_contact(
     robot: Pose, obj: Pose, tool: ToolPrimitive, held: HeldTool, half: tuple[float, float]
 ) -> bool:
-    """Whether the tip is at ``tool``'s contact with the object (within tolerance).
+    """Whether the tool's working point is at ``tool``'s contact with the object
+    (within tolerance).
 
-    After a push the tip may have drifted a little off the face; what matters
+    After a push the point may have drifted a little off the face; what matters
     is that it is still against the same face, at about the same offset and angle.
     """
     frame = tool.contact.frame(obj, *half)
-    tip = held.tip_pose(robot)
+    tip = held.point_pose(robot, tool.contact.point)
     c, s = math.cos(frame[2]), math.sin(frame[2])
     dx, dy = tip[0] - frame[0], tip[1] - frame[1]
     along, across = c * dx + s * dy, -s * dx + c * dy
     angle = wrap(tip[2] - frame[2] - tool.contact.angle)
     return (
         -0.06 < along < CONTACT_TOLERANCE_M
-        and abs(across) < CONTACT_TOLERANCE_M
+        and abs(across) < CONTACT_TOLERANCE_M + held.reach(tool.contact.point)
         and abs(angle) < CONTACT_TOLERANCE_RAD
     )
 
@@ -188,17 +273,22 @@ def push_once(
     is one to ``accept``, and that scale; or None when there is none.
 
     A straight push is executed with the tool's tip steered along its line, so the
-    robot is modelled as going straight along its heading (:func:`straight_travel`);
-    other primitives move it by their measured mean.
+    robot is modelled as going straight along its heading (:func:`straight_travel`;
+    back, for a pull with an inside face); other primitives move it by their
+    measured mean.
     """
-    move = (
-        Displacement(straight_travel(tool), 0.0, 0.0)
-        if tool.primitive in straight
-        else robot_move(tool, robot, obj, held, half)
-    )
+    pushes = held.pushes(robot, tool.contact.point)
+    if tool.primitive not in straight:
+        move = robot_move(tool, robot, obj, held, half)
+    elif tool.contact.point == 0:
+        move = Displacement(straight_travel(tool), 0.0, 0.0)
+    else:
+        back = wrap(pushes - robot[2])
+        travel = straight_travel(tool)
+        move = Displacement(travel * math.cos(back), travel * math.sin(back), 0.0)
     for scale in SCALES:
         moved_robot = compose(robot, scaled(move, scale))
-        moved_obj = scaled_apply(tool, obj, scale, robot[2])
+        moved_obj = scaled_apply(tool, obj, scale, pushes)
         if (
             accept(moved_obj)
             and with_tool.clearance_ok(*moved_robot)

@@ -42,6 +42,7 @@ from toolwise.motion.approach import (
     ApproachCounts,
     LineUp,
     Step,
+    approach_step,
     at_contact,
     free_route,
     lineups,
@@ -158,7 +159,12 @@ def plan_tool_motion(
                 lu
                 for lu in lineups(node.obj, object_half, held, tools, with_tool, search.counts)
                 if any(
-                    targets.towards(node.obj, scaled_apply(lu.tool, node.obj, k, lu.contact[2]))
+                    targets.towards(
+                        node.obj,
+                        scaled_apply(
+                            lu.tool, node.obj, k, held.pushes(lu.contact, lu.tool.contact.point)
+                        ),
+                    )
                     for k in SCALES
                 )
             ]
@@ -258,7 +264,7 @@ def _reach_lineup(
             search.nodes.append(_Node(pose, node.obj, index, Step("free", name, pose, node.obj)))
             index = len(search.nodes) - 1
         via = lineup.start
-    step = Step("approach", lineup.tool.name, lineup.contact, node.obj, via)
+    step = approach_step(lineup, node.obj, via)
     search.nodes.append(_Node(lineup.contact, node.obj, index, step))
     return len(search.nodes) - 1
 

@@ -48,6 +48,7 @@ from toolwise.motion.approach import (
     ApproachCounts,
     LineUp,
     Step,
+    approach_step,
     at_contact,
     free_route,
     lineups,
@@ -373,7 +374,7 @@ def _materialise(
                     return None
                 steps += [Step("free", name, pose, parent.obj) for name, pose in route]
                 via = lineup.start
-            steps.append(Step("approach", lineup.tool.name, lineup.contact, parent.obj, via))
+            steps.append(approach_step(lineup, parent.obj, via))
         tool = node.tool
         steps.append(
             Step(
