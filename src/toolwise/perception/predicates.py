@@ -202,3 +202,42 @@ def against(view: View, ramp: str, platform: str) -> bool:
     lx, ly = to_local(view.body(platform), *probe)
     spec = view.spec(platform)
     return abs(lx) <= spec.length / 2 and abs(ly) <= spec.width / 2
+
+
+# -- how a tool lies against what it is to work on ---------------------------
+
+OFF_AXIS_M = 0.02  # m off a tube's axis that an object in it lies to one side
+
+
+@predicate("toward", {Kind.STICK.value, Kind.HOOK.value}, {Kind.TUBE.value})
+def toward(view: View, tool: str, tube: str) -> bool:
+    """A part that stands out beside the tool's handle (a hook's tip) is on the side
+    of the tube where something in it lies, as seen going in.
+
+    A tube walled up at one end is gone into at the other; seen from there,
+    looking in, its +y side is on the left. The tool is held by the end away
+    from the part and pointed in, so the part is on the holder's left when it
+    stands out to +y of a part at the tool's +x end. A straight tool has no
+    such part; an open tube no one way in.
+    """
+    spec, container = view.spec(tool), view.spec(tube)
+    if not container.closed:
+        return False
+    half_w = spec.width / 2
+    sides = {
+        math.copysign(1.0, part.y) * (1.0 if part.x >= 0 else -1.0)
+        for part in spec.parts()[1:]
+        if abs(part.y) - part.half[1] >= half_w - 1e-9
+    }
+    if not sides:
+        return False
+    frame = view.body(tube)
+    for other in view.scene.objects:
+        if other.name in (tool, tube) or not other.kind.movable or other.on is not None:
+            continue
+        body = view.body(other.name)
+        ly = to_local(frame, body.x, body.y)[1]
+        off = abs(ly) > OFF_AXIS_M and math.copysign(1.0, ly) in sides
+        if off and inside(view, other.name, tube):
+            return True
+    return False
