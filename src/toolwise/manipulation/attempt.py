@@ -31,6 +31,7 @@ from toolwise.manipulation.experiments import (
     experiment_contacts,
     run_experiments,
     tip_pose,
+    tool_lift,
     tool_tip,
 )
 from toolwise.manipulation.learner import learn_tool_primitives
@@ -111,7 +112,7 @@ def attempt(
             result.reason = f"could not pick up {tool}: {got.reason}"
             return result.timed(started)
     result.used_tool = True
-    ctx.robot.set_lift(0.0 if pushing else TOOL_LIFT)
+    ctx.robot.set_lift(0.0 if pushing else tool_lift(ctx.scene.object(tool)))
     ctx.robot.advance(0.5)
     obj_spec = ctx.scene.object(obj)
     tool_spec = None if pushing else ctx.scene.object(tool)
@@ -152,7 +153,7 @@ def attempt(
         # Held low, the tool shoves light things lying about aside: only fixed
         # obstacles stop it.
         movable = tuple(o.name for o in ctx.scene.objects if o.kind.movable)
-        low = workspace(ctx.scene, state, ignore=movable, below=TOOL_LIFT + _height(tool_spec))
+        low = workspace(ctx.scene, state, ignore=movable, below=_top(tool_spec))
         raised = workspace(ctx.scene, state, ignore=(obj,), above=CARRY_LIFT)
         try:
             plan = plan_tool_motion(
@@ -206,6 +207,12 @@ def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> He
     return held_tool(tool, relative(robot, tip), far_is_plus_x=math.cos(at[2] - tip[2]) > 0)
 
 
+def _top(tool: ObjectSpec | None) -> float:
+    """How high the pushing tool reaches, held to work (the fingers, lowered, as high
+    as a tool held low)."""
+    return (TOOL_LIFT if tool is None else tool_lift(tool)) + _height(tool)
+
+
 def _height(tool: ObjectSpec | None) -> float:
     """How high the pushing tool stands: the fingers' tips are lowered to the floor."""
     return FINGER_TIP_HEIGHT if tool is None else tool.height
@@ -257,11 +264,13 @@ def _execute(
             line = ideal.tip_pose(step.via)
             start = real.robot_for_tip(line)
             steer_to(ctx.robot, start, tolerance_m=0.01, tolerance_rad=0.02, timeout_s=8.0)
-            ctx.robot.set_lift(TOOL_LIFT if tool is not None else 0.0)
+            ctx.robot.set_lift(tool_lift(tool))
             ctx.robot.advance(0.6)
             end = step.robot if step.swing is None else step.swing
             _tip_along(ctx, tool, line, math.dist(step.via[:2], end[:2]))
             if step.swing is not None:
+                # A long tool springs back as the robot stops: on to the line's end.
+                _tip_along(ctx, tool, line, _short_of(ctx, tool, line, ideal.tip_pose(end)))
                 _swing_tip(ctx, tool, ideal.tip_pose(step.robot))
                 swung.append(wrap(step.swing[2] - step.robot[2]))
                 line = None
@@ -313,6 +322,14 @@ def _swing_tip(ctx: Context, tool: ObjectSpec | None, target: Pose, timeout_s: f
         waited += 0.05
     ctx.robot.drive(0.0, 0.0)
     ctx.robot.advance(0.3)
+
+
+def _short_of(ctx: Context, tool: ObjectSpec | None, line: Pose, end: Pose) -> float:
+    """How far along ``line`` the tool's tip is short of ``end`` (0 if it is past)."""
+    state = averaged(ctx.robot)
+    tip = tool_tip(state, pose_of(state, ctx.scene.robot.name), tool)
+    c, s = math.cos(line[2]), math.sin(line[2])
+    return max(0.0, (end[0] - tip[0]) * c + (end[1] - tip[1]) * s)
 
 
 def _turn_by(ctx: Context, angle: float) -> None:

@@ -45,6 +45,7 @@ from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import Simulator
 
 TOOL_LIFT = 0.01  # m: the tool is held low, as for pushing along the floor, its tip clear of it
+STANDING_OUT_LIFT = 0.03  # m: held low, a part beside the handle rolls it and drags
 GRIP_DEPTH = 0.05  # m of the tool's rear end between the fingers
 GAP = 0.004  # m between the tool's tip and the face at the start
 JITTER_M = 0.003  # m of seeded jitter of the object's start, along and across the face
@@ -91,6 +92,15 @@ def tool_tip(state: PrimitiveState, robot: Pose, tool: ObjectSpec | None) -> Pos
     if tool is None:
         return finger_tip(robot)
     return tip_pose(pose_of(state, tool.name), robot, tool.length)
+
+
+def tool_lift(tool: ObjectSpec | None) -> float:
+    """How high the gripper holds ``tool`` to work with it: low (``TOOL_LIFT``), or
+    higher where a part stands out beside the handle (``STANDING_OUT_LIFT``): its
+    weight rolls the tool in the grip, and held low it drags on the floor."""
+    if tool is None:
+        return 0.0
+    return STANDING_OUT_LIFT if working_points(tool) else TOOL_LIFT
 
 
 def working_pose(
@@ -147,7 +157,7 @@ def run_experiments(
         sim.advance(0.5)
         if sim.observe().gripper.held != tool.name:
             raise ExperimentError(f"{tool.name} does not stay in the gripper")
-        sim.set_lift(TOOL_LIFT)
+        sim.set_lift(tool_lift(tool))
     sim.advance(0.5)
     base = sim.snapshot()
     contacts = list(to_try)

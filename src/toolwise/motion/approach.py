@@ -44,6 +44,7 @@ SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square
 SWINGS = tuple(s * k * 0.04 for k in range(1, 9) for s in (1.0, -1.0))  # rad, smallest first
 SWING_STEP_RAD = 0.02  # between the poses checked along a swing
 SLIDE_STEP_M = 0.01  # between the places along an inside face tried for its contact
+SWING_PAST_M = 0.015  # m past the contact (away from the face) that a swing turns at
 
 
 @dataclass(frozen=True, slots=True)
@@ -99,10 +100,13 @@ def lineups(
     the face: the tool may pass where the robot's body cannot (into a tube),
     but it must fit. It starts ``APPROACH_BACK`` beyond the last point where
     the tip is within ``NARROW_M`` of a low obstacle, so that the executor
-    has room to steer the tip onto the line before it matters.
+    has room to steer the tip onto the line before it matters; and no nearer
+    than where the tool, carried high to the start, can be lowered clear of
+    every static obstacle: out of a wide tube's mouth, not onto its roof.
     """
     out = []
     narrow = with_tool.tool.with_footprint(Footprint(((held.tip.dx, held.tip.dy, NARROW_M),)))
+    lowering = with_tool.body.with_footprint(with_tool.tool.footprint)
     backs = np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M)
     for tool in tools:
         frame = tool.contact.frame(obj, *half)
@@ -110,7 +114,7 @@ def lineups(
         # Square to the face first; a turned object (a box that twisted in a
         # tube) is met at a slant when square is blocked.
         for slant in SLANTS:
-            found = _lineup(obj, half, held, tool, frame, slant, narrow, backs, with_tool)
+            found = _lineup(obj, half, held, tool, frame, slant, narrow, backs, with_tool, lowering)
             if isinstance(found, LineUp):
                 counts.free += 1
                 out.append(found)
@@ -132,6 +136,7 @@ def _lineup(
     narrow: Workspace,
     backs: np.ndarray,
     with_tool: Both,
+    lowering: Workspace | None = None,
 ) -> LineUp | str:
     """The approach to one contact at one slant, or what blocks it ("tool", "body", ...).
 
@@ -142,20 +147,38 @@ def _lineup(
     heading = wrap(tool.contact.tool_heading(frame) + slant)
     at = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
     if point == 0:
-        return _line(obj, half, held, tool, held.robot_for_tip(at), narrow, backs, with_tool)
+        return _line(
+            obj, half, held, tool, held.robot_for_tip(at), narrow, backs, with_tool, lowering
+        )
     # An inside face catches the object anywhere along it: slid along the face,
     # the point finds room beside a wall that the learned contact leaves none.
     found: LineUp | str = "tool"
     reach = held.reach(point)
     c, s = math.cos(heading), math.sin(heading)
-    for slide in sorted(np.arange(-reach, reach + 1e-9, SLIDE_STEP_M), key=abs):
+    for slide in _slides(reach):
         slid = (at[0] - slide * s, at[1] + slide * c, heading)
         found = _swung(
-            obj, half, held, tool, held.robot_for_point(slid, point), narrow, backs, with_tool
+            obj,
+            half,
+            held,
+            tool,
+            held.robot_for_point(slid, point),
+            narrow,
+            backs,
+            with_tool,
+            lowering,
         )
         if isinstance(found, LineUp):
             return found
     return found
+
+
+def _slides(reach: float) -> list[float]:
+    """Places along an inside face either side of its middle, out to its ends, nearest
+    the middle first."""
+    steps = int(reach / SLIDE_STEP_M)
+    out = {0.0, reach, -reach} | {k * SLIDE_STEP_M for k in range(-steps, steps + 1)}
+    return sorted(out, key=lambda v: (abs(v), v))
 
 
 def _swung(
@@ -167,25 +190,36 @@ def _swung(
     narrow: Workspace,
     backs: np.ndarray,
     with_tool: Both,
+    lowering: Workspace | None = None,
 ) -> LineUp | str:
     """The approach to ``contact`` straight in, or where that takes the tool through
     the object, swinging onto it; or what blocks it."""
     if not bool(with_tool.valid(np.array([contact])).all()):
         return "tool"
-    found = _line(obj, half, held, tool, contact, narrow, backs, with_tool)
+    found = _line(obj, half, held, tool, contact, narrow, backs, with_tool, lowering)
     if found != "object":
         return found
+    # The turn is made a little past the contact, so that the point comes round
+    # clear of the object's face even where the robot stops short of its line's end.
+    push = held.pushes(contact, tool.contact.point)
+    deep = (
+        contact[0] - SWING_PAST_M * math.cos(push),
+        contact[1] - SWING_PAST_M * math.sin(push),
+        contact[2],
+    )
     for swing in SWINGS:
-        turned = (contact[0], contact[1], wrap(contact[2] + swing))
+        turned = (deep[0], deep[1], wrap(contact[2] + swing))
         steps = max(2, int(math.ceil(abs(swing) / SWING_STEP_RAD)))
         turn = np.array(
-            [(contact[0], contact[1], turned[2] - swing * k / steps) for k in range(steps)]
+            [(deep[0], deep[1], turned[2] - swing * k / steps) for k in range(steps + 1)]
         )
         if not (
             bool(with_tool.valid(turn).all()) and bool(clear_of_object(turn, obj, half, held).all())
         ):
             continue
-        lined = _line(obj, half, held, tool, turned, narrow, backs, with_tool, from_end=True)
+        lined = _line(
+            obj, half, held, tool, turned, narrow, backs, with_tool, lowering, from_end=True
+        )
         if isinstance(lined, LineUp):
             return LineUp(lined.start, contact, tool, turned)
     return found
@@ -200,6 +234,7 @@ def _line(
     narrow: Workspace,
     backs: np.ndarray,
     with_tool: Both,
+    lowering: Workspace | None = None,
     from_end: bool = False,
 ) -> LineUp | str:
     """The straight line in to ``end``, or what blocks it. The pose at the end is
@@ -211,9 +246,14 @@ def _line(
     )
     tight = np.nonzero(~narrow.valid(line))[0]
     back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
+    if lowering is not None:  # where the line starts, the tool is lowered from high
+        while _at(back) < len(line) and not lowering.clearance_ok(*line[_at(back)]):
+            back += LINE_STEP_M
+        if _at(back) >= len(line):
+            return "long"
     if back > MAX_BACK:
         return "long"
-    used = line[: int(round(back / LINE_STEP_M)) + 1]
+    used = line[: _at(back) + 1]
     if not bool(with_tool.tool.valid(used).all()):
         return "tool"
     if not bool(with_tool.body.valid(used).all()):
@@ -221,6 +261,11 @@ def _line(
     if not bool(clear_of_object(used if from_end else used[1:], obj, half, held).all()):
         return "object"
     return LineUp((float(used[-1][0]), float(used[-1][1]), end[2]), end, tool)
+
+
+def _at(back: float) -> int:
+    """The index along a line of the pose ``back`` metres from its end."""
+    return int(round(back / LINE_STEP_M))
 
 
 def on_line(robot: Pose, lineup: LineUp) -> bool:
