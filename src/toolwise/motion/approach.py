@@ -105,16 +105,22 @@ def lineups(
     every static obstacle: out of a wide tube's mouth, not onto its roof.
     """
     out = []
-    narrow = with_tool.tool.with_footprint(Footprint(((held.tip.dx, held.tip.dy, NARROW_M),)))
-    lowering = with_tool.body.with_footprint(with_tool.tool.footprint)
-    backs = np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M)
+    ways = _Ways(
+        obj,
+        half,
+        held,
+        with_tool,
+        with_tool.tool.with_footprint(Footprint(((held.tip.dx, held.tip.dy, NARROW_M),))),
+        with_tool.body.with_footprint(with_tool.tool.footprint),
+        np.arange(0.0, MAX_BACK + 1e-9, LINE_STEP_M),
+    )
     for tool in tools:
         frame = tool.contact.frame(obj, *half)
         counts.tried += 1
         # Square to the face first; a turned object (a box that twisted in a
         # tube) is met at a slant when square is blocked.
         for slant in SLANTS:
-            found = _lineup(obj, half, held, tool, frame, slant, narrow, backs, with_tool, lowering)
+            found = _lineup(ways, tool, frame, slant)
             if isinstance(found, LineUp):
                 counts.free += 1
                 out.append(found)
@@ -126,48 +132,37 @@ def lineups(
     return out
 
 
-def _lineup(
-    obj: Pose,
-    half: tuple[float, float],
-    held: HeldTool,
-    tool: ToolPrimitive,
-    frame: Pose,
-    slant: float,
-    narrow: Workspace,
-    backs: np.ndarray,
-    with_tool: Both,
-    lowering: Workspace | None = None,
-) -> LineUp | str:
+@dataclass(frozen=True)
+class _Ways:
+    """What every approach to one object is checked against."""
+
+    obj: Pose
+    half: tuple[float, float]
+    held: HeldTool
+    with_tool: Both
+    narrow: Workspace  # the tip's neighbourhood against the low obstacles
+    lowering: Workspace  # the tool against every static obstacle
+    backs: np.ndarray  # m back from a line's end, at each pose checked along it
+
+
+def _lineup(ways: _Ways, tool: ToolPrimitive, frame: Pose, slant: float) -> LineUp | str:
     """The approach to one contact at one slant, or what blocks it ("tool", "body", ...).
 
     The tip is driven straight onto its contact. Another working point, where
     the straight line would take the tool through the object, swings onto it
     (the smallest of ``SWINGS`` that is free)."""
-    point = tool.contact.point
+    held, point = ways.held, tool.contact.point
     heading = wrap(tool.contact.tool_heading(frame) + slant)
     at = (frame[0] - GAP * math.cos(heading), frame[1] - GAP * math.sin(heading), heading)
     if point == 0:
-        return _line(
-            obj, half, held, tool, held.robot_for_tip(at), narrow, backs, with_tool, lowering
-        )
+        return _line(ways, tool, held.robot_for_tip(at))
     # An inside face catches the object anywhere along it: slid along the face,
     # the point finds room beside a wall that the learned contact leaves none.
     found: LineUp | str = "tool"
-    reach = held.reach(point)
     c, s = math.cos(heading), math.sin(heading)
-    for slide in _slides(reach):
+    for slide in _slides(held.reach(point)):
         slid = (at[0] - slide * s, at[1] + slide * c, heading)
-        found = _swung(
-            obj,
-            half,
-            held,
-            tool,
-            held.robot_for_point(slid, point),
-            narrow,
-            backs,
-            with_tool,
-            lowering,
-        )
+        found = _swung(ways, tool, held.robot_for_point(slid, point))
         if isinstance(found, LineUp):
             return found
     return found
@@ -181,27 +176,17 @@ def _slides(reach: float) -> list[float]:
     return sorted(out, key=lambda v: (abs(v), v))
 
 
-def _swung(
-    obj: Pose,
-    half: tuple[float, float],
-    held: HeldTool,
-    tool: ToolPrimitive,
-    contact: Pose,
-    narrow: Workspace,
-    backs: np.ndarray,
-    with_tool: Both,
-    lowering: Workspace | None = None,
-) -> LineUp | str:
+def _swung(ways: _Ways, tool: ToolPrimitive, contact: Pose) -> LineUp | str:
     """The approach to ``contact`` straight in, or where that takes the tool through
     the object, swinging onto it; or what blocks it."""
-    if not bool(with_tool.valid(np.array([contact])).all()):
+    if not bool(ways.with_tool.valid(np.array([contact])).all()):
         return "tool"
-    found = _line(obj, half, held, tool, contact, narrow, backs, with_tool, lowering)
+    found = _line(ways, tool, contact)
     if found != "object":
         return found
     # The turn is made a little past the contact, so that the point comes round
     # clear of the object's face even where the robot stops short of its line's end.
-    push = held.pushes(contact, tool.contact.point)
+    push = ways.held.pushes(contact, tool.contact.point)
     deep = (
         contact[0] - SWING_PAST_M * math.cos(push),
         contact[1] - SWING_PAST_M * math.sin(push),
@@ -214,51 +199,40 @@ def _swung(
             [(deep[0], deep[1], turned[2] - swing * k / steps) for k in range(steps + 1)]
         )
         if not (
-            bool(with_tool.valid(turn).all()) and bool(clear_of_object(turn, obj, half, held).all())
+            bool(ways.with_tool.valid(turn).all())
+            and bool(clear_of_object(turn, ways.obj, ways.half, ways.held).all())
         ):
             continue
-        lined = _line(
-            obj, half, held, tool, turned, narrow, backs, with_tool, lowering, from_end=True
-        )
+        lined = _line(ways, tool, turned, from_end=True)
         if isinstance(lined, LineUp):
             return LineUp(lined.start, contact, tool, turned)
     return found
 
 
-def _line(
-    obj: Pose,
-    half: tuple[float, float],
-    held: HeldTool,
-    tool: ToolPrimitive,
-    end: Pose,
-    narrow: Workspace,
-    backs: np.ndarray,
-    with_tool: Both,
-    lowering: Workspace | None = None,
-    from_end: bool = False,
-) -> LineUp | str:
+def _line(ways: _Ways, tool: ToolPrimitive, end: Pose, from_end: bool = False) -> LineUp | str:
     """The straight line in to ``end``, or what blocks it. The pose at the end is
     the contact, and may touch the object, unless ``from_end`` (a swing's start)."""
+    backs = ways.backs
     c, s = math.cos(end[2]), math.sin(end[2])
     line = np.stack(
         [end[0] - backs * c, end[1] - backs * s, np.full(backs.shape, end[2])],
         axis=1,
     )
-    tight = np.nonzero(~narrow.valid(line))[0]
+    tight = np.nonzero(~ways.narrow.valid(line))[0]
     back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
-    if lowering is not None:  # where the line starts, the tool is lowered from high
-        while _at(back) < len(line) and not lowering.clearance_ok(*line[_at(back)]):
-            back += LINE_STEP_M
-        if _at(back) >= len(line):
-            return "long"
+    # Where the line starts, the tool is lowered from high.
+    while _at(back) < len(line) and not ways.lowering.clearance_ok(*line[_at(back)]):
+        back += LINE_STEP_M
     if back > MAX_BACK:
         return "long"
     used = line[: _at(back) + 1]
-    if not bool(with_tool.tool.valid(used).all()):
+    if not bool(ways.with_tool.tool.valid(used).all()):
         return "tool"
-    if not bool(with_tool.body.valid(used).all()):
+    if not bool(ways.with_tool.body.valid(used).all()):
         return "body"
-    if not bool(clear_of_object(used if from_end else used[1:], obj, half, held).all()):
+    if not bool(
+        clear_of_object(used if from_end else used[1:], ways.obj, ways.half, ways.held).all()
+    ):
         return "object"
     return LineUp((float(used[-1][0]), float(used[-1][1]), end[2]), end, tool)
 
