@@ -269,8 +269,13 @@ def _execute(
             end = step.robot if step.swing is None else step.swing
             _tip_along(ctx, tool, line, math.dist(step.via[:2], end[:2]))
             if step.swing is not None:
-                # A long tool springs back as the robot stops: on to the line's end.
-                _tip_along(ctx, tool, line, _short_of(ctx, tool, line, ideal.tip_pose(end)))
+                # A long tool springs back in the grip as the robot stops: on to the
+                # line's end, the spring allowed for, before it turns.
+                for _ in range(SPRING_TRIES):
+                    short = _short_of(ctx, tool, line, ideal.tip_pose(end))
+                    if short < SPRING_TOLERANCE_M:
+                        break
+                    _tip_along(ctx, tool, line, short + SPRING_M)
                 _swing_tip(ctx, tool, ideal.tip_pose(step.robot))
                 swung.append(wrap(step.swing[2] - step.robot[2]))
                 line = None
@@ -298,6 +303,9 @@ def _execute(
     return True
 
 
+SPRING_M = 0.01  # m a long tool's tip settles back in the grip as the robot stops
+SPRING_TOLERANCE_M = 0.005  # m short of a swing's line end that is near enough
+SPRING_TRIES = 3
 SWING_GAIN = 4.0  # rad/s of turn per m the tip is off to one side of where it should be
 SWING_MAX_RAD_S = 0.4
 SWING_TOLERANCE_M = 0.004

@@ -43,8 +43,8 @@ CONTACT_TOLERANCE_RAD = 0.65  # a pushed box turns; the tip is still on its face
 SLANTS = (0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45, 0.6, -0.6)  # rad off square, tried in turn
 SWINGS = tuple(s * k * 0.04 for k in range(1, 9) for s in (1.0, -1.0))  # rad, smallest first
 SWING_STEP_RAD = 0.02  # between the poses checked along a swing
-SLIDE_STEP_M = 0.01  # between the places along an inside face tried for its contact
-SWING_PAST_M = 0.015  # m past the contact (away from the face) that a swing turns at
+SLIDE_STEP_M = 0.005  # between the places along an inside face tried for its contact
+SWING_PAST_M = 0.03  # m past the contact (away from the face) that a swing turns at
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,9 +100,10 @@ def lineups(
     the face: the tool may pass where the robot's body cannot (into a tube),
     but it must fit. It starts ``APPROACH_BACK`` beyond the last point where
     the tip is within ``NARROW_M`` of a low obstacle, so that the executor
-    has room to steer the tip onto the line before it matters; and no nearer
-    than where the tool, carried high to the start, can be lowered clear of
-    every static obstacle: out of a wide tube's mouth, not onto its roof.
+    has room to steer the tip onto the line before it matters, and as far
+    beyond the last point where the tool, carried high to the start, could
+    not be lowered clear of every static obstacle: out of a wide tube's
+    mouth, not onto its roof.
     """
     out = []
     ways = _Ways(
@@ -218,11 +219,10 @@ def _line(ways: _Ways, tool: ToolPrimitive, end: Pose, from_end: bool = False) -
         [end[0] - backs * c, end[1] - backs * s, np.full(backs.shape, end[2])],
         axis=1,
     )
-    tight = np.nonzero(~ways.narrow.valid(line))[0]
+    # Room to steer the tip onto the line before it comes near anything low, or
+    # anything it could not be lowered clear of, carried high to the line's start.
+    tight = np.nonzero(~ways.narrow.valid(line) | ~ways.lowering.valid(line))[0]
     back = (backs[tight[-1]] if len(tight) else 0.0) + APPROACH_BACK
-    # Where the line starts, the tool is lowered from high.
-    while _at(back) < len(line) and not ways.lowering.clearance_ok(*line[_at(back)]):
-        back += LINE_STEP_M
     if back > MAX_BACK:
         return "long"
     used = line[: _at(back) + 1]
