@@ -322,3 +322,28 @@ def test_evaluate_on_ray_matches_the_process_pool_instance_for_instance(learned)
         ]
     assert [r["episode_seed"] for r in runs["ray"]] == [5, 6, 7]
     assert runs["ray"] == runs["process"]
+
+
+@pytest.mark.slow
+def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowledge(ramp_learned):
+    ramp_out, _ = ramp_learned
+    out = ramp_out.parent / "hook"
+    done = toolwise(
+        "learn", "hook-tube", "--seed", "1", "--knowledge", str(ramp_out / "knowledge.json"),
+        "--out", str(out), "--no-video", "--json",
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    (action,) = summary["novel_actions"]
+    assert action["effects"] == ["not in(Box,Tube)"]
+    # How the hook is held is part of what was learned: its tip toward the reward's
+    # side of the tube, as perceived; and how long it must be against the tube.
+    assert "toward(Hook,Tube)" in action["precondition"]
+    assert any("length(Hook)" in c and "length(Tube)" in c for c in action["precondition"])
+    assert summary["n_experiments"] <= 12
+    pulls = [p for p in summary["primitives"] if p["contact"]["point"] == 1]
+    assert pulls and pulls[0]["primitive"] == "reverse"
+    # One knowledge file holds every problem learned so far.
+    knowledge = json.loads((out / "knowledge.json").read_text())
+    problems = {a["problem"] for a in knowledge["learned_actions"]}
+    assert problems == {"stick-tube", "ramp", "hook-tube"}

@@ -120,3 +120,46 @@ def test_a_role_of_several_objects_is_varied_and_described_as_one_group():
     largest = max(max(setting.scene.object(n).length, setting.scene.object(n).width) for n in loads)
     assert tray.rim < largest < min(tray.length, tray.width)
     assert setting.comparable() == {"length": {"size"}, "width": {"size"}}
+
+
+def hook_trials(monkeypatch, results):
+    """Hook-tube trials whose attempts return ``results`` in turn."""
+    from toolwise.problems.hook_tube import scene as hook_scene
+
+    def fake(ctx, primitives, tool, obj, effects, seed):
+        return results.pop(0)
+
+    monkeypatch.setattr(trials, "attempt_with", fake)
+    scene = hook_scene.make_scene(1)
+    setting = Setting(
+        "hook-tube",
+        scene,
+        {"hook3": "hook", "tube1": "tube", "reward": "box"},
+        "hook3",
+        "reward",
+        (),
+    )
+    return Trials(setting, hook_scene.experiment_pool(1), hook_scene.experiment_scene, [], seed=7)
+
+
+def test_which_way_a_hooks_tip_faces_describes_it_only_against_where_the_reward_lies(
+    monkeypatch,
+):
+    run = hook_trials(monkeypatch, [AttemptResult(True, "hook3", used_tool=True)] * 40)
+    facts = [f for c in run.candidates() for f in c.facts]
+    assert not any(name == "tip_side" for name, _ in facts)  # its own side says nothing
+    # What the next trial's instance would show of each candidate, and what it did show.
+    for candidate in run.candidates()[:6]:
+        seen = run.preview(candidate)
+        assert all(name == "toward" for name, _ in seen)
+        outcome = run(candidate)
+        assert outcome.seen == seen
+    # Both ways round come up: the reward's side is drawn afresh for each instance.
+    sides = {bool(run.preview(c)) for c in run.candidates()}
+    assert sides == {True, False}
+
+
+def test_a_hooks_tip_is_weighed_against_widths_as_its_width_is(monkeypatch):
+    assert hook_trials(monkeypatch, []).setting.comparable() == {"tip": frozenset({"width"})}
+    stick, _, _ = trials_with(monkeypatch, [])
+    assert stick.setting.comparable() == {}

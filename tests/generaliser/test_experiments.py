@@ -199,3 +199,23 @@ def test_designed_experiments_stop_at_the_budget_and_need_a_designer():
     assert len(result.records) == 3 and not result.settled
     with pytest.raises(InputError, match="designed"):
         experiment([], lambda c: Outcome(1), config, drawn[:1])
+
+
+def test_what_a_trial_saw_joins_its_example_and_what_it_would_see_guides_the_choice():
+    drawn = make_examples("stick-tube", 20, seed=100, prefix="c", balanced=False)
+    known = [e for e in drawn.examples if e.label == 1][:1]
+    pool = [Candidate(e.id, e.facts) for e in drawn.examples if e not in known]
+    looked_at = []
+
+    def preview(candidate):
+        looked_at.append(candidate.id)
+        return (("near", (candidate.id, candidate.id)),)
+
+    def run(candidate):
+        return Outcome(1, "worked", seen=preview(candidate))
+
+    result = experiment(pool, run, ExperimentConfig(max_experiments=2), known, preview=preview)
+    assert set(looked_at) >= {c.id for c in pool[1:]}  # every candidate left was looked at
+    tried = result.examples[-1]
+    assert ("near", (tried.id, tried.id)) in tried.facts
+    assert ("near", (tried.id, tried.id)) not in result.records[-1].candidate.facts

@@ -361,6 +361,7 @@ class Agent:
             on_record=report,
             propose=propose,
             comparable=setting.comparable(),
+            preview=None if strategy == "designed" else trials.preview,
         )
 
     def generalise(

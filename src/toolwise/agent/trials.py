@@ -44,7 +44,8 @@ from toolwise.manipulation.carrying import attempt_carry
 from toolwise.manipulation.crossing import attempt_cross
 from toolwise.manipulation.knowledge import find_primitives, with_primitives
 from toolwise.motion.tools import ToolPrimitive
-from toolwise.world.objects import ATTRIBUTE_UNITS, ObjectSpec
+from toolwise.perception.poses import pose_facts, set_up
+from toolwise.world.objects import ACROSS, ATTRIBUTE_UNITS, FACING, ObjectSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
 
@@ -92,9 +93,13 @@ class Setting:
 
     def comparable(self) -> dict[str, frozenset[str]]:
         """The group facts each of the tool's attributes may be weighed against, as the
-        demonstration had them (:func:`toolwise.core.aggregates.comparable`)."""
+        demonstration had them (:func:`toolwise.core.aggregates.comparable`); and
+        any other measure across the tool (a hook's tip), against widths: what
+        stands out of a tool must pass where it goes in, as its width must."""
         tool = self.scene.object(self.tool)
-        out: dict[str, frozenset[str]] = {}
+        out: dict[str, frozenset[str]] = {
+            a: frozenset({"width"}) for a in sorted(ACROSS & set(tool.attributes())) if a != "width"
+        }
         for role in sorted(self.groups):
             members = [self.scene.object(n) for n, r in self.roles.items() if r == role]
             facts = group_values([(m.length, m.width) for m in members])
@@ -158,7 +163,8 @@ def facts_of(
                 continue
             facts.append((attr, (key, round(float(value), 4))))
         for attr, symbol in symbols.items():
-            facts.append((attr, (key, symbol)))
+            if attr not in FACING:
+                facts.append((attr, (key, symbol)))
     return tuple(facts)
 
 
@@ -186,6 +192,20 @@ def _values_of(entry: ObjectSpec | tuple[ObjectSpec, ...]) -> dict[str, float]:
     return entry.attributes()
 
 
+def seen_in(
+    scene: SceneSpec,
+    chosen: Mapping[str, object],
+    ident: str,
+    roles: Mapping[str, str],
+    groups: Collection[str] = (),
+) -> tuple[Fact, ...]:
+    """How the described objects (``chosen``'s, but those of a group role) lay
+    against each other in ``scene`` as it was set up: pose relations, as facts
+    about the constants that name them in example ``ident``."""
+    described = {n: f"{ident}_{n}" for n in chosen if roles[n] not in groups}
+    return pose_facts(set_up(scene), described)
+
+
 def demonstrated_example(setting: Setting, pool: Pool) -> Example:
     """The rival's own tool on its own instance: it worked, so a positive example.
 
@@ -195,7 +215,8 @@ def demonstrated_example(setting: Setting, pool: Pool) -> Example:
     """
     objects = {n: setting.scene.object(n) for n, role in setting.roles.items() if role in pool}
     facts = facts_of("demo", objects, setting.roles, varied_attributes(pool), setting.groups)
-    return Example("demo", 1, facts)
+    seen = seen_in(setting.scene, objects, "demo", setting.roles, setting.groups)
+    return Example("demo", 1, facts + seen)
 
 
 def candidates(setting: Setting, pool: Pool) -> list[Candidate]:
@@ -282,6 +303,16 @@ class Trials:
     def candidates(self) -> list[Candidate]:
         return candidates(self.setting, self.pool)
 
+    def preview(self, candidate: Candidate) -> tuple[Fact, ...]:
+        """How the candidate's objects would lie against each other in the next
+        trial's instance, as it would be set up (:func:`seen_in`)."""
+        chosen = self.by_id[candidate.id]
+        try:
+            scene = self.make_scene(chosen, self.seed + self.ran)
+        except SpecError:
+            return ()
+        return seen_in(scene, chosen, candidate.id, self.setting.roles, self.setting.groups)
+
     def add(self, ident: str, chosen: Mapping[str, ObjectSpec], made: str) -> Candidate:
         """A candidate with an object not in the pool: the one named ``made`` (its
         name in the demonstration), which the robot made for it."""
@@ -327,6 +358,7 @@ class Trials:
         except SpecError as exc:  # a made ramp longer than the floor has room for
             return Outcome(None, f"inconclusive: the instance could not be set up: {exc}")
         setting = self.setting.without(self._absent(chosen))
+        seen = seen_in(scene, chosen, ident, self.setting.roles, self.setting.groups)
         sim = Simulator(scene, SimConfig(seed=seed))
         ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
         # What each earlier behaviour did on the way: an example of its own.
@@ -356,7 +388,7 @@ class Trials:
             # Each behaviour's trials are pictured apart: they share candidate ids.
             behaviour = len(self.setting.prior) + 1
             details["frame"] = _picture(sim, self.frames / f"b{behaviour}_{ident}.png")
-        return Outcome(label, reason or ("it worked" if label else ""), details)
+        return Outcome(label, reason or ("it worked" if label else ""), details, seen)
 
 
 def prior_examples(trials: Trials, records: Sequence[Record], k: int) -> list[Example]:

@@ -19,14 +19,15 @@ from toolwise.commands import flags
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("problem", help="a built-in problem (stick-tube, ramp, tray)")
+    parser.add_argument("problem", help="a built-in problem (stick-tube, ramp, tray, hook-tube)")
     parser.add_argument(
         "--seed",
         type=flags.seed,
         default=0,
         help="the demonstration's instance (default 0). On some instances the rival finds no "
         "tool that will do, or fails with the one it takes (about one in eight for the "
-        "stick and tube, one in three for the ramp, one in three for the tray): learn then "
+        "stick and tube, one in three for the ramp, one in three for the tray, about half "
+        "for the hook): learn then "
         "stops, exits 1 and says so; "
         "try another",
     )

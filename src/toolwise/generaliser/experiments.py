@@ -41,7 +41,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -69,8 +69,10 @@ class Candidate:
     facts: tuple[Fact, ...]
     about: dict[str, Any] = field(default_factory=dict, compare=False)  # for reports only
 
-    def example(self, label: int) -> Example:
-        return Example(self.id, label, self.facts)
+    def example(self, label: int, seen: tuple[Fact, ...] = ()) -> Example:
+        """The candidate as an example with ``label``, with the facts ``seen`` in the
+        trial's own instance (how its objects lay against each other) beside its own."""
+        return Example(self.id, label, self.facts + seen)
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,6 +86,7 @@ class Outcome:
     label: int | None
     reason: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+    seen: tuple[Fact, ...] = ()  # perceived in the trial's instance: they join the example
 
     @property
     def verdict(self) -> str:
@@ -157,6 +160,7 @@ def experiment(
     on_record: Callable[[Record], None] | None = None,
     propose: Callable[[Theory | None], Candidate | None] | None = None,
     comparable: Mapping[str, frozenset[str]] | None = None,
+    preview: Callable[[Candidate], tuple[Fact, ...]] | None = None,
 ) -> Campaign:
     """Run experiments on candidates from ``pool`` until the hypotheses settle.
 
@@ -165,6 +169,9 @@ def experiment(
     strategy, ``propose`` gives each next candidate, or None when it is done;
     it is told the theory learned so far (None before the first). ``comparable``
     is the examples' declaration of kinds compared (:class:`ExampleSet`).
+    ``preview`` says what facts a candidate would be seen with in the next
+    trial (how its objects would lie); the choice weighs them, as the example
+    will have them (:attr:`Outcome.seen`).
     """
     config = config or ExperimentConfig()
     rng = np.random.default_rng(config.seed)
@@ -185,8 +192,9 @@ def experiment(
             if config.strategy == "random":
                 index, split = int(rng.integers(len(left))), 0.0
             else:
+                looked = left if preview is None else [_seen(c, preview(c)) for c in left]
                 index, split = _most_informative(
-                    left, examples, config, target, rng, campaign.theory
+                    looked, examples, config, target, rng, campaign.theory
                 )
                 if split == 0.0 and _has_both(examples):
                     campaign.settled = True
@@ -198,14 +206,20 @@ def experiment(
         if outcome.label is None:  # inconclusive: nothing learned, the theory stands
             campaign.theories.append(campaign.theory or Theory(target, ()))
         else:
-            examples.append(chosen.example(outcome.label))
+            examples.append(chosen.example(outcome.label, outcome.seen))
             campaign.theories.append(_learn(examples, config.ilp, target, comparable))
         if on_record is not None:
             on_record(record)
     if config.strategy == "informative" and not campaign.settled and left:
-        split = _most_informative(left, examples, config, target, rng, campaign.theory)[1]
+        looked = left if preview is None else [_seen(c, preview(c)) for c in left]
+        split = _most_informative(looked, examples, config, target, rng, campaign.theory)[1]
         campaign.settled = split == 0.0
     return campaign
+
+
+def _seen(candidate: Candidate, seen: tuple[Fact, ...]) -> Candidate:
+    """The candidate with the facts it would be seen with beside its own."""
+    return replace(candidate, facts=candidate.facts + seen) if seen else candidate
 
 
 def most_specific(positives: Sequence[Example], target: str = "useful") -> Theory:

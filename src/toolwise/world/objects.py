@@ -75,6 +75,15 @@ ATTRIBUTE_UNITS = {
     "tip": "m",  # last, as the Gymnasium observation's columns keep the others' places
 }
 
+# The symbols that say only which way an object faces in its own frame (a hook's
+# tip on its left or its right): what matters is how it lies against the others,
+# which perception says (its pose relations), so they describe no example.
+FACING = frozenset({"tip_side"})
+
+# The numeric attributes that measure an object across its own axis (its y
+# extent): a hook's tip stands out across it as its width does.
+ACROSS = frozenset({"width", "tip"})
+
 TUBE_WALL = 0.02  # m, thickness of a tube's walls and roof
 HOOK_TIP = 0.03  # m, a hook's tip along its handle
 TRAY_PLATE = 0.01  # m, thickness of a tray's plate

@@ -11,8 +11,13 @@ seed gives the same instance.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import replace
+
 import numpy as np
 
+from toolwise.core.errors import InputError
+from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import Kind, ObjectSpec
 from toolwise.world.placement import place_all
 from toolwise.world.robot import RobotSpec
@@ -41,6 +46,49 @@ def make_scene(seed: int = 0, n_hooks: int = 4) -> SceneSpec:
     tools = [_tool(rng, "stick1", hook=False)]
     tools += [_tool(rng, f"hook{i + 1}", hook=True) for i in range(n_hooks)]
     return _placed(rng, tube, reward, tools)
+
+
+def experiment_pool(
+    seed: int = 0, n_hooks: int = 10, n_sticks: int = 2, n_tubes: int = 3
+) -> dict[str, list[ObjectSpec]]:
+    """Objects at hand for the robot's own experiments: hooks (and a few straight
+    sticks, in the hook's place) and closed tubes of varied sizes.
+
+    Handle lengths and tip lengths are spread over their ranges jointly
+    (:func:`toolwise.problems.sampling.spread`), and so are the tubes' lengths
+    and widths; half the hooks have their tip on the left, half on the right.
+    """
+    rng = np.random.default_rng(seed)
+    tubes = [
+        replace(_tube(rng, f"tube_{chr(97 + i)}"), length=length, width=width)
+        for i, (length, width) in enumerate(spread(rng, [TUBE_LENGTHS, TUBE_WIDTHS], n_tubes))
+    ]
+    sides = rng.permutation([1.0 if k % 2 else -1.0 for k in range(n_hooks)])
+    hooks = [
+        replace(_tool(rng, f"hook_{chr(97 + i)}", hook=True), length=length, tip=tip * side)
+        for i, ((length, tip), side) in enumerate(
+            zip(spread(rng, [HANDLE_LENGTHS, TIPS], n_hooks), sides, strict=True)
+        )
+    ]
+    sticks = [_tool(rng, f"stick_{chr(97 + i)}", hook=False) for i in range(n_sticks)]
+    return {"tube": tubes, "hook": hooks + sticks}
+
+
+def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneSpec:
+    """An instance set up for one experiment: the given closed tube with the reward
+    in it, against a wall on a side drawn from ``seed``, and the tool to try.
+
+    ``objects`` maps the names the objects take in the scene (those of the
+    demonstration, so that the behaviour's effects still name them) to the
+    tube and the tool (a hook, or a stick in its place).
+    """
+    rng = np.random.default_rng(seed)
+    tubes = named(objects, Kind.TUBE)
+    tools = named(objects, Kind.HOOK) + named(objects, Kind.STICK)
+    if len(tubes) != 1 or not tools:
+        raise InputError("a hook-tube experiment needs one tube and at least one tool")
+    tube = replace(tubes[0], x=TUBE_X, y=0.0, yaw=0.0, closed=True)
+    return _placed(rng, tube, _reward(rng, tube), tools)
 
 
 def _tube(rng: np.random.Generator, name: str) -> ObjectSpec:
