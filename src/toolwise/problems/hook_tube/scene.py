@@ -63,7 +63,7 @@ def experiment_pool(
         replace(_tube(rng, f"tube_{chr(97 + i)}"), length=length, width=width)
         for i, (length, width) in enumerate(spread(rng, [TUBE_LENGTHS, TUBE_WIDTHS], n_tubes))
     ]
-    sides = rng.permutation([1.0 if k % 2 else -1.0 for k in range(n_hooks)])
+    sides = [float(v) for v in rng.permutation([1.0 if k % 2 else -1.0 for k in range(n_hooks)])]
     hooks = [
         replace(_tool(rng, f"hook_{chr(97 + i)}", hook=True), length=length, tip=tip * side)
         for i, ((length, tip), side) in enumerate(
