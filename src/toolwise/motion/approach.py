@@ -186,13 +186,20 @@ def _swung(ways: _Ways, tool: ToolPrimitive, contact: Pose) -> LineUp | str:
     if found != "object":
         return found
     # The turn is made a little past the contact, so that the point comes round
-    # clear of the object's face even where the robot stops short of its line's end.
+    # clear of the object's face even where the robot stops short of its line's
+    # end; as far past as there is room for, behind the object.
     push = ways.held.pushes(contact, tool.contact.point)
-    deep = (
-        contact[0] - SWING_PAST_M * math.cos(push),
-        contact[1] - SWING_PAST_M * math.sin(push),
-        contact[2],
-    )
+    for past in (SWING_PAST_M, SWING_PAST_M / 2, 0.0):
+        deep = (contact[0] - past * math.cos(push), contact[1] - past * math.sin(push), contact[2])
+        swung = _swing_from(ways, tool, contact, deep)
+        if swung is not None:
+            return swung
+    return found
+
+
+def _swing_from(ways: _Ways, tool: ToolPrimitive, contact: Pose, deep: Pose) -> LineUp | None:
+    """The smallest swing onto ``contact`` that turns at ``deep`` and whose line in is
+    free, or None."""
     for swing in SWINGS:
         turned = (deep[0], deep[1], wrap(contact[2] + swing))
         steps = max(2, int(math.ceil(abs(swing) / SWING_STEP_RAD)))
@@ -207,7 +214,7 @@ def _swung(ways: _Ways, tool: ToolPrimitive, contact: Pose) -> LineUp | str:
         lined = _line(ways, tool, turned, from_end=True)
         if isinstance(lined, LineUp):
             return LineUp(lined.start, contact, tool, turned)
-    return found
+    return None
 
 
 def _line(ways: _Ways, tool: ToolPrimitive, end: Pose, from_end: bool = False) -> LineUp | str:
