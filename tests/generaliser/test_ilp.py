@@ -397,6 +397,26 @@ def test_kinds_declared_comparable_are_compared_with_a_margin_and_no_others():
     assert {(t.factor, t.op.value) for t in margins} == {(1, ">"), (2, ">"), (3, ">")}
 
 
+
+def test_comparable_kinds_are_compared_between_two_objects_not_within_one():
+    seed = Example(
+        "e0",
+        1,
+        (
+            ("hook", ("e0", "e0_h")),
+            ("tube", ("e0", "e0_t")),
+            ("tip", ("e0_h", 0.06)),
+            ("width", ("e0_h", 0.03)),
+            ("width", ("e0_t", 0.25)),
+        ),
+    )
+    bottom = bottom_clause(seed, infer_modes([seed]), "useful", comparable={"tip": {"width"}})
+    crossed = [t for t in bottom.tests if t.right is not None and t.left is not None]
+    pairs = {(str(t.left), str(t.right)) for t in crossed if bottom.kind_of[t.left] == "tip"}
+    owners = {name for _, name in pairs}
+    assert owners and all(name.endswith("t") for name in owners), pairs  # the tube's width
+
+
 def test_a_declaration_of_comparable_kinds_travels_with_the_examples():
     declared = ExampleSet(
         "useful", tuple(_group_examples(GROUPED)), comparable={"length": frozenset({"size"})}

@@ -16,9 +16,9 @@ The literals fall in two groups:
   of the last two is left open until the search places it (Aleph's lazy
   evaluation; see :mod:`toolwise.generaliser.coverage`). Numbers of two
   kinds the caller declared ``comparable`` are compared as numbers of one
-  kind are, the declared kind on the right, and their margins may also
-  scale it by a small whole number, how many side by side (``Lt > 2 * Sg +
-  c``, for each of ``FACTORS``). Such a margin only bounds the difference on
+  kind are, but only between two objects, the declared kind on the right,
+  and their margins may also scale it by a small whole number, how many
+  side by side (``Lt > 2 * Sg + c``, for each of ``FACTORS``). Such a margin only bounds the difference on
   the side the seed is on: how much longer a tray must be than its loads,
   never how much longer it may be.
 
@@ -147,6 +147,7 @@ def bottom_clause(
     var_of: dict[Value, Var] = {seed.id: head}
     value_of: dict[Var, Value] = {head: seed.id}
     kind_of: dict[Var, str] = {}
+    owner_of: dict[Var, Var] = {}  # each number's object
     names = {"E"}
     generators: list[Generator] = []
     facts_as_tests: list[Atom] = []
@@ -181,6 +182,7 @@ def bottom_clause(
                     v = _fresh(names, _name_for(pred, m.type, owner))
                     if m.type == "number":
                         kind_of[v] = m.kind
+                        owner_of[v] = owner
                     else:
                         var_of[a] = v
                     value_of[v] = a
@@ -210,7 +212,7 @@ def bottom_clause(
     for atom in facts_as_tests:
         tests.append(Test(len(tests), TestKind.FACT, support(atom.variables()), atom=atom))
     numeric = [v for g in generators for v in g.outputs if v in kind_of]
-    pairs = _pairs(numeric, kind_of, comparable or {})
+    pairs = _pairs(numeric, kind_of, comparable or {}, owner_of)
 
     def compare(kind: TestKind, op: CompOp, u: Var, w: Var, factor: int = 1) -> None:
         where = support(frozenset((u, w)))
@@ -250,13 +252,21 @@ def bottom_clause(
 
 
 def _pairs(
-    numeric: Sequence[Var], kind_of: Mapping[Var, str], comparable: Mapping[str, Collection[str]]
+    numeric: Sequence[Var],
+    kind_of: Mapping[Var, str],
+    comparable: Mapping[str, Collection[str]],
+    owner_of: Mapping[Var, Var],
 ) -> list[tuple[Var, Var]]:
     """The pairs of numbers compared: of one kind, in the order they were bound, or of
-    two comparable kinds, the declared one on the right."""
+    two comparable kinds, the declared one on the right, of two different objects
+    (how a hook's tip fits the tube, not how it compares with its own handle)."""
     out = []
     for u, w in itertools.combinations(numeric, 2):
-        if kind_of[u] == kind_of[w] or kind_of[w] in comparable.get(kind_of[u], ()):
+        if kind_of[u] == kind_of[w]:
+            out.append((u, w))
+        elif owner_of.get(u) == owner_of.get(w):
+            continue
+        elif kind_of[w] in comparable.get(kind_of[u], ()):
             out.append((u, w))
         elif kind_of[u] in comparable.get(kind_of[w], ()):
             out.append((w, u))
