@@ -18,9 +18,9 @@ The literals fall in two groups:
   kinds the caller declared ``comparable`` are compared as numbers of one
   kind are, but only between two objects, the declared kind on the right,
   and their margins may also scale it by a small whole number, how many
-  side by side (``Lt > 2 * Sg + c``, for each of ``FACTORS``). Such a margin only bounds the difference on
-  the side the seed is on: how much longer a tray must be than its loads,
-  never how much longer it may be.
+  side by side (``Lt > 2 * Sg + c``, for each of ``FACTORS``). Such a
+  margin only bounds the difference on the side the seed is on: how much
+  longer a tray must be than its loads, never how much longer it may be.
 
 Each test records its *support*, the generators that bind its variables. A
 clause is a set of tests; its body is the tests with their supports, which is
