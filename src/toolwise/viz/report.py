@@ -98,18 +98,20 @@ def _primitives(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str]
         "## How the tool moves the object",
         "",
         "Tool primitives from the contact experiments: each is one robot primitive at one "
-        "contact (face, offset along it, angle of the tool), with the mean displacement of "
-        "the object in the contact frame (x into the face) and its spread.",
+        "contact (the tool's working point: its tip, or the inside of a part standing out "
+        "beside its handle; the face, offset along it, angle of the tool), with the mean "
+        "displacement of the object in the contact frame (x into the face) and its spread.",
         "",
-        "| name | primitive | face | offset (m) | angle (rad) | object dx (m) | dy (m) "
+        "| name | primitive | point | face | offset (m) | angle (rad) | object dx (m) | dy (m) "
         "| dyaw (rad) | spread (m) | trials |",
-        "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for p in summary["primitives"]:
         c, o, s = p["contact"], p["object"], p["spread"]
         spread = (s["dx_m"] ** 2 + s["dy_m"] ** 2) ** 0.5
+        point = "tip" if not c.get("point") else f"inside {c['point']}"
         lines.append(
-            f"| {p['name']} | {p['primitive']} | {c['face']} | {c['offset_m']:.3f} | "
+            f"| {p['name']} | {p['primitive']} | {point} | {c['face']} | {c['offset_m']:.3f} | "
             f"{c['angle_rad']:.2f} | {o['dx_m']:.3f} | {o['dy_m']:.3f} | {o['dtheta_rad']:.3f} | "
             f"{spread:.3f} | {p['trials']} |"
         )
