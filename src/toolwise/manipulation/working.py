@@ -21,6 +21,7 @@ from dataclasses import dataclass
 from toolwise.motion.holding import TOOL_SLACK_M, HeldTool
 from toolwise.motion.primitives import Displacement
 from toolwise.motion.tools import Contact, contacts
+from toolwise.perception.geometry import overlaps, rectangle
 from toolwise.world.objects import ObjectSpec
 
 EPS_M = 1e-9
@@ -128,31 +129,8 @@ def clear_beside(
             ((p.x, (p.inner + p.outer) / 2, 0.0), (p.depth / 2, abs(p.outer - p.inner) / 2))
         )
     grown = (half[0] + margin, half[1] + margin)
-    return not any(_overlap(obj, grown, centre, size) for centre, size in boxes)
-
-
-def _overlap(
-    a: tuple[float, float, float],
-    half_a: tuple[float, float],
-    b: tuple[float, float, float],
-    half_b: tuple[float, float],
-) -> bool:
-    """Whether two rectangles (centre and heading, half sizes) overlap: no axis of
-    either separates them."""
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    axes = [a[2], a[2] + math.pi / 2, b[2], b[2] + math.pi / 2]
-    for axis in axes:
-        c, s = math.cos(axis), math.sin(axis)
-        reach = sum(
-            h * abs(math.cos(axis - yaw))
-            for yaw, h in ((a[2], half_a[0]), (a[2] + math.pi / 2, half_a[1]))
-        ) + sum(
-            h * abs(math.cos(axis - yaw))
-            for yaw, h in ((b[2], half_b[0]), (b[2] + math.pi / 2, half_b[1]))
-        )
-        if abs(dx * c + dy * s) >= reach:
-            return False
-    return True
+    placed = rectangle(*obj, *grown)
+    return not any(overlaps(placed, rectangle(*centre, *size)) for centre, size in boxes)
 
 
 def tool_contacts(

@@ -27,7 +27,7 @@ def rectangle(cx: float, cy: float, yaw: float, half_l: float, half_w: float) ->
 
 def polygon_distance(a: list[Point], b: list[Point]) -> float:
     """Return the distance between two convex polygons; 0 when they overlap."""
-    if _overlap(a, b):
+    if overlaps(a, b):
         return 0.0
     return min(
         min(_point_segment(p, q0, q1) for p in a for q0, q1 in _edges(b)),
@@ -39,7 +39,9 @@ def _edges(poly: list[Point]) -> list[tuple[Point, Point]]:
     return [(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly))]
 
 
-def _overlap(a: list[Point], b: list[Point]) -> bool:
+def overlaps(a: list[Point], b: list[Point]) -> bool:
+    """Whether two convex polygons overlap (touching counts): no edge of either
+    separates them."""
     for poly in (a, b):
         for (x0, y0), (x1, y1) in _edges(poly):
             axis = (y0 - y1, x1 - x0)
