@@ -36,6 +36,16 @@ class Outstanding:
     outer: float  # m across, from the axis, of its far edge (signed: + is left)
     depth: float  # m of the part along the tool
 
+    @property
+    def span(self) -> float:
+        """How far the part stands out, from the handle's edge to its own."""
+        return abs(self.outer - self.inner)
+
+    @property
+    def middle(self) -> float:
+        """Where across the tool the middle of what stands out lies."""
+        return (self.inner + self.outer) / 2
+
 
 def outstanding(tool: ObjectSpec, far_is_plus_x: bool = True) -> tuple[Outstanding, ...]:
     """The parts of ``tool`` that stand out beside its handle (its first part), in the
@@ -66,8 +76,7 @@ def working_points(tool: ObjectSpec, far_is_plus_x: bool = True) -> tuple[Displa
     """The working points beyond the tip (1, 2, ...), in the tip's frame: the middle
     of each outstanding part's inside face, heading back toward the holder."""
     return tuple(
-        Displacement(p.x - p.depth / 2, (p.inner + p.outer) / 2, math.pi)
-        for p in outstanding(tool, far_is_plus_x)
+        Displacement(p.x - p.depth / 2, p.middle, math.pi) for p in outstanding(tool, far_is_plus_x)
     )
 
 
@@ -77,11 +86,10 @@ def bumps(tool: ObjectSpec, far_is_plus_x: bool = True) -> tuple[tuple[float, fl
     out = []
     for p in outstanding(tool, far_is_plus_x):
         radius = max(p.depth / 2 - TOOL_SLACK_M, 0.005)
-        span = abs(p.outer - p.inner)
-        count = max(1, math.ceil(span / (1.5 * radius)))
+        count = max(1, math.ceil(p.span / (1.5 * radius)))
         sign = math.copysign(1.0, p.outer)
         for k in range(count):
-            across = p.inner + sign * (span - radius) * (k + 1) / count
+            across = p.inner + sign * (p.span - radius) * (k + 1) / count
             out.append((p.x, across, radius))
     return tuple(out)
 
@@ -95,7 +103,7 @@ def held_tool(tool: ObjectSpec, tip: Displacement, far_is_plus_x: bool = True) -
         tool.width,
         working_points(tool, far_is_plus_x),
         bumps(tool, far_is_plus_x),
-        tuple(abs(p.outer - p.inner) / 2 for p in outstanding(tool, far_is_plus_x)),
+        tuple(p.span / 2 for p in outstanding(tool, far_is_plus_x)),
     )
 
 
@@ -124,10 +132,7 @@ def clear_beside(
     )
     obj = contact.object_pose(frame, *half)
     boxes = [((-tool.length / 2, 0.0, 0.0), (tool.length / 2, tool.width / 2))]
-    for p in outstanding(tool):
-        boxes.append(
-            ((p.x, (p.inner + p.outer) / 2, 0.0), (p.depth / 2, abs(p.outer - p.inner) / 2))
-        )
+    boxes += [((p.x, p.middle, 0.0), (p.depth / 2, p.span / 2)) for p in outstanding(tool)]
     grown = (half[0] + margin, half[1] + margin)
     placed = rectangle(*obj, *grown)
     return not any(overlaps(placed, rectangle(*centre, *size)) for centre, size in boxes)
@@ -168,7 +173,7 @@ def inside_contacts(
     for face in range(4):
         across = half[1] if face % 2 == 0 else half[0]  # the object's half along the face
         deepest = part.inner + sign * (2 * margin + across)
-        for centre in (deepest, deepest + sign * abs(part.outer - part.inner) / 2):
+        for centre in (deepest, deepest + sign * part.span / 2):
             # At the inside face the contact frame is turned half round from the
             # tip's: the object's centre lies at ``offset`` across it, the other way.
             offset = round(at.dy - centre, 4)
