@@ -29,8 +29,8 @@ from toolwise.manipulation.experiments import (
     FINGER_TIP_X,
     TOOL_LIFT,
     experiment_contacts,
+    held_end,
     run_experiments,
-    tip_pose,
     tool_lift,
     tool_tip,
 )
@@ -202,9 +202,9 @@ def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> He
     no tool, the fingers)."""
     if tool is None:
         return FINGERS
-    robot, at = pose_of(state, robot_name), pose_of(state, tool.name)
-    tip = tip_pose(at, robot, tool.length)
-    return held_tool(tool, relative(robot, tip), far_is_plus_x=math.cos(at[2] - tip[2]) > 0)
+    robot = pose_of(state, robot_name)
+    tip, far_is_plus_x = held_end(state, robot, tool)
+    return held_tool(tool, relative(robot, tip), far_is_plus_x)
 
 
 def _top(tool: ObjectSpec | None) -> float:

@@ -112,10 +112,15 @@ def working_pose(
     if point == 0:
         return tool_tip(state, robot, tool)
     assert tool is not None, "the fingers have one working point"
+    tip, far_is_plus_x = held_end(state, robot, tool)
+    return compose(tip, working_points(tool, far_is_plus_x)[point - 1])
+
+
+def held_end(state: PrimitiveState, robot: Pose, tool: ObjectSpec) -> tuple[Pose, bool]:
+    """The held tool's far end (:func:`tip_pose`), and whether it is the tool's +x end."""
     at = pose_of(state, tool.name)
     tip = tip_pose(at, robot, tool.length)
-    far_is_plus_x = math.cos(at[2] - tip[2]) > 0
-    return compose(tip, working_points(tool, far_is_plus_x)[point - 1])
+    return tip, math.cos(at[2] - tip[2]) > 0
 
 
 def experiment_contacts(tool: ObjectSpec | None, obj: ObjectSpec) -> list[Contact]:
