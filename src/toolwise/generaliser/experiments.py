@@ -192,9 +192,8 @@ def experiment(
             if config.strategy == "random":
                 index, split = int(rng.integers(len(left))), 0.0
             else:
-                looked = left if preview is None else [_seen(c, preview(c)) for c in left]
                 index, split = _most_informative(
-                    looked, examples, config, target, rng, campaign.theory
+                    _looked(left, preview), examples, config, target, rng, campaign.theory
                 )
                 if split == 0.0 and _has_both(examples):
                     campaign.settled = True
@@ -211,15 +210,24 @@ def experiment(
         if on_record is not None:
             on_record(record)
     if config.strategy == "informative" and not campaign.settled and left:
-        looked = left if preview is None else [_seen(c, preview(c)) for c in left]
+        looked = _looked(left, preview)
         split = _most_informative(looked, examples, config, target, rng, campaign.theory)[1]
         campaign.settled = split == 0.0
     return campaign
 
 
-def _seen(candidate: Candidate, seen: tuple[Fact, ...]) -> Candidate:
-    """The candidate with the facts it would be seen with beside its own."""
-    return replace(candidate, facts=candidate.facts + seen) if seen else candidate
+def _looked(
+    left: list[Candidate], preview: Callable[[Candidate], tuple[Fact, ...]] | None
+) -> list[Candidate]:
+    """The candidates left, each with the facts ``preview`` says it would be seen
+    with beside its own."""
+    if preview is None:
+        return left
+    out = []
+    for candidate in left:
+        seen = preview(candidate)
+        out.append(replace(candidate, facts=candidate.facts + seen) if seen else candidate)
+    return out
 
 
 def most_specific(positives: Sequence[Example], target: str = "useful") -> Theory:
