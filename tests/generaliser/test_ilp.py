@@ -397,7 +397,6 @@ def test_kinds_declared_comparable_are_compared_with_a_margin_and_no_others():
     assert {(t.factor, t.op.value) for t in margins} == {(1, ">"), (2, ">"), (3, ">")}
 
 
-
 def test_comparable_kinds_are_compared_between_two_objects_not_within_one():
     seed = Example(
         "e0",

@@ -48,10 +48,10 @@ def hook(tip):
     return held_tool(spec, Displacement(0.19 + 0.7, 0.0, 0.0))
 
 
-def plan(held):
+def plan(held, box=BOX):
     return plan_tool_motion(
         (0.0, 0.8, 0.0),
-        BOX,
+        box,
         HALF,
         out_of_tube,
         held,
@@ -92,20 +92,7 @@ def test_the_same_hook_with_its_tip_the_other_way_finds_no_way_in():
 def test_with_little_room_behind_the_box_the_swing_turns_nearer_its_face():
     held = hook(-0.07)
     box = (1.5 + LENGTH / 2 - 0.05 - HALF[0], BOX[1], 0.0)  # 5 cm to the end wall
-    steps = plan_tool_motion(
-        (0.0, 0.8, 0.0),
-        box,
-        HALF,
-        out_of_tube,
-        held,
-        uncalibrated(),
-        [PULL],
-        BODY,
-        LOW,
-        Workspace([], BOUNDS),
-        np.random.default_rng(0),
-        GeneratorConfig(time_s=20.0, rrt_nodes=20_000, rrt_time_s=20.0, search_expansions=0),
-    ).steps
+    steps = plan(held, box).steps
     approach = next(s for s in steps if s.kind == "approach")
     past = approach.swing[0] - approach.robot[0]  # the robot heads along +x, into the tube
     assert 0.0 <= past < 0.03
