@@ -6,11 +6,19 @@ import toolwise.agent.trials as trials
 from toolwise.agent.trials import Setting, Trials
 from toolwise.core.errors import SimulationError, SpecError
 from toolwise.manipulation.attempt import AttemptResult
-from toolwise.problems.stick_tube.scene import experiment_pool, experiment_scene, make_scene
+from toolwise.problems import experiment_pool, experiment_scene, make_scene
 
 
 def trials_with(monkeypatch, results):
     """Trials whose attempts return ``results`` in turn (an exception is raised)."""
+    run, seeds = problem_trials(monkeypatch, results, "stick-tube", 0, "stick1", 100)
+    return run, run.candidates()[0], seeds
+
+
+def problem_trials(monkeypatch, results, problem, instance, tool, seed):
+    """``problem``'s trials of its tool's behaviour on the reward in ``instance``,
+    whose attempts return ``results`` in turn (an exception is raised), and the
+    seeds they were run with."""
     seeds = []
 
     def fake(ctx, primitives, tool, obj, effects, seed):
@@ -21,17 +29,14 @@ def trials_with(monkeypatch, results):
         return result
 
     monkeypatch.setattr(trials, "attempt_with", fake)
-    scene = make_scene(0)
-    setting = Setting(
-        "stick-tube",
-        scene,
-        {"stick1": "stick", "tube1": "tube", "reward": "box"},
-        "stick1",
-        "reward",
-        (),
+    scene = make_scene(problem, instance)
+    roles = {tool: scene.object(tool).kind.value, "tube1": "tube", "reward": "box"}
+    setting = Setting(problem, scene, roles, tool, "reward", ())
+    pool = experiment_pool(problem, instance)
+    run = Trials(
+        setting, pool, lambda objects, s: experiment_scene(problem, objects, s), [], seed=seed
     )
-    run = Trials(setting, experiment_pool(0), experiment_scene, [], seed=100)
-    return run, run.candidates()[0], seeds
+    return run, seeds
 
 
 def test_a_tool_that_was_used_and_failed_is_a_negative(monkeypatch):
@@ -124,22 +129,7 @@ def test_a_role_of_several_objects_is_varied_and_described_as_one_group():
 
 def hook_trials(monkeypatch, results):
     """Hook-tube trials whose attempts return ``results`` in turn."""
-    from toolwise.problems.hook_tube import scene as hook_scene
-
-    def fake(ctx, primitives, tool, obj, effects, seed):
-        return results.pop(0)
-
-    monkeypatch.setattr(trials, "attempt_with", fake)
-    scene = hook_scene.make_scene(1)
-    setting = Setting(
-        "hook-tube",
-        scene,
-        {"hook3": "hook", "tube1": "tube", "reward": "box"},
-        "hook3",
-        "reward",
-        (),
-    )
-    return Trials(setting, hook_scene.experiment_pool(1), hook_scene.experiment_scene, [], seed=7)
+    return problem_trials(monkeypatch, results, "hook-tube", 1, "hook3", 7)[0]
 
 
 def test_which_way_a_hooks_tip_faces_describes_it_only_against_where_the_reward_lies(
