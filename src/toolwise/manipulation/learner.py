@@ -85,7 +85,8 @@ def _kept(
     similar_m: float,
     similar_rad: float,
 ) -> list[ToolPrimitive]:
-    """The candidates kept from one working point's trials, in order."""
+    """The candidates kept from one working point's trials, in order: faces and names
+    need not say which point, since it is the same for all of them."""
     groups: dict[tuple[Contact, str], list[Trial]] = defaultdict(list)
     for trial in trials:
         groups[(trial.contact, trial.primitive)].append(trial)
@@ -96,8 +97,7 @@ def _kept(
         spread = spread_of([t.object for t in group])
         if math.hypot(obj.dx, obj.dy) < cull_m and abs(obj.dtheta) < cull_rad:
             continue
-        at = f"p{contact.point}" if contact.point else ""  # the tip's are named as before
-        name = f"{primitive}@{at}f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
+        name = f"{primitive}@f{contact.face}o{contact.offset:+.3f}a{contact.angle:+.2f}"
         candidates.append(ToolPrimitive(name, primitive, contact, tool, obj, spread, len(group)))
     best = max((c.moves_object_m for c in candidates), default=0.0)
     candidates.sort(
@@ -114,7 +114,7 @@ def _kept(
     # The first candidate of each face comes first, so that every face the object
     # can be pushed by is kept (a heavy ramp moves furthest pushed at its sides,
     # but only a push at its toe takes it where it is wanted).
-    firsts = [next(c for c in candidates if _side(c) == f) for f in _sides(candidates)]
+    firsts = [next(c for c in candidates if c.contact.face == f) for f in _faces(candidates)]
     candidates = firsts + [c for c in candidates if c not in firsts]
     kept: list[ToolPrimitive] = []
     for candidate in candidates:
@@ -122,7 +122,7 @@ def _kept(
             break
         if any(
             other.primitive == candidate.primitive
-            and _side(other) == _side(candidate)
+            and other.contact.face == candidate.contact.face
             and _close(candidate.object, other.object, similar_m, similar_rad)
             for other in kept
         ):
@@ -138,15 +138,9 @@ def _along(candidate: ToolPrimitive) -> bool:
     return abs(wrap(math.atan2(d.dy, d.dx) - candidate.contact.angle)) < ALONG_RAD
 
 
-def _side(candidate: ToolPrimitive) -> tuple[int, int]:
-    """The working point a candidate pushes with and the face it pushes."""
-    return candidate.contact.point, candidate.contact.face
-
-
-def _sides(candidates: list[ToolPrimitive]) -> list[tuple[int, int]]:
-    """The (working point, face) pairs the candidates push, in the order of their
-    first candidate."""
-    return list(dict.fromkeys(_side(c) for c in candidates))
+def _faces(candidates: list[ToolPrimitive]) -> list[int]:
+    """The faces the candidates push, in the order of their first candidate."""
+    return list(dict.fromkeys(c.contact.face for c in candidates))
 
 
 def _close(a: Displacement, b: Displacement, metres: float, radians: float) -> bool:
