@@ -11,9 +11,9 @@ that hold at the start.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from itertools import permutations
 
 from toolwise.core.primitive import BodyState, GripperState, PrimitiveState, quat_from_yaw
+from toolwise.perception.abstract import arguments
 from toolwise.perception.predicates import PREDICATES, View
 from toolwise.world.scene import SceneSpec
 
@@ -34,9 +34,7 @@ def pose_facts(view: View, described: Mapping[str, str]) -> tuple[tuple[str, tup
     out = []
     for name in POSE_RELATIONS:
         definition = PREDICATES[name]
-        for a, b in permutations(described, 2):
-            kinds = (view.spec(a).kind.value, view.spec(b).kind.value)
-            fits = all(k in ok for k, ok in zip(kinds, definition.arg_kinds, strict=True))
-            if fits and definition.holds(view, a, b):
+        for a, b in arguments(view.scene, definition):
+            if a in described and b in described and definition.holds(view, a, b):
                 out.append((name, (described[a], described[b])))
     return tuple(out)
