@@ -96,3 +96,16 @@ def test_with_little_room_behind_the_box_the_swing_turns_nearer_its_face():
     approach = next(s for s in steps if s.kind == "approach")
     past = approach.swing[0] - approach.robot[0]  # the robot heads along +x, into the tube
     assert 0.0 <= past < 0.03
+
+
+def test_a_swings_line_in_leaves_room_beside_the_box_for_the_steerings_error():
+    from toolwise.motion.approach import SWING_CLEAR_M
+
+    held = hook(-0.07)
+    approach = next(s for s in plan(held).steps if s.kind == "approach")
+    (x0, y0, _), (x1, y1, heading) = approach.via, approach.swing
+    along = np.linspace(0.0, 1.0, 40)
+    line = np.stack([x0 + along * (x1 - x0), y0 + along * (y1 - y0), np.full(40, heading)], 1)
+    wider = (HALF[0] + SWING_CLEAR_M, HALF[1] + SWING_CLEAR_M)
+    assert SWING_CLEAR_M >= 0.01
+    assert clear_of_object(line, BOX, wider, held).all()

@@ -267,7 +267,10 @@ def _execute(
             ctx.robot.set_lift(tool_lift(tool))
             ctx.robot.advance(0.6)
             end = step.robot if step.swing is None else step.swing
-            _tip_along(ctx, tool, line, math.dist(step.via[:2], end[:2]))
+            # A swing's line passes close beside the object: held to it without
+            # the steering's steady offset.
+            steady = SWING_INTEGRAL_GAIN if step.swing is not None else 0.0
+            _tip_along(ctx, tool, line, math.dist(step.via[:2], end[:2]), integral_gain=steady)
             if step.swing is not None:
                 # A long tool springs back in the grip as the robot stops: on to the
                 # line's end, the spring allowed for, before it turns.
@@ -275,7 +278,7 @@ def _execute(
                     short = _short_of(ctx, tool, line, ideal.tip_pose(end))
                     if short < SPRING_TOLERANCE_M:
                         break
-                    _tip_along(ctx, tool, line, short + SPRING_M)
+                    _tip_along(ctx, tool, line, short + SPRING_M, integral_gain=steady)
                 _swing_tip(ctx, tool, ideal.tip_pose(step.robot))
                 swung.append(wrap(step.swing[2] - step.robot[2]))
                 line = None
@@ -306,21 +309,39 @@ def _execute(
 SPRING_M = 0.01  # m a long tool's tip settles back in the grip as the robot stops
 SPRING_TOLERANCE_M = 0.005  # m short of a swing's line end that is near enough
 SPRING_TRIES = 3
+SWING_INTEGRAL_GAIN = 3.0  # rad/s per m s off a swing's line in (see steering.tip_along)
 SWING_GAIN = 4.0  # rad/s of turn per m the tip is off to one side of where it should be
 SWING_MAX_RAD_S = 0.4
 SWING_TOLERANCE_M = 0.004
+SWING_SETTLED_M = 0.01  # m off the target, once settled, that a swing leaves as it is
+SWING_TRIES = 3
 
 
 def _swing_tip(ctx: Context, tool: ObjectSpec | None, target: Pose, timeout_s: float = 6.0) -> None:
     """Turn on the spot until the tool's tip is across from ``target`` (to within
-    ``SWING_TOLERANCE_M`` as the robot sees it), or stops coming nearer."""
-    name = ctx.scene.robot.name
+    ``SWING_TOLERANCE_M`` as the robot sees it), or stops coming nearer.
+
+    A long tool turned briskly springs back a few centimetres once the robot
+    stops, so the swing is judged after it settles, and made again (at most
+    ``SWING_TRIES`` times) while the tip is still short of the target.
+    """
+    for _ in range(SWING_TRIES):
+        _swing_once(ctx, tool, target, timeout_s)
+        if abs(_across(ctx, tool, target)) < SWING_SETTLED_M:
+            break
+
+
+def _across(ctx: Context, tool: ObjectSpec | None, target: Pose) -> float:
+    """How far the tool's tip is to one side of ``target``, across the robot's heading."""
+    state = averaged(ctx.robot)
+    robot = pose_of(state, ctx.scene.robot.name)
+    return relative(robot, target).dy - relative(robot, tool_tip(state, robot, tool)).dy
+
+
+def _swing_once(ctx: Context, tool: ObjectSpec | None, target: Pose, timeout_s: float) -> None:
     waited, best, stalled = 0.0, math.inf, 0
     while waited < timeout_s and stalled < 10:
-        state = averaged(ctx.robot)
-        robot = pose_of(state, name)
-        tip = tool_tip(state, robot, tool)
-        off = relative(robot, target).dy - relative(robot, tip).dy
+        off = _across(ctx, tool, target)
         if abs(off) < SWING_TOLERANCE_M:
             break
         best, stalled = (abs(off), 0) if abs(off) < best - 1e-3 else (best, stalled + 1)
@@ -352,7 +373,12 @@ def _tip_along(
     line: Pose,
     distance: float,
     speed: float = 0.12,
+    integral_gain: float = 0.0,
 ) -> None:
     """Drive the tool's tip ``distance`` further along ``line``, steering it onto it."""
     name = ctx.scene.robot.name
-    tip_along(ctx.robot, lambda st: tool_tip(st, pose_of(st, name), tool), line, distance, speed)
+
+    def tip(state: PrimitiveState) -> Pose:
+        return tool_tip(state, pose_of(state, name), tool)
+
+    tip_along(ctx.robot, tip, line, distance, speed, integral_gain=integral_gain)

@@ -21,6 +21,7 @@ from toolwise.world.interface import RobotInterface
 MAX_OMEGA = 0.6  # rad/s
 LATERAL_GAIN = 2.0  # rad/s per m off the line
 HEADING_GAIN = 1.5  # rad/s per rad off the line's heading
+MAX_INTEGRAL_RAD_S = 0.2  # the most the summed error turns the robot by
 SETTLE_S = 0.2
 
 
@@ -36,13 +37,20 @@ def tip_along(
     distance: float,
     speed: float = 0.12,
     control_dt: float = 0.05,
+    integral_gain: float = 0.0,
 ) -> PrimitiveState:
     """Drive the tip (``tip_of`` an observation) ``distance`` further along ``line``,
-    steering it onto the line; return the observation once the robot has stopped."""
+    steering it onto the line; return the observation once the robot has stopped.
+
+    With ``integral_gain`` (rad/s per m s off the line) the steering also turns
+    by the error summed over the drive, which takes out the centimetre or two a
+    tool held a little askew in the grip otherwise stays off to one side.
+    """
     c, s = math.cos(line[2]), math.sin(line[2])
     tip = tip_of(averaged(robot))
     start = (tip[0] - line[0]) * c + (tip[1] - line[1]) * s
     waited, limit = 0.0, abs(distance) / speed + 3.0
+    summed = 0.0
     while waited < limit:
         tip = tip_of(averaged(robot))
         along = (tip[0] - line[0]) * c + (tip[1] - line[1]) * s
@@ -50,7 +58,9 @@ def tip_along(
             break
         lateral = -(tip[0] - line[0]) * s + (tip[1] - line[1]) * c
         turn = wrap(tip[2] - line[2])
-        omega = -LATERAL_GAIN * lateral - HEADING_GAIN * turn
+        summed += lateral * control_dt
+        held = max(-MAX_INTEGRAL_RAD_S, min(MAX_INTEGRAL_RAD_S, integral_gain * summed))
+        omega = -LATERAL_GAIN * lateral - HEADING_GAIN * turn - held
         robot.drive(speed, max(-MAX_OMEGA, min(MAX_OMEGA, omega)))
         robot.advance(control_dt)
         waited += control_dt

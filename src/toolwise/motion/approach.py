@@ -45,6 +45,10 @@ SWINGS = tuple(s * k * 0.04 for k in range(1, 9) for s in (1.0, -1.0))  # rad, s
 SWING_STEP_RAD = 0.02  # between the poses checked along a swing
 SLIDE_STEP_M = 0.005  # between the places along an inside face tried for its contact
 SWING_PAST_M = 0.03  # m past the contact (away from the face) that a swing turns at
+# m a swing's line in keeps off the object: steering a long tool's tip along a line
+# leaves it a centimetre or two to one side (measured on hooks), and a tool that
+# brushes the object going in shoves it deeper, or turns it.
+SWING_CLEAR_M = 0.015
 
 
 @dataclass(frozen=True, slots=True)
@@ -237,9 +241,9 @@ def _line(ways: _Ways, tool: ToolPrimitive, end: Pose, from_end: bool = False) -
         return "tool"
     if not bool(ways.with_tool.body.valid(used).all()):
         return "body"
-    if not bool(
-        clear_of_object(used if from_end else used[1:], ways.obj, ways.half, ways.held).all()
-    ):
+    # A swing's line passes beside the object, with room for the steering's error.
+    half = (ways.half[0] + SWING_CLEAR_M, ways.half[1] + SWING_CLEAR_M) if from_end else ways.half
+    if not bool(clear_of_object(used if from_end else used[1:], ways.obj, half, ways.held).all()):
         return "object"
     return LineUp((float(used[-1][0]), float(used[-1][1]), end[2]), end, tool)
 
