@@ -347,3 +347,12 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     knowledge = json.loads((out / "knowledge.json").read_text())
     problems = {a["problem"] for a in knowledge["learned_actions"]}
     assert problems == {"stick-tube", "ramp", "hook-tube"}
+    # And held-out hook instances are graded by the hook's measured truth.
+    graded = toolwise(
+        "evaluate", "hook-tube", "--knowledge", str(out / "knowledge.json"),
+        "--episodes", "2", "--json",
+    )  # fmt: skip
+    assert graded.returncode == 0, graded.stderr
+    rows = json.loads(graded.stdout)["runs"]
+    assert [r["episode_seed"] for r in rows] == [0, 1]
+    assert all(r["grade"] in ("solvable", "unsolvable", "ambiguous") for r in rows)

@@ -108,3 +108,14 @@ def test_the_trays_sweep_loads_every_load_of_the_group():
     assert short["label"] == 0 and ample["label"] == 1, (short["reason"], ample["reason"])
     assert short["idealised"] is False and ample["idealised"] is True
     assert len(ample["objects"]["box"]) == 5 and ample["objects"]["tray"]["rim"] == 0.02
+
+
+@pytest.mark.slow
+def test_the_hooks_sweep_pulls_with_the_tip_toward_the_reward_and_fails_turned_away():
+    from toolwise.bench.boundary import behaviour, run_point
+
+    setting = behaviour("hook-tube", seeds=(1,))
+    away = run_point(setting, "facing", -1.0, 0, 70_000)
+    toward = run_point(setting, "facing", 1.0, 0, 70_003)
+    assert away["label"] == 0 and toward["label"] == 1, (away["reason"], toward["reason"])
+    assert away["idealised"] is False and toward["idealised"] is True

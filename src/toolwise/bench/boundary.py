@@ -134,13 +134,12 @@ def run_point(setting: Any, axis: str, value: float, run: int, seed: int) -> dic
         members = sorted(n for n, r in setting.roles.items() if r == role)
         group = specs if isinstance(specs, tuple) else (specs,)
         chosen.update(zip(members, group, strict=False))
-    trials = Trials(
-        setting,
-        {},
-        lambda objects, s: experiment_scene(setting.problem, objects, s),
-        [],
-        seed=seed,
+    # A truth may set the objects in the instance itself (a hook turned toward the
+    # reward the instance draws); by default the problem's experiment scene does.
+    scene = getattr(
+        truth, "sweep_scene", lambda objects, s: experiment_scene(setting.problem, objects, s)
     )
+    trials = Trials(setting, {}, scene, [], seed=seed)
     outcome = trials.attempt_objects(chosen, f"{axis}_{value}_{run}")
     ideal = bool(truth.idealised(by_role))
     return {

@@ -19,7 +19,8 @@ def held_out_curve(lesson: Any) -> list[float]:
     The candidates are combinations of objects from pools the robot never
     experimented with, graded by the problem's measured truth (its
     ``truth.judge``), which the learner never sees. A candidate inside the
-    truth's band is left out: neither answer would be wrong.
+    truth's band is left out: neither answer would be wrong. Where the truth
+    grades only whole instances (the hook's facing), there is no curve.
     """
     import numpy as np
 
@@ -53,6 +54,8 @@ def held_out_curve(lesson: Any) -> list[float]:
             labels.append(int(said))
         if len(held) == HELD_OUT:
             break
+    if not held:  # the truth says nothing of objects alone (a hook's facing is the instance's)
+        return []
     curve = []
     for theory in part.campaign.theories:
         right = sum(

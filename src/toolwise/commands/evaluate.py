@@ -27,7 +27,7 @@ from toolwise.commands import flags
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "problem", help="a built-in problem with a ground truth (stick-tube, ramp, tray)"
+        "problem", help="a built-in problem with a ground truth (stick-tube, ramp, tray, hook-tube)"
     )
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
