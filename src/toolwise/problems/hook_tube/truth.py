@@ -102,12 +102,6 @@ def judged(hook: ObjectSpec, tube: ObjectSpec, reward: ObjectSpec) -> bool | Non
     return None
 
 
-def idealised_rule(hook: ObjectSpec, tube: ObjectSpec, reward: ObjectSpec) -> bool:
-    """The peer: a tip toward the reward that fits in the gap beside it."""
-    gap = tube.width - REWARD - WALL_GAP
-    return facing(hook, tube, reward) and abs(hook.tip) + hook.width < gap
-
-
 def judge(objects: Mapping[str, ObjectSpec]) -> bool | None:
     """:func:`judged` of the objects by role (``hook``, ``tube`` and the reward, ``box``).
 
@@ -187,4 +181,5 @@ def idealised(objects: Mapping[str, ObjectSpec]) -> bool:
     """The peer's verdict on a sweep run's objects, before :func:`sweep_scene` turns
     the hook: facing the reward when its tip's reach is positive."""
     hook, tube = objects["hook"], objects["tube"]
-    return hook.tip > 0 and hook.tip + hook.width < tube.width - REWARD - WALL_GAP
+    fits = hook.tip + hook.width < tube.width - REWARD - WALL_GAP  # in the gap beside it
+    return hook.tip > 0 and fits
