@@ -6,7 +6,9 @@ platform), and the planner says why. Then ``toolwise learn PROBLEM`` with
 its defaults (watch the rival, explain, learn the tool's primitives,
 experiment, generalise, incorporate), and three new instances solved with
 the learned actions. It prints a short summary and where the report is.
-The stick and tube is the default; ``toolwise demo ramp`` shows the ramp.
+The stick and tube is the default; ``toolwise demo ramp`` shows the ramp,
+``toolwise demo hook-tube`` the hook (from its ``DEMO_SEED``: on instance 0
+no hook will do, so there is nothing for the rival to show).
 """
 
 from __future__ import annotations
@@ -29,7 +31,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="DIR",
         help="report folder (default toolwise-demo, or toolwise-demo-PROBLEM)",
     )
-    parser.add_argument("--seed", type=flags.seed, default=0, help="the demonstration's instance")
+    parser.add_argument(
+        "--seed",
+        type=flags.seed,
+        default=None,
+        help="the demonstration's instance (default: the problem's DEMO_SEED, else 0)",
+    )
     parser.add_argument("--no-video", action="store_true", help="do not render videos")
     parser.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
     parser.add_argument("--quiet", action="store_true", help="no progress messages")
@@ -38,8 +45,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from toolwise.commands.learn import learn_into
     from toolwise.core.files import check_output_folder
+    from toolwise.problems import get_problem
 
-    gap = apriori_gap(args.problem, args.seed)
+    # A problem may name the instance its demo watches (one where the rival can show it).
+    seed = getattr(get_problem(args.problem), "DEMO_SEED", 0) if args.seed is None else args.seed
+    gap = apriori_gap(args.problem, seed)
     if not (args.json or args.quiet):
         print(f"toolwise demo: the {args.problem} problem (Brown & Sammut 2007)\n")
         print("With its a-priori actions the robot has no plan to reach the goal:")
@@ -52,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     )
     learn_args = argparse.Namespace(
         problem=args.problem,
-        seed=args.seed,
+        seed=seed,
         out=out,
         noise=0.0,
         experiments=None,  # learn's default: designed where the problem can make the tool

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
 
 NAME = "hook-tube"
 DESCRIPTION = "a reward in a tube closed at its far end; sticks and hooks lie around"
+DEMO_SEED = 1  # `toolwise demo hook-tube` watches this instance: on 0 no hook will do
 
 
 def goal(scene: SceneSpec) -> list[str]:
