@@ -195,16 +195,15 @@ def learn_into(
     if lesson.actions:
         from toolwise.agent.solve import solve
 
-        first = True
         for seed in solve_seeds or (args.seed + 1,):
-            video = str(out / "learned.mp4") if render and first else None
+            # The video is of the first new instance the robot goes at with a tool.
+            video = str(out / "learned.mp4") if render and "learned" not in videos else None
             say(f"solving a new instance ({seed}) with what was learned")
             result = solve(kb, args.problem, seed, video=video, progress=say)
             if video and Path(video).is_file():
                 videos["learned"] = "learned.mp4"
             elif video:
                 _note(summary, f"no video of instance {seed}: not attempted ({result.answer})")
-            first = False
             solved.append(result.to_json())
         _save(kb, out, args.problem)  # primitives of tools used while solving
     summary["solved"] = solved
