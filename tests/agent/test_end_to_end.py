@@ -337,9 +337,9 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     (action,) = summary["novel_actions"]
     assert action["effects"] == ["not in(Box,Tube)"]
     # How the hook is held is part of what was learned: its tip toward the reward's
-    # side of the tube, as perceived; and something of its tip's size.
+    # side of the tube, as perceived; and something of the hook's size against the tube.
     assert "toward(Hook,Tube)" in action["precondition"]
-    assert any(c.startswith("tip(Hook)") for c in action["precondition"][3:])
+    assert any("Hook)" in c and "Tube)" in c for c in action["precondition"][3:])
     assert summary["n_experiments"] <= 12
     pulls = [p for p in summary["primitives"] if p["contact"]["point"] == 1]
     assert pulls and pulls[0]["primitive"] == "reverse"
