@@ -42,9 +42,12 @@ from collections.abc import Mapping
 from dataclasses import replace
 
 from toolwise.core.errors import InputError
+from toolwise.motion.primitives import relative
 from toolwise.problems.grading import graded
 from toolwise.problems.hook_tube.scene import (
     REWARD,
+    TOOL_HEIGHT,
+    TUBE_HEIGHT,
     TUBE_LENGTHS,
     TUBE_WIDTHS,
     WALL_GAP,
@@ -81,8 +84,7 @@ def facing(hook: ObjectSpec, tube: ObjectSpec, reward: ObjectSpec) -> bool:
 
 def _side(tube: ObjectSpec, reward: ObjectSpec) -> float:
     """How far the reward lies to the tube's left (its +y), seen going in."""
-    c, s = math.cos(tube.yaw), math.sin(tube.yaw)
-    return -s * (reward.x - tube.x) + c * (reward.y - tube.y)
+    return relative((tube.x, tube.y, tube.yaw), (reward.x, reward.y, 0.0)).dy
 
 
 def judged(hook: ObjectSpec, tube: ObjectSpec, reward: ObjectSpec) -> bool | None:
@@ -136,9 +138,16 @@ def sweep_objects(axis: str, value: float, run: int) -> dict[str, ObjectSpec]:
     elif axis == "pass_margin":  # widened where the tip would be too short to catch
         width = max(width, value + SAFE["width"] + SAFE["tip"])
     tube = ObjectSpec(
-        "tube", Kind.TUBE, 0.0, 0.0, round(length, 3), round(width, 3), 0.08, colour="grey"
+        "tube",
+        Kind.TUBE,
+        0.0,
+        0.0,
+        round(length, 3),
+        round(width, 3),
+        TUBE_HEIGHT,
+        colour="grey",
+        closed=True,
     )
-    tube = replace(tube, closed=True)
     tip, handle = SAFE["tip"], tube.length + SAFE["length_margin"]
     if axis == "pass_margin":
         tip = tube.width - SAFE["width"] - value
@@ -157,7 +166,7 @@ def sweep_objects(axis: str, value: float, run: int) -> dict[str, ObjectSpec]:
         0.0,
         round(handle, 4),
         SAFE["width"],
-        0.03,
+        TOOL_HEIGHT,
         colour="red",
         tip=round(tip, 4) or 0.001,
     )
