@@ -185,6 +185,17 @@ def test_an_input_that_is_no_text_file_is_named(
     assert ("UTF-8" in err) if kind == "latin" else ("folder" in err)
 
 
+@pytest.mark.parametrize("kind", ["latin", "folder"])
+def test_learn_with_a_bad_knowledge_file_writes_nothing(kind, odd_files, capsys, tmp_path):
+    out = tmp_path / "out"
+    path = str(odd_files[kind])
+    code, _, err = toolwise(
+        "learn", "stick-tube", "--knowledge", path, "--out", str(out), capsys=capsys
+    )
+    assert refused(code, err, path), err
+    assert not out.exists()
+
+
 @pytest.mark.parametrize(
     "argv",
     [

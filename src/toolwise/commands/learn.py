@@ -117,6 +117,8 @@ def learn_into(
             f"the {args.problem} problem makes nothing, so its experiments cannot be "
             "designed: choose --experiments informative or random"
         )
+    # A bad --knowledge is refused before anything is written.
+    knowledge = KnowledgeBase.load(args.knowledge) if args.knowledge else None
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     say = _progress(args)
@@ -136,7 +138,6 @@ def learn_into(
         write_text(out / "demonstration.json", json.dumps(shown.trace))
         return shown.trace, make_scene(args.problem, args.seed)
 
-    knowledge = KnowledgeBase.load(args.knowledge) if args.knowledge else None
     agent = Agent(knowledge, progress=say)
     config = LearnConfig(
         strategy=args.experiments,
