@@ -1,4 +1,5 @@
-"""Judging candidate tools against a learned precondition, before any planning."""
+"""Judging candidate tools against a learned precondition, before any planning, and
+what solving does when the tools it takes fail."""
 
 from tests.agent.test_knowledge import kb  # noqa: F401 - the fixture
 from toolwise.agent.solve import judge_tools
@@ -67,3 +68,42 @@ def test_a_tray_is_judged_on_distinct_loads_and_by_what_it_lacks():
     assert judged["big"].satisfies and judged["big"].margin > 0
     assert not judged["flat"].satisfies and "rim(flat) > 0.005 is false" in judged["flat"].why
     assert not judged["small"].satisfies and "total_area(" in judged["small"].why
+
+
+def _refused_or_not(kb, monkeypatch, refused):  # noqa: F811
+    """Instance 0 of the stick and tube, where three sticks will do, with every
+    tool attempt failing, refused by the motion planner or after moving: the
+    result, the sticks accepted and the sticks used."""
+    from toolwise.agent import solve as solving
+    from toolwise.manipulation.attempt import AttemptResult
+
+    used = []
+
+    def attempt(ctx, primitives, use, tool, obj, effects, seed):
+        used.append(tool)
+        return AttemptResult(False, tool, "no tool motion reaches it", refused=refused)
+
+    monkeypatch.setattr(solving, "use_tool", attempt)
+    result = solving.solve(kb, "stick-tube", 0)
+    accepted = [t.tool for t in result.tools if t.satisfies]
+    assert len(accepted) == 3
+    return result, accepted, used
+
+
+def test_a_tool_that_failed_is_put_down_and_the_next_one_tried(kb, monkeypatch):  # noqa: F811
+    """Two tools are tried in the world, the first put down before the second is taken."""
+    from toolwise.agent.solve import MAX_TOOLS
+
+    result, accepted, used = _refused_or_not(kb, monkeypatch, refused=False)
+    assert len(result.tried) == len(set(result.tried)) == MAX_TOOLS == 2
+    assert set(result.tried) < set(accepted) and set(used) == set(result.tried)
+    assert not result.success and result.answer == "failed"
+
+
+def test_every_tool_refused_before_it_moved_is_no_suitable_tool(kb, monkeypatch):  # noqa: F811
+    """A refused tool never moved, so it does not count among those tried: every one
+    accepted is, and all refused is the robot's own finding that none will do."""
+    result, accepted, used = _refused_or_not(kb, monkeypatch, refused=True)
+    assert sorted(result.tried) == sorted(accepted) and set(used) == set(accepted)
+    assert not result.success and result.answer == "no suitable tool"
+    assert "refused every tool" in result.reason and "no tool motion reaches it" in result.reason

@@ -11,7 +11,12 @@ breaks the tie: the task executed leaves the others of its type out. The
 Executor runs the plan with monitoring and repair; a learned action is
 carried out by :func:`toolwise.agent.trials.use_tool`, in the way the
 demonstration used the tool. If it fails, the robot puts that tool down,
-and the planner chooses again without it.
+and the planner chooses again without it, until two tools have been tried
+in the world (one the motion planner refused, which never moved, does not
+count). When no plan is left and the motion planner refused every tool
+tried before it moved (no tool motion reaches the object), the robot has
+found by its own planning that no tool at hand will do, and says so: "no
+suitable tool", not "failed".
 """
 
 from __future__ import annotations
@@ -59,7 +64,7 @@ from toolwise.strips.domain import Domain, Problem
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
 
-MAX_TOOLS = 2  # tools tried, best first, before giving up
+MAX_TOOLS = 2  # tools tried in the world, best first, before giving up
 MAX_REPAIRS = 1  # replans of one tool's plan: a tool that fails twice is put down
 PLAN_BUDGET = Budget(time_s=10.0)
 
@@ -187,9 +192,12 @@ def solve(
         if disturb is not None:
             on_frame = _disturbed(sim, disturb, on_frame)
         rng = np.random.default_rng(seed)
-        behaviours = {a.model.name: _tool_behaviour(a, knowledge, seed) for a in learned}
+        # For each tool tried, why the motion planner refused it, while it refused
+        # every attempt (None once the tool moved).
+        refused: dict[str, str | None] = {}
+        behaviours = {a.model.name: _tool_behaviour(a, knowledge, seed, refused) for a in learned}
         put_down: set[str] = set()
-        for _ in range(MAX_TOOLS):
+        for _ in objects:  # each pass puts a tool down, or ends
             named = _tools_in(plan, learned)
             # A plan with no learned action (the goal is in reach without a
             # tool, as perceived) is carried out all the same.
@@ -235,10 +243,22 @@ def solve(
             if choice is None:
                 break
             put_down.add(choice)
+            # Tools tried in the world: one the motion planner refused never moved.
+            if sum(refused.get(t) is None for t in result.tried) == MAX_TOOLS:
+                break
+            if sim.observe().gripper.held == choice:  # put down, so that another can be taken
+                drop(Context(sim, scene, default_primitives(), rng), choice)
             rest = tuple(o for o in objects if o[0] not in put_down)
             try:
                 plan = get_planner("auto").solve(task(rest, seed), PLAN_BUDGET)
             except (PlanningFailure, PlanningTimeout):
+                if all(refused.get(t) for t in result.tried):
+                    result.answer = "no suitable tool"
+                    result.reason = (
+                        "the motion planner refused every tool the learned preconditions "
+                        "accept before it moved: "
+                        + "; ".join(f"{t}: {refused[t]}" for t in result.tried)
+                    )
                 break
     result.sim_time_s = sim.time
     result.wall_time_s = time.perf_counter() - started
@@ -414,9 +434,11 @@ def _margin(
 
 
 def _tool_behaviour(
-    action: LearnedAction, knowledge: KnowledgeBase, seed: int
+    action: LearnedAction, knowledge: KnowledgeBase, seed: int, refused: dict[str, str | None]
 ) -> Callable[..., Outcome]:
-    """The behaviour that carries out a learned action: attempt the tool motion."""
+    """The behaviour that carries out a learned action: attempt the tool motion.
+    ``refused`` keeps, for each tool, why the motion planner refused it while it
+    refused every attempt with it, before the tool moved, and None after."""
     params = [p.var.name for p in action.model.parameters]
 
     def run(ctx: Context, *args: str) -> Outcome:
@@ -426,6 +448,8 @@ def _tool_behaviour(
         effects = tuple(Literal(substitute_atom(a, theta), False) for a in action.model.delete)
         effects += tuple(Literal(substitute_atom(a, theta)) for a in action.model.add)
         result = use_tool(ctx, knowledge.tool_primitives, action.use, tool, obj, effects, seed)
+        if refused.get(tool, "") is not None:
+            refused[tool] = (result.reason or "refused") if result.refused else None
         return Outcome(result.success, result.reason, replans=result.replans)
 
     return run
