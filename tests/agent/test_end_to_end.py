@@ -350,9 +350,11 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     # And held-out hook instances are graded by the hook's measured truth.
     graded = toolwise(
         "evaluate", "hook-tube", "--knowledge", str(out / "knowledge.json"),
-        "--episodes", "2", "--json",
+        "--seed", "1", "--episodes", "2", "--json",
     )  # fmt: skip
     assert graded.returncode == 0, graded.stderr
     rows = json.loads(graded.stdout)["runs"]
-    assert [r["episode_seed"] for r in rows] == [0, 1]
-    assert all(r["grade"] in ("solvable", "unsolvable", "ambiguous") for r in rows)
+    assert [r["episode_seed"] for r in rows] == [1, 2]
+    assert [r["grade"] for r in rows] == ["unsolvable", "solvable"]
+    # On 1 the learned precondition turns every hook down, and none is tried.
+    assert rows[0]["answer"] == "no suitable tool" and not rows[0]["tried"]
