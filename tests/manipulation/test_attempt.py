@@ -84,3 +84,67 @@ def test_another_ramp_is_tried_in_place_of_the_demonstrated_one():
 def test_attempt_refuses_to_push_something_of_another_kind_for_a_ramp():
     code, _, err = attempt("--seed", "0", "--tool", "reward", problem="ramp")
     assert code == 2 and "try an object of its kind" in err
+
+
+def _swinging_in(monkeypatch, moves):
+    """An attempt with the hook of hook-tube 1 whose every plan swings the tool in
+    and fails, moving the reward ``moves`` m out and back in by turns: the turns each plan started
+    with still to undo, and the withdrawals made."""
+    import numpy as np
+
+    from toolwise.core.logic import Atom, Const, Literal
+    from toolwise.executor.behaviours import Context, Outcome
+    from toolwise.executor.calibration import default_primitives
+    from toolwise.manipulation import attempt as attempting
+    from toolwise.motion.generator import ToolPlan
+    from toolwise.motion.holding import HeldTool
+    from toolwise.motion.primitives import Displacement
+    from toolwise.world.sim import Simulator
+
+    scene = make_scene("hook-tube", 1)
+    sim = Simulator(scene)
+    started, withdrawn = [], []
+
+    def execute(ctx, steps, obj, tool, real, ideal, by_name, learned, swung):
+        started.append(list(swung))
+        swung.append(0.1)
+        spec = scene.object(obj)
+        sim.place(obj, spec.x - moves * (len(started) % 2), spec.y)  # to and fro
+        return False
+
+    def withdraw(ctx, swung):
+        withdrawn.append(len(started))
+        swung.clear()
+
+    monkeypatch.setattr(attempting, "pickup", lambda ctx, tool: Outcome(True))
+    monkeypatch.setattr(
+        attempting, "_held", lambda *a: HeldTool(Displacement(0.9, 0, 0), 0.8, 0.03)
+    )
+    monkeypatch.setattr(attempting, "plan_tool_motion", lambda *a: ToolPlan([], 1, 0.0))
+    monkeypatch.setattr(attempting, "_execute", execute)
+    monkeypatch.setattr(attempting, "_withdraw", withdraw)
+    ctx = Context(sim, scene, default_primitives(), np.random.default_rng(0))
+    out = Literal(Atom("in", (Const("reward"), Const("tube1"))), False)
+    result = attempting.attempt(ctx, "hook3", "reward", (out,), primitives=())
+    return result, started, withdrawn
+
+
+def test_a_tool_swung_in_that_moved_nothing_is_drawn_out_and_given_up_after_three(monkeypatch):
+    """Each plan comes in afresh, with no turn left to undo, and after NO_HEADWAY of
+    them the tool will not do: the attempt stops, not refused (it moved)."""
+    from toolwise.manipulation.attempt import NO_HEADWAY
+
+    result, started, withdrawn = _swinging_in(monkeypatch, moves=0.0)
+    assert NO_HEADWAY == 3 and len(started) == NO_HEADWAY
+    assert started == [[]] * NO_HEADWAY and withdrawn == [1, 2, 3, 3]  # and once at the end
+    assert not result.success and not result.refused and result.replans == NO_HEADWAY
+    assert result.reason == "3 plans in a row swung the tool in and moved nothing"
+
+
+def test_a_tool_swung_in_that_moves_the_object_is_left_in_to_go_on(monkeypatch):
+    from toolwise.manipulation.attempt import MAX_REPLANS
+
+    result, started, withdrawn = _swinging_in(monkeypatch, moves=0.03)
+    assert len(started) == MAX_REPLANS + 1 and withdrawn == [MAX_REPLANS + 1]
+    assert started[2] == [0.1, 0.1]
+    assert result.reason == f"the object is not there after {MAX_REPLANS} replans"
