@@ -83,6 +83,7 @@ def test_a_bad_seed_is_refused_by_every_command(command, value, capsys, tmp_path
         (["induce", "t.json", "--max-tests", "x"], "--max-tests"),
         (["evaluate", "ramp", "--knowledge", "k", "--workers", "0"], "--workers"),
         (["evaluate", "ramp", "--knowledge", "k", "--episodes", "-3"], "--episodes"),
+        (["solve", "ramp", "--knowledge", "k", "--instance", "-1"], "--instance"),
         (["plan", "d", "p", "--timeout", "nan"], "--timeout"),
         (["plan", "d", "p", "--timeout", "0"], "--timeout"),
         (["plan", "d", "p", "--max-nodes", "0"], "--max-nodes"),
@@ -95,6 +96,14 @@ def test_numeric_flags_must_be_finite_and_in_range(argv, flag, capsys, tmp_path,
     monkeypatch.chdir(tmp_path)
     code, _, err = toolwise(*argv, capsys=capsys)
     assert refused(code, err, flag), err
+
+
+@pytest.mark.parametrize("other", [["--seed", "1"], ["--scene", "s.toml"]])
+def test_solve_takes_one_instance_only(other, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    argv = ["solve", "ramp", "--knowledge", "k", *other, "--instance", "2"]
+    code, _, err = toolwise(*argv, capsys=capsys)
+    assert refused(code, err, "--instance", other[0]), err
 
 
 @pytest.mark.parametrize(

@@ -358,3 +358,13 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     assert [r["grade"] for r in rows] == ["unsolvable", "solvable"]
     # On 1 the learned precondition turns every hook down, and none is tried.
     assert rows[0]["answer"] == "no suitable tool" and not rows[0]["tried"]
+    # solve --instance runs an episode of evaluate again, to watch it.
+    again = toolwise(
+        "solve", "hook-tube", "--knowledge", str(out / "knowledge.json"), "--instance", "1",
+        "--json",
+    )  # fmt: skip
+    assert again.returncode == 1 and "no suitable tool" in again.stderr
+    solved = json.loads(again.stdout)
+    assert {k: v for k, v in solved.items() if k != "wall_time_s"} == {
+        k: v for k, v in rows[0].items() if k not in ("wall_time_s", "episode_seed", "grade")
+    }

@@ -1,9 +1,11 @@
 """``toolwise solve PROBLEM --knowledge FILE``: a new instance, solved with what was learned.
 
-The instance (``--seed``) has four candidate sticks. The robot judges each
-against the learned action's precondition, plans with one that satisfies it
-(the widest margin first), and executes with monitoring and repair; when no
-stick satisfies the precondition it says so, and why, and does not try.
+The instance is the problem's generator's ``--seed``, a held-out instance as
+``toolwise evaluate`` draws it (``--instance N``, its episode N, to watch one it
+graded), or a scene file. The robot judges each candidate tool against the
+learned action's precondition, plans with one that satisfies it (the widest
+margin first), and executes with monitoring and repair; when no tool
+satisfies the precondition it says so, and why, and does not try.
 With ``--create`` it makes one that does instead (:mod:`toolwise.agent.create`),
 places it where the problem's tools lie, and solves with it.
 """
@@ -22,8 +24,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
     )
-    parser.add_argument("--seed", type=flags.seed, default=1, help="the instance to solve")
-    parser.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
+    where = parser.add_mutually_exclusive_group()
+    # No default here: argparse takes a value given that equals the default for none.
+    where.add_argument("--seed", type=flags.seed, help="the instance to solve (default: 1)")
+    where.add_argument(
+        "--instance",
+        type=flags.seed,
+        metavar="N",
+        help="held-out instance N, as `toolwise evaluate` draws it (its episode N)",
+    )
+    where.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
     parser.add_argument(
         "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the run"
     )
@@ -46,13 +56,17 @@ def run(args: argparse.Namespace) -> int:
         if not (args.quiet or args.json):
             print(text, file=sys.stderr, flush=True)
 
-    scene = None
+    scene, seed = None, 1 if args.seed is None else args.seed
     if args.scene:
         from toolwise.problems import make_scene
 
         scene = make_scene(args.scene)
+    elif args.instance is not None:
+        from toolwise.problems import natural_instance
+
+        scene, seed = natural_instance(args.problem, args.instance), args.instance
     result = solve(
-        kb, args.problem, args.seed, video=args.video, scene=scene, progress=say, create=args.create
+        kb, args.problem, seed, video=args.video, scene=scene, progress=say, create=args.create
     )
     if args.json:
         print(json.dumps(result.to_json()))

@@ -114,7 +114,7 @@ def truth_of(problem: str) -> ModuleType:
 
 def natural_instance(problem: str, seed: int) -> SceneSpec:
     """Held-out instance ``seed`` of ``problem``, drawn as its generator draws them,
-    from a seed of its own (not one ``learn`` or ``solve`` would take)."""
+    from a seed of its own (not one ``learn`` or ``solve --seed`` would take)."""
     truth_of(problem)  # only a problem that can be graded has held-out instances
     return make_scene(problem, 1_000_003 * (seed + 1))
 
