@@ -56,7 +56,6 @@ SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to g
 MAX_REPLANS = 20  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
 UNMOVED_M = 0.02  # m: an object pushed less than this was never got at
-NO_HEADWAY = 3  # plans in a row that swing the tool in and move nothing: it will not do
 FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet
 # The open fingers as a tool: they reach FINGER_REACH ahead of the lift and
 # span the gap between them (a square of that size, for the discs that cover it).
@@ -133,7 +132,6 @@ def attempt(
     by_name = {p.name: p.primitive for p in ctx.primitives}
     learned = {p.name: p for p in primitives}
     swung: list[float] = []  # the turn of each swinging approach made, undone at the end
-    idle = 0  # plans in a row that swung the tool in and moved nothing
     for _ in range(MAX_REPLANS + 1):
         state = averaged(ctx.robot)
         robot, now = pose_of(state, ctx.scene.robot.name), pose_of(state, obj)
@@ -179,24 +177,14 @@ def attempt(
         result.planning_s.append(plan.planning_s)
         if not _execute(ctx, plan.steps, obj, tool_spec, real, held, by_name, learned, swung):
             result.replans += 1
-            # A plan that swung the tool in and moved nothing left it where the
-            # next plan would only start the same way (its tip caught short of
-            # the object's face): it is drawn out, so the next comes in afresh.
-            stuck = (
-                bool(swung)
-                and math.dist(now[:2], pose_of(averaged(ctx.robot), obj)[:2]) < UNMOVED_M
-            )
-            if stuck:
-                _withdraw(ctx, swung)
-            idle = idle + 1 if stuck else 0
-            if idle == NO_HEADWAY:
-                result.reason = f"{NO_HEADWAY} plans in a row swung the tool in and moved nothing"
-                break
     else:
         result.reason = f"the object is not there after {MAX_REPLANS} replans"
-    # Draw the tool out; then judge by where the object is: the effects hold,
-    # even if short of the margin, or not.
-    _withdraw(ctx, swung)
+    # Reverse straight back, drawing the tool out of wherever it went (a tool that
+    # swung in behind the object first swings back off it); then judge by where
+    # the object is: the effects hold, even if short of the margin, or not.
+    if swung:
+        _turn_by(ctx, swung[-1])
+    back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
     ended = pose_of(averaged(ctx.robot), obj)
     result.success = reached(ended)
     if pushing and not result.success and math.dist(began[:2], ended[:2]) < UNMOVED_M:
@@ -207,15 +195,6 @@ def attempt(
     elif not result.reason:
         result.reason = "the object did not reach the goal region"
     return result.timed(started)
-
-
-def _withdraw(ctx: Context, swung: list[float]) -> None:
-    """Reverse straight back, drawing the tool out of wherever it went; a tool that
-    swung in behind the object first swings back off it (the last swing made)."""
-    if swung:
-        _turn_by(ctx, swung[-1])
-        swung.clear()
-    back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
 
 
 def _held(state: PrimitiveState, robot_name: str, tool: ObjectSpec | None) -> HeldTool:
