@@ -24,16 +24,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
     )
-    where = parser.add_mutually_exclusive_group()
-    # No default here: argparse takes a value given that equals the default for none.
-    where.add_argument("--seed", type=flags.seed, help="the instance to solve (default: 1)")
-    where.add_argument(
+    parser.add_argument(
+        "--seed", type=flags.seed, help="the instance to solve, and the randomness (default: 1)"
+    )
+    parser.add_argument(
         "--instance",
         type=flags.seed,
         metavar="N",
         help="held-out instance N, as `toolwise evaluate` draws it (its episode N)",
     )
-    where.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
+    parser.add_argument("--scene", metavar="FILE.toml", help="solve this scene instead")
     parser.add_argument(
         "--video", type=flags.out_file(".mp4"), metavar="FILE.mp4", help="record the run"
     )
@@ -49,7 +49,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import solve
+    from toolwise.core.errors import InputError
 
+    if args.instance is not None and (args.seed is not None or args.scene):
+        raise InputError(
+            "--instance N is an instance with its own randomness: not with --seed or --scene"
+        )
     kb = KnowledgeBase.load(args.knowledge)
 
     def say(text: str) -> None:
