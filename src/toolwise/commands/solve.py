@@ -24,6 +24,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
     )
+    # None when not given, so that --instance can tell it was not.
     parser.add_argument(
         "--seed", type=flags.seed, help="the instance to solve, and the randomness (default: 1)"
     )
