@@ -107,3 +107,52 @@ def test_every_tool_refused_before_it_moved_is_no_suitable_tool(kb, monkeypatch)
     assert sorted(result.tried) == sorted(accepted) and set(used) == set(accepted)
     assert not result.success and result.answer == "no suitable tool"
     assert "refused every tool" in result.reason and "no tool motion reaches it" in result.reason
+
+
+def _hook_knowledge():
+    """Knowledge of the hook whose one condition is the pose: the tip toward the reward."""
+    from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
+    from toolwise.core.syntax import parse_clause, parse_literal
+    from toolwise.generaliser.ilp import LearnedClause, Theory
+    from toolwise.generaliser.model import Behaviour, learned_actions
+    from toolwise.problems import apriori_domain
+
+    behaviour = Behaviour(
+        objects=(("hook1", "hook"), ("reward", "box"), ("tube1", "tube")),
+        preconditions=(parse_literal("holding(robot,hook1)"), parse_literal("in(reward,tube1)")),
+        effects=(parse_literal("not in(reward,tube1)"),),
+        roles={"hook": "hook1", "tube": "tube1", "box": "reward"},
+    )
+    clause = parse_clause("useful(E) :- tube(E,T), hook(E,H), toward(H,T)")
+    theory = Theory("useful", (LearnedClause(clause, 3, 0, "e"),))
+    (model,) = learned_actions("hook_out_of_tube", behaviour, theory)
+    knowledge = KnowledgeBase({"hook-tube": apriori_domain("hook-tube")})
+    knowledge.learned.append(LearnedAction(model, "hook-tube", "Hook", "Box", (str(clause),)))
+    return knowledge
+
+
+def test_after_a_failure_the_tools_are_judged_as_the_scene_is_now(monkeypatch):
+    """The first hook's failed pull shoves the reward across to the other wall: the
+    hook taken next is one whose tip is toward it there, not one chosen at the start."""
+    from toolwise.agent import solve as solving
+    from toolwise.manipulation.attempt import AttemptResult
+    from toolwise.problems import natural_instance
+
+    scene = natural_instance("hook-tube", 16)
+    tube, reward = scene.object("tube1"), scene.object("reward")
+    used = []
+
+    def attempt(ctx, primitives, use, tool, obj, effects, seed):
+        used.append(tool)
+        if len(used) == 1:  # across the tube's axis, against the other wall
+            ctx.robot.robot.place("reward", reward.x, 2 * tube.y - reward.y, reward.yaw)
+        return AttemptResult(False, tool, "the object could not be brought out")
+
+    monkeypatch.setattr(solving, "use_tool", attempt)
+    result = solving.solve(_hook_knowledge(), "hook-tube", 16, scene=scene)
+    at_start = {t.tool for t in result.tools if t.satisfies}
+    facing = {o.name for o in scene.objects if o.tip * (reward.y - tube.y) > 0}
+    assert at_start == facing
+    first, second = result.tried  # each tried again once, where a plan is left with it
+    assert first in at_start and second not in at_start  # toward the reward where it is now
+    assert set(used) == {first, second} and result.answer == "failed"

@@ -11,8 +11,9 @@ breaks the tie: the task executed leaves the others of its type out. The
 Executor runs the plan with monitoring and repair; a learned action is
 carried out by :func:`toolwise.agent.trials.use_tool`, in the way the
 demonstration used the tool. If it fails, the robot puts that tool down,
-and the planner chooses again without it, until two tools have been tried
-in the world (one the motion planner refused, which never moved, does not
+and the planner chooses again without it, among the tools judged again as
+the scene is then (what failed may have moved what it works on), until two
+tools have been tried in the world (one the motion planner refused, which never moved, does not
 count). When no plan is left and the motion planner refused every tool
 tried before it moved (no tool motion reaches the object), the robot has
 found by its own planning that no tool at hand will do, and says so: "no
@@ -197,11 +198,12 @@ def solve(
         refused: dict[str, str | None] = {}
         behaviours = {a.model.name: _tool_behaviour(a, knowledge, seed, refused) for a in learned}
         put_down: set[str] = set()
+        judged = tools  # the judgements the choice is made by, of the scene as it is now
         for _ in objects:  # each pass puts a tool down, or ends
             named = _tools_in(plan, learned)
             # A plan with no learned action (the goal is in reach without a
             # tool, as perceived) is carried out all the same.
-            choice = _preferred(named[0], tools, types, put_down) if named else None
+            choice = _preferred(named[0], judged, types, put_down) if named else None
             label = choice or "with no tool"
             others: set[str] = set()
             if choice is not None:
@@ -213,9 +215,9 @@ def solve(
                 # Of the tools that would do, the one with the widest margin is
                 # used: the others of its type are left out of the task executed.
                 others = {
-                    t.tool for t in tools if t.tool != choice and types[t.tool] == types[choice]
+                    t.tool for t in judged if t.tool != choice and types[t.tool] == types[choice]
                 }
-            chosen = tuple(o for o in objects if o[0] not in others)
+            chosen = tuple(o for o in objects if o[0] not in others | put_down)
             executor = Executor(
                 sim,
                 scene,
@@ -249,8 +251,12 @@ def solve(
             if sim.observe().gripper.held == choice:  # put down, so that another can be taken
                 drop(Context(sim, scene, default_primitives(), rng), choice)
             rest = tuple(o for o in objects if o[0] not in put_down)
+            now = task(rest, seed)
+            # What failed may have moved things (a reward pushed across to the
+            # other wall): the tools are judged again, as the scene is now.
+            judged = judge_all(learned, domain, rest, now.init)
             try:
-                plan = get_planner("auto").solve(task(rest, seed), PLAN_BUDGET)
+                plan = get_planner("auto").solve(now, PLAN_BUDGET)
             except (PlanningFailure, PlanningTimeout):
                 if all(refused.get(t) for t in result.tried):
                     result.answer = "no suitable tool"
