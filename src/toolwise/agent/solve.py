@@ -13,11 +13,11 @@ carried out by :func:`toolwise.agent.trials.use_tool`, in the way the
 demonstration used the tool. If it fails, the robot puts that tool down,
 and the planner chooses again without it, among the tools judged again as
 the scene is then (what failed may have moved what it works on), until two
-tools have been tried in the world (one the motion planner refused, which never moved, does not
-count). When no plan is left and the motion planner refused every tool
-tried before it moved (no tool motion reaches the object), the robot has
-found by its own planning that no tool at hand will do, and says so: "no
-suitable tool", not "failed".
+tools have been tried in the world (one the motion planner refused, which
+never moved, does not count). When no plan is left and the motion planner
+refused every tool tried before it moved (no tool motion reaches the
+object), the robot has found by its own planning that no tool at hand will
+do, and says so: "no suitable tool", not "failed".
 """
 
 from __future__ import annotations
