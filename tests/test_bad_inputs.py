@@ -123,6 +123,14 @@ def test_a_problem_that_cannot_be_measured_or_made_for_is_named(
     assert refused(code, err, *names), err
 
 
+@pytest.mark.parametrize("command", ["solve", "evaluate"])
+def test_a_mistyped_problem_is_named_as_unknown(command, kb, capsys, tmp_path):  # noqa: F811
+    path = tmp_path / "k.json"
+    kb.save(path)
+    code, _, err = toolwise(command, "stick_tube", "--knowledge", str(path), capsys=capsys)
+    assert refused(code, err, "unknown problem 'stick_tube'", "stick-tube"), err
+
+
 def test_a_problem_without_a_sweep_is_refused_before_any_work(capsys, tmp_path, monkeypatch):
     # Every problem shipped has its sweep; one added without SWEEPS has none.
     from toolwise.bench import boundary

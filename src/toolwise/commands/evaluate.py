@@ -47,8 +47,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.core.errors import InputError
-    from toolwise.problems import grade, natural_instance
+    from toolwise.problems import get_problem, grade, natural_instance
 
+    get_problem(args.problem)  # a name mistyped is named as such, before the knowledge
     kb = KnowledgeBase.load(args.knowledge)  # fail here, once, if it is bad
     if not any(a.problem == args.problem for a in kb.learned):
         raise InputError(f"{args.knowledge}: nothing is learned for {args.problem} in it")

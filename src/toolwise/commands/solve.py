@@ -51,7 +51,9 @@ def run(args: argparse.Namespace) -> int:
     from toolwise.agent.knowledge import KnowledgeBase
     from toolwise.agent.solve import solve
     from toolwise.core.errors import InputError
+    from toolwise.problems import get_problem
 
+    get_problem(args.problem)  # a name mistyped is named as such, before the knowledge
     if args.instance is not None and (args.seed is not None or args.scene):
         raise InputError(
             "--instance N is an instance with its own randomness: not with --seed or --scene"
