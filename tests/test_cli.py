@@ -129,3 +129,25 @@ def test_plan_timeout_covers_reading_the_domain(tmp_path):
     report = json.loads(out.stdout)
     assert report["outcome"] == "timeout" and report["parse_time_s"] == 0.0  # stopped mid-read
     assert "--timeout of 0.5 s" in report["reason"]
+
+
+@pytest.mark.parametrize("create", [False, True])
+def test_evaluate_says_how_to_watch_a_failed_episode_again(create):
+    """The line ``evaluate`` prints after its failures is a ``solve`` command line
+    for that held-out instance, as its episode ran (``--create`` too), on video."""
+    import shlex
+
+    from toolwise.cli import build_parser
+    from toolwise.commands.evaluate import _watch
+
+    line = _watch("hook-tube", "my runs/knowledge.json", 16, create)
+    argv = shlex.split(line.split(": ", 1)[1])
+    assert argv[0] == "toolwise"
+    args = build_parser().parse_args(argv[1:])
+    assert (args.command, args.problem, args.knowledge) == (
+        "solve",
+        "hook-tube",
+        "my runs/knowledge.json",
+    )
+    assert (args.instance, args.seed, args.create) == (16, None, create)
+    assert args.video.endswith("instance16.mp4")

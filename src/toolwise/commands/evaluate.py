@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import statistics
 from typing import Any
 
@@ -75,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
     solvable = [r for r in rows if r["grade"] == "solvable"]
     unsolvable = [r for r in rows if r["grade"] == "unsolvable"]
     ambiguous = [r for r in rows if r["grade"] == "ambiguous"]
+    failed = [r for r in solvable + unsolvable if _failed(r, args.create)]
     summary = {
         "problem": args.problem,
         "episodes": len(rows),
@@ -95,9 +97,7 @@ def run(args: argparse.Namespace) -> int:
         "mean_wall_time_s": statistics.fmean(r["wall_time_s"] for r in rows),
         "mean_sim_time_s": statistics.fmean(r["sim_time_s"] for r in rows),
         "failures": [
-            f"{r['episode_seed']} ({r['grade']}): {r['answer']}: {r['reason']}"
-            for r in solvable + unsolvable
-            if _failed(r, args.create)
+            f"{r['episode_seed']} ({r['grade']}): {r['answer']}: {r['reason']}" for r in failed
         ],
         "runs": rows,
     }
@@ -120,6 +120,8 @@ def run(args: argparse.Namespace) -> int:
         )
         for line in summary["failures"]:
             print(f"  {line}")
+        if failed:
+            print(_watch(args.problem, args.knowledge, failed[0]["episode_seed"], args.create))
     return 0
 
 
@@ -151,6 +153,13 @@ def _failed(row: dict[str, Any], create: bool) -> bool:
     if row["grade"] == "solvable" or create:
         return not row["success"]
     return bool(row["answer"] != "no suitable tool")
+
+
+def _watch(problem: str, knowledge: str, instance: int, create: bool) -> str:
+    """The command that solves ``instance`` again, as its episode did, on video."""
+    argv = ["toolwise", "solve", problem, "--knowledge", knowledge, "--instance", str(instance)]
+    argv += ["--create"] * create + ["--video", f"instance{instance}.mp4"]
+    return f"to watch instance {instance} again: {shlex.join(argv)}"
 
 
 def _shown(rate: float | None) -> str:
