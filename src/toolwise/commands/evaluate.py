@@ -158,7 +158,9 @@ def _failed(row: dict[str, Any], create: bool) -> bool:
 def _watch(problem: str, knowledge: str, instance: int, create: bool) -> str:
     """The command that solves ``instance`` again, as its episode did, on video."""
     argv = ["toolwise", "solve", problem, "--knowledge", knowledge, "--instance", str(instance)]
-    argv += ["--create"] * create + ["--video", f"instance{instance}.mp4"]
+    if create:
+        argv.append("--create")
+    argv += ["--video", f"instance{instance}.mp4"]
     return f"to watch instance {instance} again: {shlex.join(argv)}"
 
 
