@@ -2,7 +2,7 @@
 
 import pytest
 
-import toolwise.agent.trials as trials
+import toolwise.agent.using as using
 from toolwise.agent.trials import Setting, Trials
 from toolwise.core.errors import SimulationError, SpecError
 from toolwise.manipulation.attempt import AttemptResult
@@ -28,7 +28,7 @@ def problem_trials(monkeypatch, results, problem, instance, tool, seed):
             raise result
         return result
 
-    monkeypatch.setattr(trials, "attempt_with", fake)
+    monkeypatch.setattr(using, "attempt_with", fake)
     scene = make_scene(problem, instance)
     roles = {tool: scene.object(tool).kind.value, "tube1": "tube", "reward": "box"}
     setting = Setting(problem, scene, roles, tool, "reward", ())

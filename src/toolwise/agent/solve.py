@@ -9,7 +9,7 @@ checks), with the reason each that fails does. Among tools that all qualify,
 the one with the widest margin (the least relative slack of any comparison)
 breaks the tie: the task executed leaves the others of its type out. The
 Executor runs the plan with monitoring and repair; a learned action is
-carried out by :func:`toolwise.agent.trials.use_tool`, in the way the
+carried out by :func:`toolwise.agent.using.use_tool`, in the way the
 demonstration used the tool. If it fails, the robot puts that tool down,
 and the planner chooses again without it, among the tools judged again as
 the scene is then (what failed may have moved what it works on), until two
@@ -33,7 +33,7 @@ import numpy as np
 
 from toolwise.agent.create import Made, design_tool
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
-from toolwise.agent.trials import use_tool
+from toolwise.agent.using import use_tool
 from toolwise.core.errors import (
     KnowledgeError,
     PlanningFailure,

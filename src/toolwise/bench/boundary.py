@@ -4,7 +4,7 @@ The graded truth of a problem is not an idealised concept but what the
 simulated robot can do. This benchmark measures it. It watches the rival
 once, explains the demonstration and takes the novel behaviour as the
 learner would. Then it tries the behaviour, with the robot's own skills
-(:func:`toolwise.agent.trials.use_tool`, through the same trials the
+(:func:`toolwise.agent.using.use_tool`, through the same trials the
 experiments run), on objects swept across each of the problem's axes: for
 the stick and tube, the stick's length less the tube's, and the tube's width
 less the stick's. Each point runs ``runs`` times, each on an object the

@@ -8,7 +8,7 @@ where the effects hold, and runs it closed loop.
 
 How the tool is used follows from what the rival did with the demonstrated
 one, as the explanation says (never from the object's kind), through the
-agent's one dispatch (:func:`toolwise.agent.trials.use_tool`): a held tool
+agent's one dispatch (:func:`toolwise.agent.using.use_tool`): a held tool
 pushes the object; a tool that was itself moved (a ramp) is pushed with the
 fingers; a tool driven over is crossed. A tool that carries what the
 effects are about (a tray) is attempted with the loads already on it, as
@@ -51,7 +51,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from toolwise.agent.knowledge import check_file
-    from toolwise.agent.trials import use_tool, worked_on
+    from toolwise.agent.trials import worked_on
+    from toolwise.agent.using import use_tool
     from toolwise.core.errors import InputError
     from toolwise.core.files import check_output
     from toolwise.core.usage import ToolUse
