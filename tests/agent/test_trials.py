@@ -2,6 +2,7 @@
 
 import pytest
 
+import toolwise.agent.trials as trials
 import toolwise.agent.using as using
 from toolwise.agent.trials import Setting, Trials
 from toolwise.core.errors import SimulationError, SpecError
@@ -153,3 +154,25 @@ def test_a_hooks_tip_is_weighed_against_widths_as_its_width_is(monkeypatch):
     assert hook_trials(monkeypatch, []).setting.comparable() == {"tip": frozenset({"width"})}
     stick, _, _ = trials_with(monkeypatch, [])
     assert stick.setting.comparable() == {}
+
+
+def test_a_made_trial_is_set_up_with_the_pose_it_asks_for(monkeypatch):
+    run = hook_trials(monkeypatch, [AttemptResult(True, "hook3", used_tool=True)] * 40)
+    scene = run.setting.scene
+    chosen = {
+        "hook3": scene.object("hook3").with_attributes("made1"),
+        "tube1": scene.object("tube1"),
+    }
+    shown = trials.seen_in(scene, chosen, "demo", run.setting.roles)
+    assert shown == (("toward", ("demo_hook3", "demo_tube1")),)  # as the rival held it
+    drawn = {}
+    for k, keep in enumerate([True] * 5 + [False] * 3):
+        made = run.add(f"m{k}", chosen, made="hook3", pose=keep)
+        outcome = run(made)
+        assert bool(outcome.seen) is keep, (k, outcome.seen)
+        drawn[k] = outcome.details["seed"]
+    # Not every instance was the first drawn: the seed alone would not have kept the pose.
+    assert any(seed != 7 + k for k, seed in drawn.items())
+    # A candidate that asks for nothing takes the instance its seed draws.
+    plain = run.candidates()[0]
+    assert run(plain).details["seed"] == 7 + run.ran - 1

@@ -46,6 +46,8 @@ from toolwise.world.objects import ACROSS, ATTRIBUTE_UNITS, FACING, ObjectSpec
 from toolwise.world.scene import SceneSpec
 from toolwise.world.sim import SimConfig, Simulator
 
+POSE_DRAWS = 12  # instances drawn at most for a trial that asks for a pose
+POSE_STRIDE = 7_919  # between the seeds of those draws: apart from the next trials' seeds
 # Role -> the objects on offer for it: single objects, or groups for a group role.
 Pool = Mapping[str, Sequence[ObjectSpec] | Sequence[tuple[ObjectSpec, ...]]]
 
@@ -293,6 +295,9 @@ class Trials:
     frames: Path | None = None
     ran: int = field(default=0, init=False)
     by_id: dict[str, dict[str, ObjectSpec]] = field(default_factory=dict, init=False)
+    # Candidate id -> whether its instance keeps the demonstration's pose relations
+    # (True) or has none of them hold (False); by default, as the seed draws it.
+    poses: dict[str, bool] = field(default_factory=dict, init=False)
 
     def __post_init__(self) -> None:
         self.by_id = dict(combinations(self.setting, self.pool))
@@ -310,12 +315,22 @@ class Trials:
             return ()
         return seen_in(scene, chosen, candidate.id, self.setting.roles, self.setting.groups)
 
-    def add(self, ident: str, chosen: Mapping[str, ObjectSpec], made: str) -> Candidate:
+    def add(
+        self,
+        ident: str,
+        chosen: Mapping[str, ObjectSpec],
+        made: str,
+        pose: bool | None = None,
+    ) -> Candidate:
         """A candidate with an object not in the pool: the one named ``made`` (its
-        name in the demonstration), which the robot made for it."""
+        name in the demonstration), which the robot made for it. With ``pose``,
+        its instance is drawn where the demonstration's pose relations hold as
+        they did (True) or where none of them does (False): see :meth:`instance`."""
         if ident in self.by_id:
             raise ValueError(f"candidate {ident} exists already")
         self.by_id[ident] = dict(chosen)
+        if pose is not None:
+            self.poses[ident] = pose
         found = candidate(self.setting, ident, chosen, varied_attributes(self.pool))
         found.about[self.setting.roles[made]]["made"] = True
         return found
@@ -342,6 +357,35 @@ class Trials:
             chosen
         )
 
+    def instance(
+        self, chosen: Mapping[str, ObjectSpec], ident: str, seed: int
+    ) -> tuple[SceneSpec, int]:
+        """The instance of trial ``ident`` from ``seed`` on, and the seed it took.
+
+        Where the candidate asks for a pose (:meth:`add`), instances are drawn
+        (``seed``, then every :data:`POSE_STRIDE` on, :data:`POSE_DRAWS` at
+        most) until one has the pose relations the demonstration had among
+        these objects, or none of them: the robot sets the trial up as it
+        means to, as it would turn the tool over in its hand. Failing that, the
+        first is taken, and the example says how it lay.
+        """
+        first = self.make_scene(chosen, seed)
+        keep = self.poses.get(ident)
+        if keep is None:
+            return first, seed
+        demonstrated = {n: self.setting.scene.object(n) for n in chosen}
+        shown = _pose_of(self.setting.scene, demonstrated, self.setting)
+        for k in range(POSE_DRAWS):
+            drawn_seed = seed + POSE_STRIDE * k
+            try:
+                drawn = first if k == 0 else self.make_scene(chosen, drawn_seed)
+            except SpecError:
+                continue
+            seen = _pose_of(drawn, chosen, self.setting)
+            if (seen == shown) if keep else not seen & shown:
+                return drawn, drawn_seed
+        return first, seed
+
     def _trial(self, candidate: Candidate) -> Outcome:
         return self.attempt_objects(self.by_id[candidate.id], candidate.id)
 
@@ -351,7 +395,7 @@ class Trials:
         seed = self.seed + self.ran
         self.ran += 1
         try:
-            scene = self.make_scene(chosen, seed)
+            scene, seed = self.instance(chosen, ident, seed)
         except SpecError as exc:  # a made ramp longer than the floor has room for
             return Outcome(None, f"inconclusive: the instance could not be set up: {exc}")
         setting = self.setting.without(self._absent(chosen))
@@ -386,6 +430,10 @@ class Trials:
             behaviour = len(self.setting.prior) + 1
             details["frame"] = _picture(sim, self.frames / f"b{behaviour}_{ident}.png")
         return Outcome(label, reason or ("it worked" if label else ""), details, seen)
+
+
+def _pose_of(scene: SceneSpec, objects: Mapping[str, object], setting: Setting) -> frozenset[Fact]:
+    return frozenset(seen_in(scene, objects, "pose", setting.roles, setting.groups))
 
 
 def prior_examples(trials: Trials, records: Sequence[Record], k: int) -> list[Example]:
