@@ -216,7 +216,8 @@ def test_an_end_of_what_can_be_made_that_told_nothing_is_not_made_again():
     assert first["tube1"].width - first["stick1"].width == pytest.approx(0.0)
     d.tell(ident, 1)
     ident, widest = d.next()
-    assert widest["stick1"].width - widest["tube1"].width == pytest.approx(0.16 - 0.096)
+    # The widest that can be made, in the narrowest tube at hand: the farthest it goes.
+    assert widest["stick1"].width - widest["tube1"].width == pytest.approx(0.16 - 0.075)
     d.tell(ident, None)
     _, then = d.next()
     assert then["tube1"].width - then["stick1"].width == pytest.approx(-0.01)  # a gallop instead
@@ -289,8 +290,8 @@ def test_a_clause_that_drew_the_line_with_another_attribute_is_checked():
     assert again.check(lambda objects: works(objects["tray1"])) is None
 
 
-def test_a_clause_is_checked_only_where_it_tests_what_was_not_made():
-    from toolwise.agent.agent import _tests_unmade
+def test_a_clause_is_checked_only_where_it_tests_what_was_not_made_or_leaves_out_what_failed():
+    from toolwise.agent.clauses import leaves_out, tests_unmade
     from toolwise.core.syntax import parse_clause
     from toolwise.generaliser.ilp import LearnedClause, Theory
 
@@ -300,11 +301,17 @@ def test_a_clause_is_checked_only_where_it_tests_what_was_not_made():
     made = {"length", "width", "rim"}
     by_area = "useful(E) :- tray(E,T), box(E,B), area(T,At), area(B,Ab), At > Ab + 0.12"
     by_length = "useful(E) :- tray(E,T), length(T,Lt), Lt > 0.44, rim(T,Rt), Rt > 0.004"
-    assert _tests_unmade(theory(by_area), "tray", made)
-    assert not _tests_unmade(theory(by_length), "tray", made)
+    assert tests_unmade(theory(by_area), "tray", made)
+    assert not tests_unmade(theory(by_length), "tray", made)
     # The loads' own area is theirs, not the tool's.
     loads = "useful(E) :- tray(E,T), box(E,B), area(B,Ab), Ab < 0.02"
-    assert not _tests_unmade(theory(loads), "tray", made)
+    assert not tests_unmade(theory(loads), "tray", made)
+    # A bisection saw a short handle fail; a clause that bounds only the tip left it out.
+    tip = "useful(E) :- hook(E,H), tube(E,T), toward(H,T), tip(H,Th), width(T,Wt), Th < Wt - 0.1"
+    both = tip + ", length(H,Lh), length(T,Lt), Lh > Lt"
+    assert leaves_out(theory(tip), "hook", ["length", "tip"])
+    assert not leaves_out(theory(both), "hook", ["length", "tip"])
+    assert not leaves_out(theory(tip), "hook", ["tip"])
 
 
 def test_alone_an_end_near_the_demonstration_is_tried_before_it_is_taken_to_fail():
@@ -389,3 +396,68 @@ def test_a_tool_larger_than_its_group_is_bracketed_against_the_largest_group_mad
     # A clause that weighs the length against the loads agrees: nothing more to check.
     by_margin = lambda objects: objects["tray1"].length > largest(objects) + cut - 0.07  # noqa: E731
     assert d.check(by_margin) is None
+
+
+HOOK_ROLES = {"hook1": "hook", "tube1": "tube", "reward": "box"}
+HOOK_MAKEABLE = {"hook": {"length": (0.35, 1.0, 0.04), "tip": (0.015, 0.17, 0.015)}}
+
+
+def hook_designer(posed=False, width=0.25, at_hand=(0.22, 0.28)):
+    hook = ObjectSpec("hook1", Kind.HOOK, 0.5, 1.0, 0.8, 0.03, 0.03, tip=-0.07)
+    demonstrated = {"hook1": hook, "tube1": tube("tube1", 0.4, width)}
+    at_hand = [tube(f"tube_{chr(97 + k)}", 0.4, w) for k, w in enumerate(at_hand)]
+    return Designer(
+        "hook1",
+        demonstrated,
+        HOOK_ROLES,
+        HOOK_MAKEABLE,
+        {"tube": at_hand},
+        comparable={"tip": frozenset({"width"})},
+        posed=posed,
+    )
+
+
+def test_a_measure_with_no_namesake_is_bracketed_against_one_it_is_comparable_with():
+    d = hook_designer()
+    length, tip = d.quantities
+    assert (length.other, length.against) == ("tube1", "length")
+    # The tip against the tube's width: the demonstration's fitted with 0.18 to spare.
+    assert (tip.other, tip.against) == ("tube1", "width")
+    assert tip.good == pytest.approx(0.07 - 0.25) and tip.down is False
+
+    def works(h, t):  # passes where the tube is 0.13 wider than the tip
+        return h.length - t.length >= 0.05 and t.width - abs(h.tip) >= 0.13
+
+    trials = []
+    while (made := d.next()) is not None and len(trials) < 30:
+        trials.append(made[1])
+        d.tell(made[0], int(works(made[1]["hook1"], made[1]["tube1"])))
+    assert tip.good <= -0.13 < tip.bad and tip.bad - tip.good <= 0.015 + 1e-9
+    # Made tips keep the demonstration's side, and tubes of both widths were tried.
+    assert all(t["hook1"].tip < 0 for t in trials)
+    assert len({t["tube1"].width for t in trials}) >= 2
+
+
+def test_a_bracket_reaches_as_far_as_a_tool_can_be_made_against_any_object_at_hand():
+    # In the demonstration's wide tube the longest tip that can be made fits; in the
+    # narrow one at hand it does not.
+    d = hook_designer(width=0.3, at_hand=(0.2, 0.3))
+    d.quantities[0].settled = lambda offset: True  # the handle is known: look at the tip
+    tip = d.quantities[1]
+    while (made := d.next()) is not None and len(tip.tried) < 20:
+        ident, chosen = made
+        d.tell(ident, int(chosen["tube1"].width - abs(chosen["hook1"].tip) >= 0.1))
+    assert tip.bad is not None and tip.good <= -0.1 < tip.bad
+    assert tip.bad - tip.good <= 0.015 + 1e-9
+
+
+def test_where_a_pose_held_the_first_trial_asks_whether_it_matters():
+    d = hook_designer(posed=True)
+    ident, first = d.next()
+    assert d.turned == {ident}
+    assert first["hook1"].attributes() == hook_designer().demonstrated["hook1"].attributes()
+    second, _ = d.next()
+    assert second not in d.turned
+    unposed = hook_designer()
+    unposed.next()
+    assert not unposed.turned

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from toolwise.agent.clauses import leaves_out, tests_unmade
 from toolwise.agent.design import Designer
 from toolwise.agent.knowledge import Concept, KnowledgeBase, LearnedAction
 from toolwise.agent.trials import (
@@ -33,11 +34,12 @@ from toolwise.agent.trials import (
     candidate,
     demonstrated_example,
     prior_examples,
+    seen_in,
     varied_attributes,
     worked_on,
 )
 from toolwise.core.errors import InputError
-from toolwise.core.logic import Const, Literal
+from toolwise.core.logic import Const
 from toolwise.core.usage import ToolUse
 from toolwise.generaliser.examples import Example, ExampleSet
 from toolwise.generaliser.experiments import (
@@ -63,7 +65,7 @@ from toolwise.problems import (
     makeable,
     makeable_symbols,
 )
-from toolwise.world.objects import ATTRIBUTE_UNITS, ObjectSpec
+from toolwise.world.objects import ObjectSpec
 from toolwise.world.scene import SceneSpec
 
 Watch = Callable[[], tuple[dict[str, Any], SceneSpec]]
@@ -327,7 +329,11 @@ class Agent:
                 if (
                     made is None
                     and theory
-                    and (designer.weighs_groups or _tests_unmade(theory, role, made_attributes))
+                    and (
+                        designer.weighs_groups
+                        or tests_unmade(theory, role, made_attributes)
+                        or leaves_out(theory, role, designer.bracketed)
+                    )
                 ):
                     # Settled, but the clause drew a line with an attribute the robot did not
                     # make (a tray's area), or may bound alone what was bracketed against a
@@ -337,7 +343,11 @@ class Agent:
                             candidate(setting, "probe", objects, varied).example(1)
                         )
                     )
-                return None if made is None else trials.add(*made, made=setting.tool)
+                if made is None:
+                    return None
+                # Set up as the demonstration was (the tip toward the reward), but the
+                # trial that asks whether that matters.
+                return trials.add(*made, made=setting.tool, pose=made[0] not in designer.turned)
 
             run = _told(trials, designer)
         else:
@@ -443,20 +453,8 @@ def designer_for(setting: Setting, trials: Trials) -> Designer:
         makeable_symbols(setting.problem),
         setting.groups,
         setting.comparable(),
+        posed=bool(seen_in(setting.scene, varied, "demo", setting.roles, setting.groups)),
     )
-
-
-def _tests_unmade(theory: Theory, role: str, made: set[str]) -> bool:
-    """Whether a clause of ``theory`` tests a number of the ``role`` object (the tool)
-    that is none of the ``made`` attributes: ``area(T,At)`` beside a tray's length."""
-    for learned in theory.clauses:
-        body = [c for c in learned.clause.body if isinstance(c, Literal)]
-        tools = {c.atom.args[1] for c in body if c.atom.predicate == role and len(c.atom.args) == 2}
-        for c in body:
-            name, args = c.atom.predicate, c.atom.args
-            if len(args) == 2 and args[0] in tools and name in ATTRIBUTE_UNITS and name not in made:
-                return True
-    return False
 
 
 def _told(trials: Trials, designer: Designer) -> Callable[[Candidate], Outcome]:

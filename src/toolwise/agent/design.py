@@ -8,7 +8,9 @@ at a time, by bisection:
 
 * a **quantity** is one made attribute of the tool, taken against the
   attribute of the same name of another object the experiments vary (the
-  stick's length less the tube's), or on its own where there is none;
+  stick's length less the tube's), else against one it is comparable with
+  (a hook's tip, against the tube's width), or on its own where there is
+  none;
 * its **bracket** runs from the value nearest the boundary that worked (at
   first, the demonstration's) to the value nearest it that failed (at
   first, the far end of what can be made). The failing side is the one the
@@ -35,6 +37,10 @@ at a time, by bisection:
   be luck);
 * a **symbolic attribute** the problem can make (a tray's orientation) is
   tried once at each of its other values, first;
+* a **pose**: where a pose relation held among the demonstration's objects
+  (a hook's tip toward the reward), the first trial has them where none
+  holds, and every other where they hold as demonstrated (the instance is
+  drawn so: :meth:`~toolwise.agent.trials.Trials.instance`);
 * a **check** (:meth:`Designer.check`) is a trial where the clause learned
   so far and a settled bisection disagree: the learner asks for one when
   its clause tests an attribute that was not made (a tray's area moves with
@@ -91,8 +97,12 @@ class Designer:
             made from the demonstration's (:func:`made_groups`): a quantity
             weighed against the group is bracketed with the largest, any
             other with the demonstration's, and the checks take the rest.
-        comparable: the group facts each made attribute may be taken against
+        comparable: the facts each made attribute may be taken against where no
+            object has one of its name: another's attribute (a hook's tip, against
+            a tube's width) or a group's
             (:func:`toolwise.core.aggregates.comparable`).
+        posed: whether a pose relation held among the demonstration's objects: then
+            the first trial has them where none holds (:attr:`turned`).
     """
 
     def __init__(
@@ -106,6 +116,7 @@ class Designer:
         symbols: MakeableSymbols | None = None,
         groups: Collection[str] = (),
         comparable: Mapping[str, Collection[str]] | None = None,
+        posed: bool = False,
     ) -> None:
         role = roles[tool]
         if role not in makeable:
@@ -115,6 +126,7 @@ class Designer:
         self.roles = dict(roles)
         self.others = [n for n in demonstrated if n != tool]
         self.at_hand = {roles[n]: list(at_hand.get(roles[n], ())) for n in self.others}
+        self.group_roles = frozenset(groups)
         self.groups: dict[str, list[dict[str, ObjectSpec]]] = {}
         for group in sorted(set(groups) & set(makeable)):
             members = {n: demonstrated[n] for n in self.others if roles[n] == group}
@@ -128,6 +140,8 @@ class Designer:
         self.checked: list[tuple[str, bool, int | None, str]] = []
         self.check_tools: list[dict[str, float]] = []  # the made attributes of each check
         self.cornered = False  # whether the trial with every quantity near its boundary was made
+        self.pose_trial = posed
+        self.turned: set[str] = set()  # the trials set up with the pose relations not holding
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
             (attribute, value)
@@ -149,6 +163,8 @@ class Designer:
             )
             against = attribute
             if other is None:
+                other, against = self._across(attribute, comparable or {}, varied)
+            if other is None:
                 other, against = self._group_against(attribute, comparable or {})
             offset = self._value_of(other, against, demonstrated)
             good = made[attribute] - offset
@@ -162,6 +178,24 @@ class Designer:
                 )
             )
 
+    def _across(
+        self,
+        attribute: str,
+        comparable: Mapping[str, Collection[str]],
+        varied: Mapping[str, frozenset[str]] | None,
+    ) -> tuple[str | None, str]:
+        """The other object and its attribute that a made ``attribute`` with no namesake
+        is comparable with (a hook's tip, with the tube's width), if any."""
+        for name in self.others:
+            role = self.roles[name]
+            if role in self.group_roles:
+                continue
+            for against in sorted(comparable.get(attribute, ())):
+                shown = against in _values(self.demonstrated[name])
+                if shown and (varied is None or against in varied.get(role, frozenset())):
+                    return name, against
+        return None, attribute
+
     def _group_against(
         self, attribute: str, comparable: Mapping[str, Collection[str]]
     ) -> tuple[str | None, str]:
@@ -174,6 +208,13 @@ class Designer:
 
     def next(self) -> tuple[str, dict[str, ObjectSpec]] | None:
         """The next trial's objects (demonstration name -> object), or None when settled."""
+        if self.pose_trial:
+            self.pose_trial = False
+            self.made += 1
+            self.turned.add(f"m{self.made}")
+            # The demonstration's objects as they were: only how they lie differs.
+            made = self.demonstrated[self.tool].with_attributes(f"made{self.made}")
+            return f"m{self.made}", {self.tool: made, **self._shown()}
         if self.symbol_trials:
             attribute, symbol = self.symbol_trials.pop(0)
             self.made += 1
@@ -181,7 +222,7 @@ class Designer:
             made = base.with_symbols(**{attribute: symbol})
             return f"m{self.made}", {self.tool: made, **self._others(0)}
         for quantity in self.quantities:
-            offset = self._offset(quantity, self.demonstrated)
+            offset = self._reach(quantity)
             if quantity.settled(offset):
                 continue
             value = quantity.next_value(offset)
@@ -218,7 +259,7 @@ class Designer:
         groups, and the trial that tells a margin from a bound on the tool
         alone is made whatever the clause says (:meth:`_tells_margin`).
         """
-        settled = [q for q in self.quantities if q.settled(self._offset(q, self.demonstrated))]
+        settled = [q for q in self.quantities if q.settled(self._reach(q))]
         corner = self._corner(settled)
         if corner is not None:
             return corner
@@ -299,6 +340,11 @@ class Designer:
         return [(t, self._others(self.made + 1, t)) for t in turns]
 
     @property
+    def bracketed(self) -> list[str]:
+        """The made attributes whose bisection has seen a failure: they matter."""
+        return [q.attribute for q in self.quantities if q.bad is not None]
+
+    @property
     def weighs_groups(self) -> bool:
         """Whether some quantity is bracketed against a group (its checks are worth asking)."""
         return any(q.other in self.groups for q in self.quantities)
@@ -319,6 +365,11 @@ class Designer:
                 out[q.attribute] = self._within(q, q.start, others)
             elif near:
                 out[q.attribute] = self._within(q, q.good, others)
+            elif q.other is not None and q.other not in self.groups:
+                # Against another object, nothing was tried past the demonstration's
+                # value on the working side, and there the tool may fail for another
+                # reason (a tip too short to catch): its value, not the end.
+                out[q.attribute] = self._within(q, q.start, others)
             else:
                 out[q.attribute] = q.least if q.down is False else q.greatest
         return out
@@ -351,11 +402,15 @@ class Designer:
         group = -1 if varied.other in self.groups else 0
         turns = range(self.made, self.made + self._turns())
         choices = [self._others(k, group) for k in turns]
-        for others in [*choices, dict((n, self.demonstrated[n]) for n in self.others)]:
+        for others in [*choices, self._shown()]:
             tool, clamped = self._made(varied, value, others)
             if not clamped:
                 return tool, others
         return tool, others
+
+    def _shown(self) -> dict[str, ObjectSpec]:
+        """The demonstration's own other objects."""
+        return {n: self.demonstrated[n] for n in self.others}
 
     def _turns(self) -> int:
         return max((len(v) for v in self.at_hand.values()), default=0) or 1
@@ -374,6 +429,17 @@ class Designer:
             offered = self.at_hand.get(self.roles[name]) or [self.demonstrated[name]]
             out[name] = offered[turn % len(offered)]
         return out
+
+    def _reach(self, quantity: Quantity) -> float:
+        """What the quantity's bracket is against: the demonstration's object, or one at
+        hand that lets the tool go farther where the failures lie (the longest tip
+        that can be made fits any wide tube; in the narrowest it may not)."""
+        shown = self._offset(quantity, self.demonstrated)
+        if quantity.other is None or quantity.other in self.groups:
+            return shown
+        offered = self.at_hand.get(self.roles[quantity.other]) or []
+        offsets = [shown, *(_values(o).get(quantity.against, shown) for o in offered)]
+        return max(offsets) if quantity.down else min(offsets)
 
     def _offset(self, quantity: Quantity, objects: Mapping[str, ObjectSpec]) -> float:
         return self._value_of(quantity.other, quantity.against, objects)

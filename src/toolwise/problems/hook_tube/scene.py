@@ -36,6 +36,10 @@ HANDLE_WIDTH = (0.025, 0.04)  # m
 TIPS = (0.015, 0.17)  # m: how far a tip reaches out from its handle
 TOOL_HEIGHT = 0.03  # m
 TOOL_REGION = (-0.8, 0.7, -1.8, 1.8)  # m: x_min, x_max, y_min, y_max where tools lie
+# What the robot can make for its designed experiments: a hook's handle length and
+# tip, (least, greatest, tolerance) in metres. The tip keeps the side of the hook it
+# was made from.
+MAKEABLE = {"hook": {"length": (0.35, 1.0, 0.04), "tip": (0.015, 0.17, 0.015)}}
 
 
 def make_scene(seed: int = 0, n_hooks: int = 4) -> SceneSpec:
@@ -89,6 +93,16 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
         raise InputError("a hook-tube experiment needs one tube and at least one tool")
     tube = replace(tubes[0], x=TUBE_X, y=0.0, yaw=0.0, closed=True)
     return _placed(rng, tube, _reward(rng, tube), tools)
+
+
+def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
+    """``scene`` with ``made`` (a hook the robot made) placed where the tools lie."""
+    rng = np.random.default_rng(seed)
+
+    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
+        return replace(scene, objects=objects)
+
+    return place_all(rng, make, scene.objects, [made], TOOL_REGION)
 
 
 def _tube(rng: np.random.Generator, name: str) -> ObjectSpec:
