@@ -337,10 +337,13 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     (action,) = summary["novel_actions"]
     assert action["effects"] == ["not in(Box,Tube)"]
     # How the hook is held is part of what was learned: its tip toward the reward's
-    # side of the tube, as perceived; and something of the hook's size against the tube.
+    # side of the tube, as perceived; and, from hooks made to the robot's design, its
+    # tip against the tube's width and its handle's length.
     assert "toward(Hook,Tube)" in action["precondition"]
-    assert any("Hook)" in c and "Tube)" in c for c in action["precondition"][3:])
-    assert summary["n_experiments"] <= 12
+    tests = action["precondition"][3:]
+    assert any(c.startswith("tip(Hook) < ") and "width(Tube)" in c for c in tests), tests
+    assert any(c.startswith("length(Hook) > ") for c in tests), tests
+    assert summary["strategy"] == "designed" and summary["n_experiments"] <= 12
     pulls = [p for p in summary["primitives"] if p["contact"]["point"] == 1]
     assert pulls and pulls[0]["primitive"] == "reverse"
     # One knowledge file holds every problem learned so far.
