@@ -46,3 +46,15 @@ def test_bounds_of_a_precondition_that_scales_the_other_side_either_way_round():
     test = parse_condition("length(Box) < 0.5 * length(Tray) - 0.1")
     bounds, _, _ = _bounds([test], Var("Tray"), theta, state, trays, {})
     assert bounds["length"][0] == pytest.approx(0.34 + 0.02)
+
+
+def test_a_hook_is_not_made_where_the_precondition_asks_how_it_lies():
+    from toolwise.agent.create import _bounds
+    from toolwise.core.logic import Var
+    from toolwise.core.state import AbstractState
+    from toolwise.core.syntax import parse_condition
+
+    hooks = {"length": (0.35, 1.0, 0.04), "tip": (0.015, 0.17, 0.015)}
+    toward = parse_condition("toward(Hook,Tube)")
+    bounds, _, why = _bounds([toward], Var("Hook"), {}, AbstractState(()), hooks, {})
+    assert bounds is None and why == "toward(Hook,Tube) is about the tool, and cannot be made"

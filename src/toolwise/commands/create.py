@@ -22,7 +22,7 @@ SHAPE_FIELDS = ("rim", "upside_down", "tip", "closed")  # written when set
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "problem", help="a built-in problem that can make tools (stick-tube, ramp, tray)"
+        "problem", help="a built-in problem that can make tools (stick-tube, ramp, tray, hook-tube)"
     )
     parser.add_argument(
         "--knowledge", required=True, metavar="FILE.json", help="what `toolwise learn` wrote"
