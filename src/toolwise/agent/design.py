@@ -44,7 +44,8 @@ at a time, by bisection:
 * a **check** (:meth:`Designer.check`) is a trial where the clause learned
   so far and a settled bisection disagree: the learner asks for one when
   its clause tests an attribute that was not made (a tray's area moves with
-  its length, and can draw the same line on these trials).
+  its length, and can draw the same line on these trials), or leaves out
+  one whose bisection saw a failure.
 
 Where the problem can make the members of a group (a tray's loads), two
 groups are made from the demonstration's, every member at the least and at
@@ -248,7 +249,8 @@ class Designer:
         for each settled quantity three tools are considered (the unsettled
         quantities as demonstrated). One has the quantity at its failing value
         and every other settled quantity at the end of what can be made on
-        its working side: the bisections say it fails. Another has every
+        its working side (against an object, the demonstration's value: past
+        it nothing was tried): the bisections say it fails. Another has every
         settled quantity at the value nearest its boundary that worked, and
         the last the quantity there with the others at those far ends: the
         bisections say both work (the last refutes a clause that bounds an
@@ -366,9 +368,8 @@ class Designer:
             elif near:
                 out[q.attribute] = self._within(q, q.good, others)
             elif q.other is not None and q.other not in self.groups:
-                # Against another object, nothing was tried past the demonstration's
-                # value on the working side, and there the tool may fail for another
-                # reason (a tip too short to catch): its value, not the end.
+                # Past the demonstration's value nothing was tried, and the tool may
+                # fail there for another reason (a tip too short to catch).
                 out[q.attribute] = self._within(q, q.start, others)
             else:
                 out[q.attribute] = q.least if q.down is False else q.greatest
