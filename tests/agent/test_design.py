@@ -216,8 +216,7 @@ def test_an_end_of_what_can_be_made_that_told_nothing_is_not_made_again():
     assert first["tube1"].width - first["stick1"].width == pytest.approx(0.0)
     d.tell(ident, 1)
     ident, widest = d.next()
-    # The widest that can be made, in the narrowest tube at hand: the farthest it goes.
-    assert widest["stick1"].width - widest["tube1"].width == pytest.approx(0.16 - 0.075)
+    assert widest["stick1"].width - widest["tube1"].width == pytest.approx(0.16 - 0.096)
     d.tell(ident, None)
     _, then = d.next()
     assert then["tube1"].width - then["stick1"].width == pytest.approx(-0.01)  # a gallop instead
@@ -424,6 +423,9 @@ def test_a_measure_with_no_namesake_is_bracketed_against_one_it_is_comparable_wi
     # The tip against the tube's width: the demonstration's fitted with 0.18 to spare.
     assert (tip.other, tip.against) == ("tube1", "width")
     assert tip.good == pytest.approx(0.07 - 0.25) and tip.down is False
+    # Naught (a tip as long as the tube is wide) lies past what can be made: the tip's
+    # bracket reaches as far as the tubes at hand allow; the handle's gallops from naught.
+    assert d.reaching == {"tip"} and not designer().reaching
 
     def works(h, t):  # passes where the tube is 0.13 wider than the tip
         return h.length - t.length >= 0.05 and t.width - abs(h.tip) >= 0.13

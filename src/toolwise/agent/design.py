@@ -37,10 +37,9 @@ at a time, by bisection:
   be luck);
 * a **symbolic attribute** the problem can make (a tray's orientation) is
   tried once at each of its other values, first;
-* a **pose**: where a pose relation held among the demonstration's objects
-  (a hook's tip toward the reward), the first trial has them where none
-  holds, and every other where they hold as demonstrated (the instance is
-  drawn so: :meth:`~toolwise.agent.trials.Trials.instance`);
+* a **pose** relation that held in the demonstration (a hook's tip toward
+  the reward) is turned in the first trial and kept in every other
+  (:meth:`~toolwise.agent.trials.Trials.instance` draws the instance so);
 * a **check** (:meth:`Designer.check`) is a trial where the clause learned
   so far and a settled bisection disagree: the learner asks for one when
   its clause tests an attribute that was not made (a tray's area moves with
@@ -102,8 +101,7 @@ class Designer:
             object has one of its name: another's attribute (a hook's tip, against
             a tube's width) or a group's
             (:func:`toolwise.core.aggregates.comparable`).
-        posed: whether a pose relation held among the demonstration's objects: then
-            the first trial has them where none holds (:attr:`turned`).
+        posed: whether a pose relation held among the demonstration's objects.
     """
 
     def __init__(
@@ -142,7 +140,8 @@ class Designer:
         self.check_tools: list[dict[str, float]] = []  # the made attributes of each check
         self.cornered = False  # whether the trial with every quantity near its boundary was made
         self.pose_trial = posed
-        self.turned: set[str] = set()  # the trials set up with the pose relations not holding
+        self.reaching: set[str] = set()  # the quantities bracketed as far as any other allows
+        self.turned: set[str] = set()  # the trials with the demonstration's pose turned
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
             (attribute, value)
@@ -173,11 +172,13 @@ class Designer:
                 down = good > 0  # the demonstration's tool was the larger: how much less will do?
             else:
                 down = good - (least - offset) > (greatest - offset) - good  # toward the far end
-            self.quantities.append(
-                Quantity(
-                    attribute, other, least, greatest, tolerance, good, down=down, against=against
-                )
+            quantity = Quantity(
+                attribute, other, least, greatest, tolerance, good, down=down, against=against
             )
+            self.quantities.append(quantity)
+            low, high = sorted((good, quantity.far_end(offset)))
+            if other is not None and other not in self.group_roles and not low < 0 < high:
+                self.reaching.add(attribute)  # no boundary near naught to gallop from
 
     def _across(
         self,
@@ -368,8 +369,7 @@ class Designer:
             elif near:
                 out[q.attribute] = self._within(q, q.good, others)
             elif q.other is not None and q.other not in self.groups:
-                # Past the demonstration's value nothing was tried, and the tool may
-                # fail there for another reason (a tip too short to catch).
+                # Nothing was tried past it: a tip too short may fail to catch.
                 out[q.attribute] = self._within(q, q.start, others)
             else:
                 out[q.attribute] = q.least if q.down is False else q.greatest
@@ -432,11 +432,11 @@ class Designer:
         return out
 
     def _reach(self, quantity: Quantity) -> float:
-        """What the quantity's bracket is against: the demonstration's object, or one at
-        hand that lets the tool go farther where the failures lie (the longest tip
-        that can be made fits any wide tube; in the narrowest it may not)."""
+        """What the quantity's bracket is against: the demonstration's object, or where
+        naught lay outside it (:attr:`reaching`) the one at hand that lets the tool go
+        farthest (the longest tip fits any wide tube; in the narrowest it may not)."""
         shown = self._offset(quantity, self.demonstrated)
-        if quantity.other is None or quantity.other in self.groups:
+        if quantity.attribute not in self.reaching or quantity.other is None:
             return shown
         offered = self.at_hand.get(self.roles[quantity.other]) or []
         offsets = [shown, *(_values(o).get(quantity.against, shown) for o in offered)]
