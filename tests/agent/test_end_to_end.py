@@ -344,6 +344,11 @@ def test_learn_hook_tube_learns_which_way_to_hold_the_hook_into_the_same_knowled
     assert any(c.startswith("tip(Hook) < ") and "width(Tube)" in c for c in tests), tests
     assert any(c.startswith("length(Hook) > ") for c in tests), tests
     assert summary["strategy"] == "designed" and summary["n_experiments"] <= 12
+    # The first trial turned the tip away, and failed; every other was set up as the
+    # rival's was.
+    poses = [e["pose"] for e in summary["experiments"]]
+    assert poses[0] == [] and summary["experiments"][0]["label"] == 0
+    assert all(p == ["toward(hook,tube)"] for p in poses[1:])
     pulls = [p for p in summary["primitives"] if p["contact"]["point"] == 1]
     assert pulls and pulls[0]["primitive"] == "reverse"
     # One knowledge file holds every problem learned so far.

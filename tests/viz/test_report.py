@@ -101,6 +101,15 @@ def test_report_has_every_section(tmp_path):
     assert "Ls > Lt." in text and "novel_1(stick1,reward,tube1)" in text
 
 
+def test_where_the_trials_saw_how_the_objects_lay_each_row_says_so(tmp_path):
+    s = summary()
+    s["experiments"][0]["pose"] = ["toward(hook,tube)"]
+    s["experiments"][1]["pose"] = []
+    text = write_report(tmp_path, s, {}).read_text()
+    assert "tube tube_a: length 0.500, width 0.100; as set up, toward(hook,tube) | worked |" in text
+    assert "length 0.300, width 0.030; as set up, no pose relation | failed |" in text
+
+
 def test_nothing_learned_says_so(tmp_path):
     s = summary()
     s["novel_actions"] = []

@@ -245,6 +245,8 @@ def _experiments(part: Any) -> list[dict[str, Any]]:
     if part.campaign is None:
         return []
     setting = part.setting
+    records = part.campaign.records
+    posed = any(r.outcome.seen for r in records)  # where how the objects lay was seen
     return [
         {
             "behaviour": part.step.name,
@@ -253,14 +255,26 @@ def _experiments(part: Any) -> list[dict[str, Any]]:
             "label": r.outcome.label,
             "reason": r.outcome.reason,
             "disagreement": r.disagreement,
+            **({"pose": _pose(r, setting.roles)} if posed else {}),
             **{
                 k: v
                 for k, v in r.outcome.details.items()
                 if k in ("frame", "seed", "wall_time_s", "refused")
             },
         }
-        for r in part.campaign.records
+        for r in records
     ]
+
+
+def _pose(record: Any, roles: Any) -> list[str]:
+    """The pose relations that held in a trial as it was set up, over the roles:
+    ``toward(hook,tube)``; none where the trial turned them."""
+    prefix = f"{record.candidate.id}_"
+    out = []
+    for name, args in record.outcome.seen:
+        named = [roles.get(str(a).removeprefix(prefix), str(a)) for a in args]
+        out.append(f"{name}({','.join(named)})")
+    return out
 
 
 def rendering_available() -> bool:

@@ -141,7 +141,8 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
         "*Split* is how evenly the hypotheses disagreed on it when it was chosen (a designed "
         "trial halves what is uncertain: 0.50). A tool marked *made* was made for the "
         "trial; a trial marked *refused* ended when the motion planner found no way to use "
-        "the tool, before it moved.",
+        "the tool, before it moved. Where the robot saw how the objects lay (a hook's tip "
+        "toward the reward), each row says which pose relations held as the trial was set up.",
         "",
         "| # | behaviour | objects tried (sizes in m, angles in rad) | outcome | reason "
         "| split | picture |",
@@ -149,8 +150,11 @@ def _experiments(summary: Mapping[str, Any], pictures: Mapping[str, Sequence[str
     ]
     for k, e in enumerate(summary["experiments"], 1):
         picture = f"![]({e['frame']})" if e.get("frame") else ""
+        lay = (
+            "" if "pose" not in e else f"; as set up, {', '.join(e['pose']) or 'no pose relation'}"
+        )
         lines.append(
-            f"| {k} | {e.get('behaviour', '')} | {_described(e['attributes'])} | "
+            f"| {k} | {e.get('behaviour', '')} | {_described(e['attributes'])}{lay} | "
             f"{_VERDICTS.get(e['label'], 'inconclusive')}{' (refused)' if e.get('refused') else ''}"
             f" | {e['reason']} | "
             f"{e.get('disagreement', 0):.2f} | {picture} |"
