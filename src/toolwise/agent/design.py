@@ -151,19 +151,10 @@ class Designer:
         ]
         made = _values(demonstrated[tool])
         for attribute, (least, greatest, tolerance) in makeable[role].items():
-            other = next(
-                (
-                    n
-                    for n in self.others
-                    if roles[n] not in groups
-                    and attribute in _values(demonstrated[n])
-                    and (varied is None or attribute in varied.get(roles[n], frozenset()))
-                ),
-                None,
-            )
-            against = attribute
+            other, against = self._other_with([attribute], varied)
             if other is None:
-                other, against = self._across(attribute, comparable or {}, varied)
+                across = sorted((comparable or {}).get(attribute, ()))
+                other, against = self._other_with(across, varied)
             if other is None:
                 other, against = self._group_against(attribute, comparable or {})
             offset = self._value_of(other, against, demonstrated)
@@ -180,23 +171,21 @@ class Designer:
             if other is not None and other not in self.group_roles and not low < 0 < high:
                 self.reaching.add(attribute)  # no boundary near naught to gallop from
 
-    def _across(
-        self,
-        attribute: str,
-        comparable: Mapping[str, Collection[str]],
-        varied: Mapping[str, frozenset[str]] | None,
+    def _other_with(
+        self, attributes: Sequence[str], varied: Mapping[str, frozenset[str]] | None
     ) -> tuple[str | None, str]:
-        """The other object and its attribute that a made ``attribute`` with no namesake
-        is comparable with (a hook's tip, with the tube's width), if any."""
+        """The first other object, not of a group, with one of ``attributes`` among those
+        its role varies in, and that attribute: a made attribute's namesake, or one it
+        is comparable with (a hook's tip, with the tube's width). None if there is none."""
         for name in self.others:
             role = self.roles[name]
             if role in self.group_roles:
                 continue
-            for against in sorted(comparable.get(attribute, ())):
+            for against in attributes:
                 shown = against in _values(self.demonstrated[name])
                 if shown and (varied is None or against in varied.get(role, frozenset())):
                     return name, against
-        return None, attribute
+        return None, ""
 
     def _group_against(
         self, attribute: str, comparable: Mapping[str, Collection[str]]
