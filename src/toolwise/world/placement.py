@@ -64,6 +64,18 @@ def place_all(
     return make(tuple(placed))
 
 
+def place_in(
+    scene: SceneSpec, obj: ObjectSpec, seed: int, region: tuple[float, float, float, float]
+) -> SceneSpec:
+    """``scene`` with ``obj`` added at a free pose within ``region``, drawn from ``seed``
+    (a tool the robot made, placed where the problem's tools lie)."""
+
+    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
+        return replace(scene, objects=objects)
+
+    return place_all(np.random.default_rng(seed), make, scene.objects, [obj], region)
+
+
 def _too_close_to_start(obj: ObjectSpec, scene: SceneSpec) -> bool:
     """Keep a free circle around the robot's start, wide enough to turn in."""
     cover = obj.padded(0.0)

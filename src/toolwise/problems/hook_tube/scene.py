@@ -19,7 +19,7 @@ import numpy as np
 from toolwise.core.errors import InputError
 from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import Kind, ObjectSpec
-from toolwise.world.placement import place_all
+from toolwise.world.placement import place_all, place_in
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import SceneSpec
 
@@ -97,12 +97,7 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
 
 def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
     """``scene`` with ``made`` (a hook the robot made) placed where the tools lie."""
-    rng = np.random.default_rng(seed)
-
-    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
-        return replace(scene, objects=objects)
-
-    return place_all(rng, make, scene.objects, [made], TOOL_REGION)
+    return place_in(scene, made, seed, TOOL_REGION)
 
 
 def _tube(rng: np.random.Generator, name: str) -> ObjectSpec:

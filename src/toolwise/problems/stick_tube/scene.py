@@ -15,7 +15,7 @@ import numpy as np
 from toolwise.core.errors import InputError
 from toolwise.problems.sampling import named, spread
 from toolwise.world.objects import COLOURS, Kind, ObjectSpec
-from toolwise.world.placement import place_all
+from toolwise.world.placement import place_all, place_in
 from toolwise.world.robot import RobotSpec
 from toolwise.world.scene import SceneSpec
 
@@ -78,13 +78,7 @@ def experiment_scene(objects: Mapping[str, ObjectSpec], seed: int = 0) -> SceneS
 
 def with_made(scene: SceneSpec, made: ObjectSpec, seed: int = 0) -> SceneSpec:
     """``scene`` with ``made`` (a stick the robot made) placed where sticks lie."""
-    rng = np.random.default_rng(seed)
-    fixed = scene.objects
-
-    def make(objects: tuple[ObjectSpec, ...]) -> SceneSpec:
-        return replace(scene, objects=objects)
-
-    return place_all(rng, make, fixed, [made], STICK_REGION)
+    return place_in(scene, made, seed, STICK_REGION)
 
 
 def _tube(
