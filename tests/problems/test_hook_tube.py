@@ -4,6 +4,7 @@ import math
 
 import pytest
 
+from toolwise.manipulation.attempt import CLEAR_OF_M
 from toolwise.motion.primitives import relative
 from toolwise.perception.predicates import PREDICATES, View
 from toolwise.problems import apriori_domain, make_scene
@@ -87,9 +88,10 @@ def test_the_rival_pulls_the_reward_out_with_a_hook_and_takes_it():
     assert "in(reward,tube1)" in first and "holding(robot,reward)" in last
 
 
-def _pull_out_with(hook, seed=1):
+def _pull_out_with(hook, seed=1, after=None):
     """Attempt to take the reward out of instance ``seed``'s tube with ``hook``
-    standing in for the one of that name, its primitives learned afresh."""
+    standing in for the one of that name, its primitives learned afresh;
+    ``after`` is called with the context once the attempt is over."""
     from dataclasses import replace
 
     import numpy as np
@@ -105,7 +107,19 @@ def _pull_out_with(hook, seed=1):
     sim = Simulator(scene, SimConfig(seed=seed))
     ctx = Context(sim, scene, default_primitives(), np.random.default_rng(seed))
     effects = (parse_literal("not in(reward,tube1)"),)
-    return attempt(ctx, hook.name, "reward", effects, seed=seed)
+    done = attempt(ctx, hook.name, "reward", effects, seed=seed)
+    if after is not None:
+        after(ctx)
+    return done
+
+
+def _tip_to_reward(ctx, hook):
+    from toolwise.executor.drive import averaged, pose_of
+    from toolwise.manipulation.experiments import tool_tip
+
+    state = averaged(ctx.robot)
+    tip = tool_tip(state, pose_of(state, ctx.scene.robot.name), hook)
+    return math.dist(tip[:2], pose_of(state, "reward")[:2])
 
 
 @pytest.mark.slow
@@ -114,8 +128,12 @@ def test_a_suitable_hook_pulls_the_reward_out_held_tip_toward_it_and_not_held_th
     # its right, short enough to pass beside the reward, long enough to catch it.
     hook = make_scene("hook-tube", 1).object("hook3")
     assert hook.symbols()["tip_side"] == "right"
-    done = _pull_out_with(hook)
+    left: list[float] = []
+    done = _pull_out_with(hook, after=lambda ctx: left.append(_tip_to_reward(ctx, hook)))
     assert done.success, done.reason
+    # The robot backed away until the hook, put down where it stands, would leave
+    # it room to come in between the hook and the reward (the way back is open).
+    assert left[0] >= CLEAR_OF_M - 0.05
     pulls = [p for p in done.primitives if p.contact.point == 1]
     assert pulls and pulls[0].primitive.startswith("reverse")
     # The same hook with its tip on the other side can go in beside the reward

@@ -56,6 +56,13 @@ SETTLE_M = 0.08  # m past the edge of the goal region a plan aims for: room to g
 MAX_REPLANS = 20  # a long push drifts from its plan now and then: each drift is a replan
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
 UNMOVED_M = 0.02  # m: an object pushed less than this was never got at
+DRAW_OUT_M = 0.6  # m the robot reverses straight back after a tool motion
+# A held tool is put down where the robot then stands, in line with the object it
+# moved: its far end is left this far from the object, so that the robot, coming
+# in to take the object, has room between them (a grasp 0.21 m off the object's
+# centre, a pre-grasp pose 0.3 m back from it, the body 0.41 m behind that).
+CLEAR_OF_M = 0.95
+BACK_STEP_M = 0.05  # m between the poses checked free, backing further
 FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet
 # The open fingers as a tool: they reach FINGER_REACH ahead of the lift and
 # span the gap between them (a square of that size, for the discs that cover it).
@@ -184,7 +191,9 @@ def attempt(
     # the object is: the effects hold, even if short of the margin, or not.
     if swung:
         _turn_by(ctx, swung[-1])
-    back_up(ctx.robot, 0.6, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
+    back_up(ctx.robot, DRAW_OUT_M, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
+    if not pushing:
+        _clear_of(ctx, tool_spec, obj)
     ended = pose_of(averaged(ctx.robot), obj)
     result.success = reached(ended)
     if pushing and not result.success and math.dist(began[:2], ended[:2]) < UNMOVED_M:
@@ -359,6 +368,25 @@ def _short_of(ctx: Context, tool: ObjectSpec | None, line: Pose, end: Pose) -> f
     tip = tool_tip(state, pose_of(state, ctx.scene.robot.name), tool)
     c, s = math.cos(line[2]), math.sin(line[2])
     return max(0.0, (end[0] - tip[0]) * c + (end[1] - tip[1]) * s)
+
+
+def _clear_of(ctx: Context, tool: ObjectSpec | None, obj: str) -> None:
+    """Reverse further, while the way behind is free, until the held tool's far
+    end is ``CLEAR_OF_M`` from ``obj``: a tool dropped nearer lies where the robot
+    must stand to take the object, and gets dragged along as it comes in."""
+    state = averaged(ctx.robot)
+    robot = pose_of(state, ctx.scene.robot.name)
+    short = CLEAR_OF_M - math.dist(tool_tip(state, robot, tool)[:2], pose_of(state, obj)[:2])
+    space = workspace(ctx.scene, state)
+    back = 0.0
+    while back < short:
+        step = back + BACK_STEP_M
+        x, y, th = robot
+        if not space.clearance_ok(x - step * math.cos(th), y - step * math.sin(th), th):
+            break
+        back = step
+    if back > 0.0:
+        back_up(ctx.robot, back, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
 
 
 def _turn_by(ctx: Context, angle: float) -> None:
