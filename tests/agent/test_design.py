@@ -350,7 +350,7 @@ def grouped_designer():
 
 
 def test_made_groups_keep_the_members_and_put_each_at_an_end_of_what_can_be_made():
-    from toolwise.agent.design import made_groups
+    from toolwise.agent.making import made_groups
 
     members = {
         n: ObjectSpec(n, Kind.BOX, 0, 0, 0.05, side, 0.05)

@@ -26,8 +26,8 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from toolwise.agent.design import Makeable, MakeableSymbols
 from toolwise.agent.knowledge import KnowledgeBase, LearnedAction
+from toolwise.agent.making import Makeable, MakeableSymbols
 from toolwise.core.logic import Comparison, CompOp, Const, Func, Literal, Var, substitute
 from toolwise.core.state import AbstractState
 from toolwise.strips.domain import Domain

@@ -67,14 +67,10 @@ from __future__ import annotations
 from collections.abc import Callable, Collection, Mapping, Sequence
 
 from toolwise.agent.bisection import Quantity
+from toolwise.agent.making import Makeable, MakeableSymbols, made_groups, values_of
 from toolwise.core.aggregates import group_values
 from toolwise.core.errors import InputError
 from toolwise.world.objects import ObjectSpec
-
-# role -> attribute -> (least, greatest, tolerance), in metres
-Makeable = Mapping[str, Mapping[str, tuple[float, float, float]]]
-# role -> symbolic attribute -> the values it can be made in
-MakeableSymbols = Mapping[str, Mapping[str, tuple[str, ...]]]
 
 
 class Designer:
@@ -149,7 +145,7 @@ class Designer:
             for value in values
             if value != shown.get(attribute)
         ]
-        made = _values(demonstrated[tool])
+        made = values_of(demonstrated[tool])
         for attribute, (least, greatest, tolerance) in makeable[role].items():
             other, against = self._other_with([attribute], varied)
             if other is None:
@@ -182,7 +178,7 @@ class Designer:
             if role in self.group_roles:
                 continue
             for against in attributes:
-                shown = against in _values(self.demonstrated[name])
+                shown = against in values_of(self.demonstrated[name])
                 if shown and (varied is None or against in varied.get(role, frozenset())):
                     return name, against
         return None, ""
@@ -222,7 +218,7 @@ class Designer:
             ident = f"m{self.made}"
             tool, others = self._design(quantity, value)
             # What was made, within what can be: the value the trial really tries.
-            tried = _values(tool)[quantity.attribute] - self._offset(quantity, others)
+            tried = values_of(tool)[quantity.attribute] - self._offset(quantity, others)
             self.pending[ident] = (quantity, tried, far)
             return ident, {self.tool: tool, **others}
         return None
@@ -428,7 +424,7 @@ class Designer:
         if quantity.attribute not in self.reaching or quantity.other is None:
             return shown
         offered = self.at_hand.get(self.roles[quantity.other]) or []
-        offsets = [shown, *(_values(o).get(quantity.against, shown) for o in offered)]
+        offsets = [shown, *(values_of(o).get(quantity.against, shown) for o in offered)]
         return max(offsets) if quantity.down else min(offsets)
 
     def _offset(self, quantity: Quantity, objects: Mapping[str, ObjectSpec]) -> float:
@@ -444,7 +440,7 @@ class Designer:
         if other in self.groups:
             members = [s for n, s in objects.items() if self.roles.get(n) == other]
             return group_values([(m.length, m.width) for m in members])[attribute]
-        return _values(objects[other]).get(attribute, 0.0)
+        return values_of(objects[other]).get(attribute, 0.0)
 
     def _made(
         self, varied: Quantity, value: float, others: Mapping[str, ObjectSpec]
@@ -458,7 +454,7 @@ class Designer:
             if quantity is varied:
                 margin = value
             else:
-                margin = _values(base)[quantity.attribute] - self._offset(
+                margin = values_of(base)[quantity.attribute] - self._offset(
                     quantity, self.demonstrated
                 )
             wanted = margin + self._offset(quantity, others)
@@ -466,24 +462,3 @@ class Designer:
             clamped = clamped or abs(made - wanted) > 1e-9
             fields[quantity.attribute] = round(made, 4)
         return base.with_attributes(f"made{self.made}", **fields), clamped
-
-
-def made_groups(
-    members: Mapping[str, ObjectSpec], ranges: Mapping[str, tuple[float, float, float]]
-) -> list[dict[str, ObjectSpec]]:
-    """Two groups made from ``members``: every member with each attribute of
-    ``ranges`` at the least, and then at the greatest, of what can be made. The
-    number of members and the rest of what they are stay the demonstration's;
-    the second is the hardest group there can be."""
-    out = []
-    for k, end in enumerate((0, 1), start=1):
-        group = {}
-        for name, member in members.items():
-            made = {a: bounds[end] for a, bounds in ranges.items() if a in _values(member)}
-            group[name] = member.with_attributes(f"{member.name}_made{k}", **made)
-        out.append(group)
-    return out
-
-
-def _values(spec: ObjectSpec) -> dict[str, float]:
-    return {k: float(v) for k, v in spec.attributes().items()}
