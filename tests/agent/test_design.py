@@ -453,6 +453,36 @@ def test_a_bracket_reaches_as_far_as_a_tool_can_be_made_against_any_object_at_ha
     assert tip.bad - tip.good <= 0.015 + 1e-9
 
 
+def test_once_a_reaching_bracket_is_settled_its_other_end_is_tried_and_then_halfway():
+    # A tip too long to pass fails, and so may one too short to catch: the tip's
+    # bisection looked on the long side; the shortest tip that can be made is then
+    # tried, in the demonstration's tube, the handle as demonstrated, and where it
+    # failed, one halfway back to the demonstration's.
+    def trials_with(shortest_that_catches):
+        d = hook_designer()
+
+        def works(h, t):
+            catches = abs(h.tip) >= shortest_that_catches
+            return h.length - t.length >= 0.05 and catches and abs(h.tip) <= t.width - 0.13
+
+        trials = []
+        while (made := d.next()) is not None and len(trials) < 30:
+            trials.append(made[1])
+            d.tell(made[0], int(works(made[1]["hook1"], made[1]["tube1"])))
+        return d, trials
+
+    d, trials = trials_with(0.05)
+    last = trials[-2:]
+    assert [t["hook1"].tip for t in last] == [pytest.approx(-0.015), pytest.approx(-0.0425)]
+    assert d.ends == {"tip": [0.015, 0.0425]}
+    assert all(t["hook1"].length == d.demonstrated["hook1"].length for t in last)
+    assert all(t["tube1"] is d.demonstrated["tube1"] for t in last)
+    assert sum(abs(t["hook1"].tip) < 0.02 for t in trials) == 1
+    # Where the shortest tip catches too, it is tried once: it does not matter.
+    d, trials = trials_with(0.0)
+    assert trials[-1]["hook1"].tip == pytest.approx(-0.015) and d.ends == {"tip": [0.015]}
+
+
 def test_where_a_pose_held_the_first_trial_asks_whether_it_matters():
     d = hook_designer(posed=True)
     ident, first = d.next()

@@ -6,6 +6,19 @@ value nearest the boundary that worked to the value nearest it that failed,
 and each trial's outcome narrows it; :class:`Quantity` says which value to
 try next. The designer (:mod:`toolwise.agent.design`) keeps one per made
 attribute and makes the tool that tries it.
+
+Against another object, the first trial is at naught, where the tool equals
+the other object, when naught lies inside the bracket: boundaries of "fits
+in" and "reaches past" lie near it. From there the trials gallop away, the
+step doubling from the quantity's tolerance, until the outcome changes,
+and try the end of what can be made where the gallop would pass it; then
+they halve the bracket. Where naught worked (a ramp level with the platform
+climbs as well as the rival's, just below it), the far end is tried first:
+if it works too, the failures lie the other way, and the search turns
+round. On its own, a quantity is tried first at the end of what can be
+made on the side with more room, and when that works, at the other end;
+the bracket is halved from there. Where both ends worked, the first is
+tried once more before the quantity is taken not to matter.
 """
 
 from __future__ import annotations

@@ -16,50 +16,40 @@ at a time, by bisection:
   first, the far end of what can be made). The failing side is the one the
   demonstration was away from: the rival's stick was longer than the tube,
   so what is unknown is how much shorter it may be;
-* the **next trial** sets that quantity to naught first, where the tool
-  equals the other object (when naught lies inside the bracket). Boundaries
-  of "fits in" and "reaches past" lie near naught, so from there the trials
-  gallop away from it, the step doubling from the quantity's tolerance,
-  until the outcome changes, and try the end of what can be made where the
-  gallop would pass it; then they halve the bracket. Where naught worked
-  (the rival's ramp stood just below the platform, and one level with it
-  climbs as well), the far end is tried first: if it works too, the
-  failures lie the other way, and the search turns round. Without another
-  object to compare with, the first trial is the end of what can be made
-  on the side with more room, and when that works, the other end; the
-  bracket is halved from there. Every other quantity keeps the
-  demonstration's value, so that a failure is that quantity's. A quantity
-  may be one the problem makes through others (a ramp's slope, through its
-  length at its height: :meth:`~toolwise.world.objects.ObjectSpec.with_attributes`);
+* the **next trial** is the one :class:`~toolwise.agent.bisection.Quantity`
+  chooses: naught first where it lies inside the bracket (boundaries of
+  "fits in" and "reaches past" lie near it), then a gallop away from it
+  until the outcome changes, then halving; on its own, each end of what can
+  be made first. Every other quantity keeps the demonstration's value, so
+  that a failure is that quantity's. A quantity may be one the problem makes
+  through others (a ramp's slope, through its length at its height:
+  :meth:`~toolwise.world.objects.ObjectSpec.with_attributes`);
 * a quantity is **settled** when its bracket is narrower than the
   tolerance its attribute was given, or when both ends of what can be made
   worked, the first of them twice (it does not matter: a single success may
   be luck);
+* a quantity with naught outside its bracket may fail on both sides (a tip
+  too long to pass, one too short to catch): once settled, the other end of
+  what can be made is tried, and if that fails, halfway back to the start;
 * a **symbolic attribute** the problem can make (a tray's orientation) is
   tried once at each of its other values, first;
 * a **pose** relation that held in the demonstration (a hook's tip toward
   the reward) is turned in the first trial and kept in every other
   (:meth:`~toolwise.agent.trials.Trials.instance` draws the instance so);
 * a **check** (:meth:`Designer.check`) is a trial where the clause learned
-  so far and a settled bisection disagree: the learner asks for one when
-  its clause tests an attribute that was not made (a tray's area moves with
-  its length, and can draw the same line on these trials), or leaves out
-  one whose bisection saw a failure.
+  so far and a settled bisection disagree: the learner asks for one when its
+  clause tests an attribute that was not made (a tray's area moves with its
+  length), or leaves out one whose bisection saw a failure.
 
 Where the problem can make the members of a group (a tray's loads), two
 groups are made from the demonstration's, every member at the least and at
-the greatest of what can be made (:func:`made_groups`),
-and a made attribute comparable with a group fact (the tray's length, with
-the loads' largest side) is bracketed against the group made at its
-largest: the hardest case. Any other is bracketed with the demonstration's
-group; the checks take the others.
-
-The other objects (the tube) are taken from those at hand in turn, one
-trial after another. Trials with tubes of different sizes tell a margin
-(``Ls > Lt + 0.08``) from a threshold (``Ls > 0.7``), so that every
-comparison the clause could use is checked. Nothing here knows what a
-stick or a tube is: roles, attribute names and ranges come from the
-setting and the problem.
+the greatest of what can be made (:func:`made_groups`); a made attribute
+comparable with a group fact (the tray's length, with the loads' largest
+side) is bracketed against the larger, the hardest case, any other with the
+demonstration's group. The other objects (the tube) are taken from those at
+hand in turn, so that a margin (``Ls > Lt + 0.08``) is told from a
+threshold (``Ls > 0.7``). Nothing here knows what a stick or a tube is:
+roles, attribute names and ranges come from the setting and the problem.
 """
 
 from __future__ import annotations
@@ -137,6 +127,9 @@ class Designer:
         self.cornered = False  # whether the trial with every quantity near its boundary was made
         self.pose_trial = posed
         self.reaching: set[str] = set()  # the quantities bracketed as far as any other allows
+        self.ends: dict[str, list[float]] = {}  # reaching attribute -> made at its other side
+        self.end_trials: dict[str, str] = {}  # trial -> the attribute tried at its other side
+        self.end_failed: dict[str, bool] = {}  # whether the other end failed
         self.turned: set[str] = set()  # the trials with the demonstration's pose turned
         shown = demonstrated[tool].symbols()
         self.symbol_trials = [
@@ -221,6 +214,33 @@ class Designer:
             tried = values_of(tool)[quantity.attribute] - self._offset(quantity, others)
             self.pending[ident] = (quantity, tried, far)
             return ident, {self.tool: tool, **others}
+        return self._other_end()
+
+    def _other_end(self) -> tuple[str, dict[str, ObjectSpec]] | None:
+        """For a settled quantity that reaches (:attr:`reaching`), whose failures may
+        lie on both sides of the demonstration's value: the tool with it at the other
+        end of what can be made, the rest as demonstrated; where that failed, once
+        more halfway back (a failure alone lets a clause draw its line anywhere up
+        to the demonstration's value)."""
+        demonstrated = values_of(self.demonstrated[self.tool])
+        for quantity in self.quantities:
+            attribute, tried = quantity.attribute, self.ends.get(quantity.attribute, [])
+            if attribute not in self.reaching or len(tried) > 1:
+                continue
+            if not tried:
+                value = quantity.greatest if quantity.down else quantity.least
+                if abs(value - demonstrated[attribute]) <= quantity.tolerance:
+                    continue
+            elif self.end_failed.get(attribute):
+                value = (tried[0] + demonstrated[attribute]) / 2
+            else:
+                continue
+            self.ends[attribute] = [*tried, value]
+            self.made += 1
+            ident, shown = f"m{self.made}", self._shown()
+            self.end_trials[ident] = attribute
+            tool, _ = self._made(quantity, value - self._offset(quantity, shown), shown)
+            return ident, {self.tool: tool, **shown}
         return None
 
     def check(
@@ -368,6 +388,9 @@ class Designer:
 
     def tell(self, ident: str, label: int | None) -> None:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
+        if ident in self.end_trials:
+            self.end_failed.setdefault(self.end_trials.pop(ident), label == 0)
+            return
         if ident not in self.pending:
             return  # a symbol's or a check's trial: its outcome is the learner's alone
         quantity, value, far = self.pending.pop(ident)
