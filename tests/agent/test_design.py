@@ -483,6 +483,23 @@ def test_once_a_reaching_bracket_is_settled_its_other_end_is_tried_and_then_half
     assert trials[-1]["hook1"].tip == pytest.approx(-0.015) and d.ends == {"tip": [0.015]}
 
 
+def test_a_check_that_cannot_be_made_as_asked_is_not_made():
+    # In the narrow tube at hand the demonstration's tip, less as much as that tube
+    # is narrower, is under what can be made: made at the least, the check would
+    # try a tip too short to catch, not what the bisections said.
+    d = hook_designer(at_hand=(0.1, 0.3))
+
+    def works(h, t):
+        return h.length - t.length >= 0.05 and abs(h.tip) <= t.width - 0.13
+
+    while (made := d.next()) is not None:
+        d.tell(made[0], int(works(made[1]["hook1"], made[1]["tube1"])))
+    checks = []
+    while (made := d.check(lambda objects: False)) is not None and len(checks) < 10:
+        checks.append(made[1])
+    assert checks and all(abs(c["hook1"].tip) > 0.02 for c in checks)
+
+
 def test_where_a_pose_held_the_first_trial_asks_whether_it_matters():
     d = hook_designer(posed=True)
     ident, first = d.next()

@@ -265,7 +265,8 @@ class Designer:
         made quantities themselves agrees with the bisections, and nothing is
         tried. A quantity bracketed against a group is checked with the other
         groups, and the trial that tells a margin from a bound on the tool
-        alone is made whatever the clause says (:meth:`_tells_margin`).
+        alone is made whatever the clause says (:meth:`_tells_margin`). A
+        check that cannot be made as asked is not made (:meth:`_cut`).
         """
         settled = [q for q in self.quantities if q.settled(self._reach(q))]
         corner = self._corner(settled)
@@ -288,8 +289,10 @@ class Designer:
                     if key in self.checked:
                         continue
                     made = {**fields, quantity.attribute: self._within(quantity, value, others)}
-                    if made in self.check_tools:  # every quantity at its working value, again
-                        continue
+                    wanted = self._set(rest, settled, others, side == "near", clamp=False)
+                    wanted[quantity.attribute] = value + self._offset(quantity, others)
+                    if made in self.check_tools or self._cut(made, wanted):
+                        continue  # every quantity at its working value again, or not makeable
                     name = f"made{self.made + 1}"
                     tool = self.demonstrated[self.tool].with_attributes(name, **made)
                     telling = side == "near" and works and self._tells_margin(quantity, turn)
@@ -363,28 +366,38 @@ class Designer:
         settled: list[Quantity],
         others: Mapping[str, ObjectSpec],
         near: bool,
+        clamp: bool = True,
     ) -> dict[str, float]:
         """The attributes of ``rest``: settled ones at the value nearest their boundary
         that worked (``near``) or at the end of what can be made on their working
-        side; the others as demonstrated."""
+        side; the others as demonstrated. Within what can be made, if ``clamp``."""
         out = {}
         for q in rest:
             if not any(q is done for done in settled):
-                out[q.attribute] = self._within(q, q.start, others)
+                out[q.attribute] = self._within(q, q.start, others, clamp)
             elif near:
-                out[q.attribute] = self._within(q, q.good, others)
+                out[q.attribute] = self._within(q, q.good, others, clamp)
             elif q.other is not None and q.other not in self.groups:
                 # Nothing was tried past it: a tip too short may fail to catch.
-                out[q.attribute] = self._within(q, q.start, others)
+                out[q.attribute] = self._within(q, q.start, others, clamp)
             else:
                 out[q.attribute] = q.least if q.down is False else q.greatest
         return out
 
-    def _within(self, quantity: Quantity, value: float, others: Mapping[str, ObjectSpec]) -> float:
+    def _within(
+        self, quantity: Quantity, value: float, others: Mapping[str, ObjectSpec], clamp: bool = True
+    ) -> float:
         """The attribute's value that puts ``quantity`` at ``value`` with ``others``,
-        within what can be made."""
+        within what can be made (if ``clamp``)."""
         made = value + self._offset(quantity, others)
-        return round(min(max(made, quantity.least), quantity.greatest), 4)
+        return round(min(max(made, quantity.least), quantity.greatest) if clamp else made, 4)
+
+    def _cut(self, made: Mapping[str, float], wanted: Mapping[str, float]) -> bool:
+        """Whether a made attribute is more than its tolerance off what was wanted: the
+        tool cannot be made as asked, and would try something else (a tip too short)."""
+        return any(
+            abs(made[q.attribute] - wanted[q.attribute]) > q.tolerance for q in self.quantities
+        )
 
     def tell(self, ident: str, label: int | None) -> None:
         """What trial ``ident`` gave: 1 worked, 0 failed, None said nothing."""
