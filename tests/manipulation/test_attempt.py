@@ -6,6 +6,7 @@ against the platform with its own fingers.
 """
 
 import json
+import math
 import subprocess
 import sys
 
@@ -84,3 +85,15 @@ def test_another_ramp_is_tried_in_place_of_the_demonstrated_one():
 def test_attempt_refuses_to_push_something_of_another_kind_for_a_ramp():
     code, _, err = attempt("--seed", "0", "--tool", "reward", problem="ramp")
     assert code == 2 and "try an object of its kind" in err
+
+
+def test_only_an_object_drawn_back_toward_the_robot_has_the_tool_between_them():
+    from toolwise.manipulation.attempt import _came_toward
+
+    facing_x = (0.0, 0.0, 0.0)
+    # A hook pulled the reward 0.35 m back toward the robot: the hook lies between.
+    assert _came_toward((1.56, -0.1, 0.0), (1.21, -0.13, 0.25), facing_x)
+    # A stick pushed it on, out of the tube's far end; or sideways, past the robot.
+    assert not _came_toward((1.2, 0.0, 0.0), (1.6, 0.0, 0.0), facing_x)
+    facing_down = (1.6, 1.6, -math.pi / 2)
+    assert not _came_toward((1.6, 0.0, 0.0), (1.605, -0.426, 0.0), facing_down)

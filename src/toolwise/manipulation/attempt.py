@@ -57,10 +57,10 @@ MAX_REPLANS = 20  # a long push drifts from its plan now and then: each drift is
 CARRY_LIFT = 0.1  # m: moving freely, the tool is carried over low things (as pickup carries)
 UNMOVED_M = 0.02  # m: an object pushed less than this was never got at
 DRAW_OUT_M = 0.6  # m the robot reverses straight back after a tool motion
-# A held tool is put down where the robot then stands, in line with the object it
-# moved: its far end is left this far from the object, so that the robot, coming
-# in to take the object, has room between them (a grasp 0.21 m off the object's
-# centre, a pre-grasp pose 0.3 m back from it, the body 0.41 m behind that).
+# A held tool is put down where the robot then stands; after a pull it lies in line
+# with the object, between them: its far end is left this far from the object, so
+# that the robot, coming in to take the object, has room between them (a grasp
+# 0.21 m off the object's centre, a pre-grasp pose 0.3 m back, the body 0.41 m behind).
 CLEAR_OF_M = 0.95
 BACK_STEP_M = 0.05  # m between the poses checked free, backing further
 FINGER_TIP_HEIGHT = 0.03  # m the lowered fingers stand, pushing, for the obstacles they meet
@@ -192,7 +192,10 @@ def attempt(
     if swung:
         _turn_by(ctx, swung[-1])
     back_up(ctx.robot, DRAW_OUT_M, name=ctx.scene.robot.name, tolerance_rad=0.3, timeout_s=8.0)
-    if not pushing:
+    drawn = averaged(ctx.robot)
+    if not pushing and _came_toward(
+        began, pose_of(drawn, obj), pose_of(drawn, ctx.scene.robot.name)
+    ):
         _clear_of(ctx, tool_spec, obj)
     ended = pose_of(averaged(ctx.robot), obj)
     result.success = reached(ended)
@@ -368,6 +371,14 @@ def _short_of(ctx: Context, tool: ObjectSpec | None, line: Pose, end: Pose) -> f
     tip = tool_tip(state, pose_of(state, ctx.scene.robot.name), tool)
     c, s = math.cos(line[2]), math.sin(line[2])
     return max(0.0, (end[0] - tip[0]) * c + (end[1] - tip[1]) * s)
+
+
+def _came_toward(began: Pose, ended: Pose, robot: Pose) -> bool:
+    """Whether the object moved back toward the robot, along the robot's heading as
+    it backs away (a pull): the tool then lies between them. A push leaves the object
+    beyond the tool, and often beyond what it went through."""
+    c, s = math.cos(robot[2]), math.sin(robot[2])
+    return (ended[0] - began[0]) * c + (ended[1] - began[1]) * s < 0.0
 
 
 def _clear_of(ctx: Context, tool: ObjectSpec | None, obj: str) -> None:
