@@ -196,7 +196,7 @@ def attempt(
     if not pushing and _came_toward(
         began, pose_of(drawn, obj), pose_of(drawn, ctx.scene.robot.name)
     ):
-        _clear_of(ctx, tool_spec, obj)
+        _clear_of(ctx, drawn, tool_spec, obj)
     ended = pose_of(averaged(ctx.robot), obj)
     result.success = reached(ended)
     if pushing and not result.success and math.dist(began[:2], ended[:2]) < UNMOVED_M:
@@ -381,18 +381,18 @@ def _came_toward(began: Pose, ended: Pose, robot: Pose) -> bool:
     return (ended[0] - began[0]) * c + (ended[1] - began[1]) * s < 0.0
 
 
-def _clear_of(ctx: Context, tool: ObjectSpec | None, obj: str) -> None:
-    """Reverse further, while the way behind is free, until the held tool's far
-    end is ``CLEAR_OF_M`` from ``obj``: a tool dropped nearer lies where the robot
-    must stand to take the object, and gets dragged along as it comes in."""
-    state = averaged(ctx.robot)
+def _clear_of(ctx: Context, state: PrimitiveState, tool: ObjectSpec | None, obj: str) -> None:
+    """Reverse further from where ``state`` has the robot, while the way behind is
+    free, until the held tool's far end is ``CLEAR_OF_M`` from ``obj``: a tool
+    dropped nearer lies where the robot must stand to take the object, and gets
+    dragged along as it comes in."""
     robot = pose_of(state, ctx.scene.robot.name)
     short = CLEAR_OF_M - math.dist(tool_tip(state, robot, tool)[:2], pose_of(state, obj)[:2])
     space = workspace(ctx.scene, state)
+    x, y, th = robot
     back = 0.0
     while back < short:
         step = back + BACK_STEP_M
-        x, y, th = robot
         if not space.clearance_ok(x - step * math.cos(th), y - step * math.sin(th), th):
             break
         back = step
